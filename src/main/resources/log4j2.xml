@@ -1,0 +1,22 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Default logging of the Goal Manager: level name first, then the goal id when the line belongs
+     to a goal. Override with -Dlog4j2.configurationFile=FILE. -->
+<Configuration status="WARN" shutdownHook="disable">
+  <Appenders>
+    <Console name="stdout" target="SYSTEM_OUT">
+      <PatternLayout pattern="%-5level %notEmpty{[goal %X{goal}] }%msg%n"/>
+    </Console>
+    <Console name="stderr" target="SYSTEM_ERR">
+      <PatternLayout pattern="%-5level %d{HH:mm:ss.SSS} [%t] %c{1} %notEmpty{[goal %X{goal}] }%msg%n"/>
+    </Console>
+  </Appenders>
+  <Loggers>
+    <!-- op:log lines: one line per call on stdout, level name then the message. -->
+    <Logger name="asl" level="trace" additivity="false">
+      <AppenderRef ref="stdout"/>
+    </Logger>
+    <Root level="warn">
+      <AppenderRef ref="stderr"/>
+    </Root>
+  </Loggers>
+</Configuration>
