@@ -1,0 +1,424 @@
+package io.goalmanager;
+
+import io.goalmanager.asl.AslLoader;
+import io.goalmanager.asl.LoadResult;
+import io.goalmanager.asl.ast.ActionDefinition;
+import io.goalmanager.cli.Options;
+import io.goalmanager.db.ActionDatabase;
+import io.goalmanager.db.ActionEntry;
+import io.goalmanager.db.ComponentScanner;
+import io.goalmanager.db.DatabaseListener;
+import io.goalmanager.db.OperatorDatabase;
+import io.goalmanager.db.PrimitiveEntry;
+import io.goalmanager.db.ScriptEntry;
+import io.goalmanager.execution.ExecutionEnvironment;
+import io.goalmanager.fol.Fol;
+import io.goalmanager.fol.Predicate;
+import io.goalmanager.goal.ActionConstraints;
+import io.goalmanager.goal.ActionStatus;
+import io.goalmanager.goal.BasicGoalManager;
+import io.goalmanager.goal.ExecutionType;
+import io.goalmanager.goal.Goal;
+import io.goalmanager.goal.GoalInfo;
+import io.goalmanager.goal.GoalListener;
+import io.goalmanager.goal.GoalResolver;
+import io.goalmanager.goal.GoalStatus;
+import io.goalmanager.selector.ActionSelector;
+import io.goalmanager.selector.UtilitarianActionSelector;
+import io.goalmanager.state.StateMachine;
+import org.apache.logging.log4j.LogManager;
+import org.apache.logging.log4j.Logger;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.stream.Stream;
+
+/**
+ * The Goal Manager component: sets up the Action Database (scripts and primitives), the state
+ * machine and the BasicGoalManager, and offers the public API.
+ */
+public final class GoalManagerImpl implements GoalManager {
+    private static final Logger LOG = LogManager.getLogger(GoalManagerImpl.class);
+
+    private final String agentName;
+    private final ActionDatabase db = new ActionDatabase();
+    private final OperatorDatabase ops = OperatorDatabase.standard();
+    private final StateMachine state;
+    private final ActionConstraints constraints = new ActionConstraints();
+    private final ExecutionEnvironment env;
+    private final BasicGoalManager goals;
+    private final AslLoader loader;
+    private final List<LoadResult> loadResults = new ArrayList<>();
+    private final List<Path> scriptRoots = new ArrayList<>();
+    private volatile boolean closed;
+
+    private GoalManagerImpl(Builder b) {
+        this.agentName = b.agentName;
+        this.state = new StateMachine();
+        ClassLoader cl = b.classLoader != null ? b.classLoader : Thread.currentThread().getContextClassLoader();
+        if (cl == null) {
+            cl = GoalManagerImpl.class.getClassLoader();
+        }
+        this.loader = new AslLoader(cl, ops::has);
+        for (String a : b.badActions) {
+            constraints.forbidAction(a);
+        }
+        for (Predicate p : b.badStates) {
+            constraints.forbidState(p);
+        }
+        this.env = new ExecutionEnvironment("gm-" + agentName, db, ops, state, constraints, agentName, cl, b.maxDepth);
+        ActionSelector selector = b.selector != null ? b.selector : new UtilitarianActionSelector();
+        this.goals = new BasicGoalManager(env, new GoalResolver(db, constraints, selector));
+        db.addListener(new DatabaseListener() {
+            @Override
+            public void entryAdded(ActionEntry entry) {
+            }
+
+            @Override
+            public void entryRemoved(ActionEntry entry) {
+                env.forget(entry);
+            }
+        });
+    }
+
+    /** A builder; {@code build()} loads everything given. */
+    public static Builder builder() {
+        return new Builder();
+    }
+
+    /**
+     * A Goal Manager set up from command-line style arguments ({@code -agentname}, {@code -dbfile},
+     * {@code -beliefinit}, {@code -component}, {@code -badaction}, {@code -badstate}, {@code -selector},
+     * {@code -goal}, ...). The {@code -goal}s are submitted.
+     */
+    public static GoalManagerImpl fromArgs(String... args) {
+        Options o = Options.parse(args);
+        GoalManagerImpl gm = o.toBuilder().build();
+        for (String g : o.goals()) {
+            gm.submitGoal(g);
+        }
+        return gm;
+    }
+
+    // ------------------------------------------------------------------ scripts and components
+
+    /**
+     * Loads a script file, or every {@code .asl} file under a folder. A file with an error loads
+     * nothing; its entries (if loaded before) stay as they were. Returns one result per file.
+     */
+    public List<LoadResult> loadScripts(Path path) {
+        List<LoadResult> out = new ArrayList<>();
+        if (Files.isDirectory(path)) {
+            synchronized (scriptRoots) {
+                scriptRoots.add(path);
+            }
+            try (Stream<Path> files = Files.walk(path)) {
+                for (Path f : (Iterable<Path>) files.filter(p -> p.toString().endsWith(".asl")).sorted()::iterator) {
+                    out.add(loadScriptFile(f));
+                }
+            } catch (IOException e) {
+                throw new java.io.UncheckedIOException(e);
+            }
+        } else {
+            synchronized (scriptRoots) {
+                scriptRoots.add(path);
+            }
+            out.add(loadScriptFile(path));
+        }
+        return out;
+    }
+
+    private LoadResult loadScriptFile(Path file) {
+        LoadResult r = loader.load(file);
+        install(r);
+        return r;
+    }
+
+    /** Loads script text (from the API or the editor) under the name {@code source}. */
+    public LoadResult loadScriptText(String text, String source) {
+        LoadResult r = loader.load(text, source);
+        install(r);
+        return r;
+    }
+
+    private void install(LoadResult r) {
+        synchronized (loadResults) {
+            loadResults.add(r);
+        }
+        if (!r.ok()) {
+            return;
+        }
+        db.removeSource(r.source());
+        for (ActionDefinition d : r.definitions()) {
+            db.add(new ScriptEntry(d, r.source()));
+        }
+    }
+
+    /** Every load result so far (files that failed included). */
+    public List<LoadResult> getLoadResults() {
+        synchronized (loadResults) {
+            return new ArrayList<>(loadResults);
+        }
+    }
+
+    /** The script files and folders given to load ({@code -dbfile}). */
+    public List<Path> getScriptRoots() {
+        synchronized (scriptRoots) {
+            return new ArrayList<>(scriptRoots);
+        }
+    }
+
+    /** The loader this Goal Manager uses (its class loader and operator checks). */
+    public AslLoader getLoader() {
+        return loader;
+    }
+
+    @Override
+    public void registerComponent(Object component, String... groups) {
+        String agent = null;
+        for (String g : groups) {
+            if (g.startsWith("agent:")) {
+                agent = g.substring("agent:".length());
+            }
+        }
+        ComponentScanner.Scan scan = ComponentScanner.scan(component, agent);
+        for (String w : scan.warnings()) {
+            LOG.warn(w);
+        }
+        for (PrimitiveEntry e : scan.entries()) {
+            db.add(e);
+        }
+    }
+
+    @Override
+    public void unregisterComponent(Object component) {
+        for (ActionEntry e : db.getEntries()) {
+            if (e instanceof PrimitiveEntry && ((PrimitiveEntry) e).getComponent() == component) {
+                db.remove(e);
+            }
+        }
+    }
+
+    // ------------------------------------------------------------------ goals
+
+    @Override
+    public long submitGoal(String goal) {
+        return submitGoal(goal, ExecutionType.ACT);
+    }
+
+    @Override
+    public long submitGoal(Predicate goal) {
+        return submitGoal(goal, ExecutionType.ACT);
+    }
+
+    @Override
+    public long submitGoal(String goal, ExecutionType type) {
+        return submitGoal(Fol.parsePredicate(goal), type);
+    }
+
+    @Override
+    public long submitGoal(Predicate goal, ExecutionType type) {
+        return goals.submit(goal, type);
+    }
+
+    @Override
+    public GoalStatus getGoalStatus(long goalId) {
+        return goals.getGoalStatus(goalId);
+    }
+
+    @Override
+    public ActionStatus getActionStatus(long goalId) {
+        return goals.getActionStatus(goalId);
+    }
+
+    @Override
+    public GoalStatus joinOnGoal(long goalId, long timeoutMillis) {
+        return goals.join(goalId, timeoutMillis);
+    }
+
+    @Override
+    public boolean cancelGoal(long goalId) {
+        return goals.cancel(goalId);
+    }
+
+    @Override
+    public boolean suspendGoal(long goalId) {
+        return goals.suspend(goalId);
+    }
+
+    @Override
+    public boolean resumeGoal(long goalId) {
+        return goals.resume(goalId);
+    }
+
+    @Override
+    public List<GoalInfo> getGoals() {
+        return goals.getGoals();
+    }
+
+    /** The goal itself (context tree, simulated state), or null for an unknown id. */
+    public Goal getGoal(long goalId) {
+        return goals.getGoal(goalId);
+    }
+
+    @Override
+    public StateMachine getStateMachine() {
+        return state;
+    }
+
+    @Override
+    public ActionDatabase getActionDatabase() {
+        return db;
+    }
+
+    public OperatorDatabase getOperatorDatabase() {
+        return ops;
+    }
+
+    public ActionConstraints getConstraints() {
+        return constraints;
+    }
+
+    public ExecutionEnvironment getEnvironment() {
+        return env;
+    }
+
+    public BasicGoalManager getBasicGoalManager() {
+        return goals;
+    }
+
+    public String getAgentName() {
+        return agentName;
+    }
+
+    @Override
+    public void addGoalListener(GoalListener listener) {
+        goals.addListener(listener);
+    }
+
+    public void removeGoalListener(GoalListener listener) {
+        goals.removeListener(listener);
+    }
+
+    @Override
+    public void close() {
+        if (closed) {
+            return;
+        }
+        closed = true;
+        goals.close();
+        env.close();
+        state.close();
+    }
+
+    // ------------------------------------------------------------------ builder
+
+    /** Sets up a Goal Manager. */
+    public static final class Builder {
+        private String agentName = "self";
+        private final List<Path> dbFiles = new ArrayList<>();
+        private final List<Path> beliefFiles = new ArrayList<>();
+        private final List<Object[]> components = new ArrayList<>();
+        private final List<String> badActions = new ArrayList<>();
+        private final List<Predicate> badStates = new ArrayList<>();
+        private ActionSelector selector;
+        private ClassLoader classLoader;
+        private int maxDepth = ExecutionEnvironment.DEFAULT_MAX_DEPTH;
+        private boolean failOnScriptErrors = true;
+
+        private Builder() {
+        }
+
+        /** The default actor (seed: {@code -agentname}, default {@code self}). */
+        public Builder agentName(String name) {
+            this.agentName = name;
+            return this;
+        }
+
+        /** A script file or a folder of scripts to load. */
+        public Builder dbFile(Path path) {
+            dbFiles.add(path);
+            return this;
+        }
+
+        /** A Prolog file of facts and rules loaded into the belief at start. */
+        public Builder beliefInit(Path path) {
+            beliefFiles.add(path);
+            return this;
+        }
+
+        /** A component whose {@code @Action} methods become primitives; groups such as {@code agent:robot1}. */
+        public Builder component(Object component, String... groups) {
+            components.add(new Object[] {component, groups});
+            return this;
+        }
+
+        public Builder badAction(String name) {
+            badActions.add(name);
+            return this;
+        }
+
+        public Builder badState(String predicate) {
+            badStates.add(Fol.parsePredicate(predicate));
+            return this;
+        }
+
+        public Builder selector(ActionSelector s) {
+            this.selector = s;
+            return this;
+        }
+
+        /** Class loader for script types, operators' classes and {@code -component}s. */
+        public Builder classLoader(ClassLoader cl) {
+            this.classLoader = cl;
+            return this;
+        }
+
+        /** Limit of nested action calls (default 1000). */
+        public Builder maxDepth(int depth) {
+            this.maxDepth = depth;
+            return this;
+        }
+
+        /** Whether {@link #build()} throws when a script does not load (default true). */
+        public Builder failOnScriptErrors(boolean fail) {
+            this.failOnScriptErrors = fail;
+            return this;
+        }
+
+        /**
+         * Builds and loads everything.
+         *
+         * @throws ScriptLoadException when a script has errors (and {@link #failOnScriptErrors} is on)
+         */
+        public GoalManagerImpl build() {
+            GoalManagerImpl gm = new GoalManagerImpl(this);
+            try {
+                for (Path p : beliefFiles) {
+                    gm.state.loadProlog(p);
+                }
+                for (Object[] c : components) {
+                    gm.registerComponent(c[0], (String[]) c[1]);
+                }
+                List<LoadResult> failed = new ArrayList<>();
+                for (Path p : dbFiles) {
+                    for (LoadResult r : gm.loadScripts(p)) {
+                        if (!r.ok()) {
+                            failed.add(r);
+                        }
+                    }
+                }
+                if (!failed.isEmpty() && failOnScriptErrors) {
+                    throw new ScriptLoadException(failed);
+                }
+            } catch (RuntimeException e) {
+                gm.close();
+                throw e;
+            }
+            return gm;
+        }
+    }
+}

@@ -1,0 +1,115 @@
+package io.goalmanager.asl;
+
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+
+/**
+ * Resolves the type names of a script to classes: primitives, {@code java.lang} simple names,
+ * imports and their aliases, fully qualified names, the project's own types without import
+ * ({@code Symbol}, {@code Predicate}, {@code ActionStatus}, ...), and the DIARC package names
+ * {@code com.fol}, {@code com.action}, {@code edu.tufts.hrilab.fol}, {@code edu.tufts.hrilab.action}
+ * as aliases of the project's packages.
+ */
+public final class TypeResolver {
+    private static final Map<String, Class<?>> PRIMITIVES = Map.of(
+            "int", int.class, "long", long.class, "double", double.class, "float", float.class,
+            "boolean", boolean.class, "short", short.class, "byte", byte.class, "char", char.class);
+
+    /** Packages searched for a simple name without import, after java.lang. */
+    private static final List<String> OWN_PACKAGES = List.of(
+            "io.goalmanager.fol.", "io.goalmanager.goal.", "io.goalmanager.", "io.goalmanager.state.",
+            "io.goalmanager.db.", "io.goalmanager.selector.", "io.goalmanager.belief.",
+            "io.goalmanager.execution.");
+
+    private static final List<String> ALIASED_PREFIXES = List.of(
+            "edu.tufts.hrilab.fol.", "edu.tufts.hrilab.action.", "com.fol.", "com.action.");
+
+    private final ClassLoader classLoader;
+    private final Map<String, Class<?>> imports = new HashMap<>();
+    private final Map<String, Class<?>> cache = new HashMap<>();
+
+    public TypeResolver(ClassLoader classLoader) {
+        this.classLoader = classLoader;
+    }
+
+    /** Adds an import; returns false when the class does not exist. */
+    public boolean addImport(String qualifiedName, String alias) {
+        Class<?> c = resolveQualified(qualifiedName);
+        if (c == null) {
+            return false;
+        }
+        String key = alias != null ? alias : qualifiedName.substring(qualifiedName.lastIndexOf('.') + 1);
+        imports.put(key, c);
+        return true;
+    }
+
+    /** The class a type name denotes, or null when it is unknown. */
+    public Class<?> resolve(String name) {
+        Class<?> c = imports.get(name);
+        if (c != null) {
+            return c;
+        }
+        if (cache.containsKey(name)) {
+            return cache.get(name);
+        }
+        c = PRIMITIVES.get(name);
+        if (c == null) {
+            if (name.indexOf('.') < 0) {
+                c = load("java.lang." + name);
+                for (int i = 0; c == null && i < OWN_PACKAGES.size(); i++) {
+                    c = load(OWN_PACKAGES.get(i) + name);
+                }
+                if (c == null) {
+                    c = load(name);
+                }
+            } else {
+                c = resolveQualified(name);
+            }
+        }
+        cache.put(name, c);
+        return c;
+    }
+
+    private Class<?> resolveQualified(String name) {
+        Class<?> c = loadNested(name);
+        if (c != null) {
+            return c;
+        }
+        for (String prefix : ALIASED_PREFIXES) {
+            if (name.startsWith(prefix)) {
+                String rest = name.substring(prefix.length());
+                String base = prefix.contains("fol") ? "io.goalmanager.fol." : "io.goalmanager.";
+                c = loadNested(base + rest);
+                if (c == null) {
+                    String simple = rest.substring(rest.lastIndexOf('.') + 1);
+                    for (int i = 0; c == null && i < OWN_PACKAGES.size(); i++) {
+                        c = load(OWN_PACKAGES.get(i) + simple);
+                    }
+                }
+                return c;
+            }
+        }
+        return null;
+    }
+
+    /** Loads {@code a.b.C.D} also as the nested class {@code a.b.C$D}. */
+    private Class<?> loadNested(String name) {
+        Class<?> c = load(name);
+        String n = name;
+        while (c == null && n.lastIndexOf('.') > 0) {
+            int dot = n.lastIndexOf('.');
+            n = n.substring(0, dot) + '$' + n.substring(dot + 1);
+            c = load(n);
+        }
+        return c;
+    }
+
+    private Class<?> load(String name) {
+        try {
+            return Class.forName(name, false, classLoader);
+        } catch (ClassNotFoundException | LinkageError e) {
+            return null;
+        }
+    }
+}

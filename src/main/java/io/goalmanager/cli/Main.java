@@ -1,0 +1,207 @@
+package io.goalmanager.cli;
+
+import io.goalmanager.GoalManagerImpl;
+import io.goalmanager.ScriptLoadException;
+import io.goalmanager.asl.AslLoader;
+import io.goalmanager.asl.AslProblem;
+import io.goalmanager.asl.LoadResult;
+import io.goalmanager.asl.ScriptChecker;
+import io.goalmanager.asl.ast.ActionDefinition;
+import io.goalmanager.belief.BeliefException;
+import io.goalmanager.db.OperatorDatabase;
+import io.goalmanager.fol.Fol;
+import io.goalmanager.fol.FolParseException;
+import io.goalmanager.fol.Predicate;
+import io.goalmanager.goal.GoalInfo;
+import io.goalmanager.goal.GoalStatus;
+
+import java.io.IOException;
+import java.io.PrintStream;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
+import java.util.concurrent.CountDownLatch;
+import java.util.stream.Stream;
+
+/** {@code bin/goal-manager}: the command line of SPEC.md section 6. */
+public final class Main {
+    private Main() {
+    }
+
+    public static void main(String[] args) {
+        int code = run(args, System.out, System.err);
+        System.out.flush();
+        System.exit(code);
+    }
+
+    /** Runs the command line; returns the exit code (0 success, 1 a goal did not succeed, 2 bad usage or scripts). */
+    public static int run(String[] args, PrintStream out, PrintStream err) {
+        Options o;
+        try {
+            o = Options.parse(args);
+        } catch (Options.UsageException e) {
+            err.println("goal-manager: " + e.getMessage());
+            err.println("goal-manager: -help lists every flag");
+            return 2;
+        }
+        if (o.helpRequested()) {
+            out.print(Options.usage());
+            return 0;
+        }
+        if (o.versionRequested()) {
+            out.println("goal-manager " + version());
+            return 0;
+        }
+        if (o.check) {
+            return check(o, out);
+        }
+        List<Predicate> goals = new ArrayList<>();
+        for (String g : o.goals()) {
+            try {
+                goals.add(Fol.parsePredicate(g));
+            } catch (FolParseException e) {
+                err.println("goal-manager: -goal " + g + ": " + e.getMessage());
+                return 2;
+            }
+        }
+        GoalManagerImpl gm;
+        try {
+            gm = o.toBuilder().build();
+        } catch (Options.UsageException e) {
+            err.println("goal-manager: " + e.getMessage());
+            return 2;
+        } catch (ScriptLoadException e) {
+            for (AslProblem p : e.getErrors()) {
+                err.println(p);
+            }
+            return 2;
+        } catch (UncheckedIOException | BeliefException | IllegalArgumentException e) {
+            err.println("goal-manager: " + e.getMessage());
+            return 2;
+        }
+        for (LoadResult r : gm.getLoadResults()) {
+            for (AslProblem p : r.warnings()) {
+                err.println(p);
+            }
+        }
+        if (o.belief) {
+            gm.getStateMachine().addListener(c -> org.apache.logging.log4j.LogManager.getLogger("belief").info("{}", c));
+        }
+        try {
+            List<Long> ids = new ArrayList<>();
+            for (Predicate g : goals) {
+                ids.add(gm.submitGoal(g));
+            }
+            if (o.once) {
+                return report(gm, ids, out);
+            }
+            return serve(gm, o, err);
+        } finally {
+            gm.close();
+        }
+    }
+
+    /** -once: one GOAL line per initial goal, in id order, as each ends. */
+    static int report(GoalManagerImpl gm, List<Long> ids, PrintStream out) {
+        boolean allSucceeded = true;
+        for (long id : ids) {
+            GoalStatus s;
+            do {
+                s = gm.joinOnGoal(id, 60_000);
+            } while (!s.isTerminated());
+            GoalInfo info = gm.getBasicGoalManager().getGoal(id).info();
+            StringBuilder line = new StringBuilder("GOAL ").append(id).append(' ').append(info.status())
+                    .append(' ').append(info.actionStatus()).append(' ').append(info.goal());
+            if (info.failCondition() != null) {
+                line.append(' ').append(info.failCondition());
+            }
+            out.println(line);
+            out.flush();
+            allSucceeded &= info.status() == GoalStatus.SUCCEEDED;
+        }
+        return allSucceeded ? 0 : 1;
+    }
+
+    /** Without -once: runs until stopped (SIGTERM/SIGINT), serving HTTP with -port. */
+    static int serve(GoalManagerImpl gm, Options o, PrintStream err) {
+        CountDownLatch stop = new CountDownLatch(1);
+        Thread hook = new Thread(stop::countDown, "gm-shutdown");
+        Runtime.getRuntime().addShutdownHook(hook);
+        AutoCloseable server = null;
+        try {
+            server = ServiceLauncher.start(gm, o, err);
+            if (o.editor) {
+                ServiceLauncher.openEditor(gm, o, stop);
+            }
+            stop.await();
+            return 0;
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            return 0;
+        } catch (IOException e) {
+            err.println("goal-manager: " + e.getMessage());
+            return 2;
+        } finally {
+            if (server != null) {
+                try {
+                    server.close();
+                } catch (Exception e) {
+                    err.println("goal-manager: stopping the server: " + e.getMessage());
+                }
+            }
+        }
+    }
+
+    /** -check: every problem of every -dbfile script; exit 2 on an error. */
+    static int check(Options o, PrintStream out) {
+        AslLoader loader = new AslLoader(null, OperatorDatabase.standard()::has);
+        List<LoadResult> results = new ArrayList<>();
+        for (Path p : o.dbFiles) {
+            for (Path f : scripts(p)) {
+                results.add(loader.load(f));
+            }
+        }
+        Set<String> defined = new HashSet<>();
+        for (LoadResult r : results) {
+            for (ActionDefinition d : r.definitions()) {
+                defined.add(d.name());
+            }
+        }
+        boolean error = false;
+        for (LoadResult r : results) {
+            List<AslProblem> problems = new ArrayList<>(r.problems());
+            problems.addAll(ScriptChecker.undefinedActions(r, defined::contains));
+            problems.sort((a, b) -> a.line() != b.line() ? Integer.compare(a.line(), b.line())
+                    : Integer.compare(a.column(), b.column()));
+            for (AslProblem p : problems) {
+                out.println(p);
+            }
+            error |= !r.ok();
+        }
+        if (results.isEmpty()) {
+            out.println("goal-manager: -check needs at least one -dbfile");
+            return 2;
+        }
+        return error ? 2 : 0;
+    }
+
+    private static List<Path> scripts(Path p) {
+        if (!Files.isDirectory(p)) {
+            return List.of(p);
+        }
+        try (Stream<Path> s = Files.walk(p)) {
+            return s.filter(f -> f.toString().endsWith(".asl")).sorted().toList();
+        } catch (IOException e) {
+            return List.of(p);
+        }
+    }
+
+    static String version() {
+        String v = Main.class.getPackage().getImplementationVersion();
+        return v == null ? "development" : v;
+    }
+}

@@ -1,0 +1,234 @@
+package io.goalmanager.cli;
+
+import io.goalmanager.GoalManagerImpl;
+import io.goalmanager.selector.ActionSelector;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * The command line of the Goal Manager: the seed's flags (section 1.2) and SPEC.md's (sections 6
+ * and 7). Flags are written with one dash as in the seed; two dashes work too.
+ */
+@Command(name = "goal-manager", mixinStandardHelpOptions = false, sortOptions = false,
+        description = "Manages and executes the goals of robots and other agents.")
+public final class Options {
+    /** A command-line problem: the message is for the user. */
+    public static final class UsageException extends RuntimeException {
+        public UsageException(String message) {
+            super(message);
+        }
+    }
+
+    @Option(names = {"-agentname", "--agentname"}, paramLabel = "NAME", defaultValue = "self",
+            description = "Name of the agent this Goal Manager is for: the default actor (default: ${DEFAULT-VALUE}).")
+    String agentName;
+
+    @Option(names = {"-badaction", "--badaction"}, paramLabel = "NAME",
+            description = "Forbid the Goal Manager to use this action (repeatable).")
+    List<String> badActions = new ArrayList<>();
+
+    @Option(names = {"-badstate", "--badstate"}, paramLabel = "PREDICATE",
+            description = "Forbid the Goal Manager to end up in a state described by the predicate (repeatable).")
+    List<String> badStates = new ArrayList<>();
+
+    @Option(names = {"-belief", "--belief"},
+            description = "Register for belief notifications: every change of the belief is logged (and is on the event stream).")
+    boolean belief;
+
+    @Option(names = {"-beliefargs", "--beliefargs"}, paramLabel = "ARGS",
+            description = "Arguments for the belief: '-k FILE.pl' loads a Prolog file (repeatable inside), '-history N' keeps N changes.")
+    String beliefArgs;
+
+    @Option(names = {"-beliefcomponent", "--beliefcomponent"}, paramLabel = "NAME",
+            description = "Name of the belief of the main state machine (kept for compatibility: the belief is embedded).")
+    String beliefComponent;
+
+    @Option(names = {"-dbfile", "--dbfile"}, paramLabel = "PATH",
+            description = "Load an action script, or every .asl file under a folder, into the Action Database (repeatable).")
+    List<Path> dbFiles = new ArrayList<>();
+
+    @Option(names = {"-selector", "--selector"}, paramLabel = "CLASS",
+            defaultValue = "io.goalmanager.selector.UtilitarianActionSelector",
+            description = "Action Selector class (default: ${DEFAULT-VALUE}).")
+    String selector;
+
+    @Option(names = {"-editor", "--editor"}, description = "Show the Goal Manager GUI/editor.")
+    boolean editor;
+
+    @Option(names = {"-goal", "--goal"}, paramLabel = "PREDICATE",
+            description = "Execute this goal as an initial goal (repeatable).")
+    List<String> goals = new ArrayList<>();
+
+    @Option(names = {"-beliefinit", "--beliefinit"}, paramLabel = "FILE.pl",
+            description = "Load Prolog facts and rules into the belief at start (repeatable).")
+    List<Path> beliefInit = new ArrayList<>();
+
+    @Option(names = {"-component", "--component"}, paramLabel = "CLASS[@agent:NAME]",
+            description = "Instantiate CLASS (no-argument constructor) and register its @Action methods, for agent NAME if given (repeatable).")
+    List<String> components = new ArrayList<>();
+
+    @Option(names = {"-once", "--once"}, description = "Run the -goals, wait until all have ended, print the report, exit.")
+    boolean once;
+
+    @Option(names = {"-check", "--check"}, description = "Check the -dbfile scripts, print every problem, run nothing.")
+    boolean check;
+
+    @Option(names = {"-port", "--port"}, paramLabel = "N", description = "Serve the HTTP API on this port.")
+    Integer port;
+
+    @Option(names = {"-host", "--host"}, paramLabel = "ADDR", defaultValue = "127.0.0.1",
+            description = "Address the HTTP API binds to (default: ${DEFAULT-VALUE}).")
+    String host;
+
+    @Option(names = {"-token", "--token"}, paramLabel = "SECRET",
+            description = "Require 'Authorization: Bearer SECRET' on every HTTP request.")
+    String token;
+
+    @Option(names = {"-allowscripts", "--allowscripts"}, description = "Allow POST /scripts to load scripts over HTTP.")
+    boolean allowScripts;
+
+    @Option(names = {"-maxdepth", "--maxdepth"}, paramLabel = "N", defaultValue = "1000",
+            description = "Limit of nested action calls (default: ${DEFAULT-VALUE}).")
+    int maxDepth;
+
+    @Option(names = {"-help", "--help", "-h"}, usageHelp = true, description = "Show this help and exit.")
+    boolean help;
+
+    @Option(names = {"-version", "--version"}, versionHelp = true, description = "Show the version and exit.")
+    boolean version;
+
+    /** Parses arguments; throws {@link UsageException} with a precise message on bad usage. */
+    public static Options parse(String... args) {
+        Options o = new Options();
+        CommandLine cl = commandLine(o);
+        try {
+            cl.parseArgs(args);
+        } catch (CommandLine.UnmatchedArgumentException e) {
+            List<String> unmatched = e.getUnmatched();
+            String first = unmatched.isEmpty() ? "?" : unmatched.get(0);
+            List<String> suggestions = e.getSuggestions();
+            String hint = suggestions.isEmpty() ? "" : ", did you mean " + suggestions.get(0) + "?";
+            throw new UsageException((first.startsWith("-") ? "unknown flag " : "unexpected argument ") + first + hint);
+        } catch (CommandLine.ParameterException e) {
+            throw new UsageException(e.getMessage());
+        }
+        return o;
+    }
+
+    static CommandLine commandLine(Options o) {
+        CommandLine cl = new CommandLine(o);
+        cl.setCaseInsensitiveEnumValuesAllowed(true);
+        cl.setUnmatchedOptionsArePositionalParams(false);
+        return cl;
+    }
+
+    /** The usage text. */
+    public static String usage() {
+        return commandLine(new Options()).getUsageMessage();
+    }
+
+    public boolean helpRequested() {
+        return help;
+    }
+
+    public boolean versionRequested() {
+        return version;
+    }
+
+    public List<String> goals() {
+        return goals;
+    }
+
+    /** A builder with everything these options set up (goals are not submitted). */
+    public GoalManagerImpl.Builder toBuilder() {
+        GoalManagerImpl.Builder b = GoalManagerImpl.builder().agentName(agentName).maxDepth(maxDepth);
+        for (String a : badActions) {
+            b.badAction(a);
+        }
+        for (String s : badStates) {
+            b.badState(s);
+        }
+        for (Path p : beliefInit) {
+            b.beliefInit(p);
+        }
+        for (Path p : beliefArgFiles()) {
+            b.beliefInit(p);
+        }
+        for (Path p : dbFiles) {
+            b.dbFile(p);
+        }
+        ClassLoader cl = Thread.currentThread().getContextClassLoader();
+        b.selector(selectorInstance(cl));
+        for (String c : components) {
+            String cls = c;
+            String group = null;
+            int at = c.indexOf('@');
+            if (at >= 0) {
+                cls = c.substring(0, at);
+                group = c.substring(at + 1);
+                if (!group.startsWith("agent:")) {
+                    throw new UsageException("-component " + c + ": the group after @ is agent:NAME");
+                }
+            }
+            Object instance = instantiate(cls, cl, "-component");
+            if (group == null) {
+                b.component(instance);
+            } else {
+                b.component(instance, group);
+            }
+        }
+        return b;
+    }
+
+    /** Files named with {@code -k FILE} (or {@code -init FILE}) inside {@code -beliefargs}. */
+    List<Path> beliefArgFiles() {
+        List<Path> out = new ArrayList<>();
+        if (beliefArgs == null || beliefArgs.isBlank()) {
+            return out;
+        }
+        String[] parts = beliefArgs.trim().split("\\s+");
+        for (int i = 0; i < parts.length; i++) {
+            if ((parts[i].equals("-k") || parts[i].equals("-init")) && i + 1 < parts.length) {
+                out.add(Path.of(parts[++i]));
+            } else if (parts[i].equals("-history") && i + 1 < parts.length) {
+                i++;
+            } else {
+                throw new UsageException("-beliefargs: unknown belief argument " + parts[i]
+                        + " (expected -k FILE.pl or -history N)");
+            }
+        }
+        return out;
+    }
+
+    private ActionSelector selectorInstance(ClassLoader cl) {
+        String name = selector;
+        if (name.endsWith(".UtilitarianActionSelector")) {
+            name = "io.goalmanager.selector.UtilitarianActionSelector"; // DIARC's class name too
+        }
+        Object o = instantiate(name, cl, "-selector");
+        if (!(o instanceof ActionSelector)) {
+            throw new UsageException("-selector " + selector + " is not an " + ActionSelector.class.getName());
+        }
+        return (ActionSelector) o;
+    }
+
+    private static Object instantiate(String cls, ClassLoader cl, String flag) {
+        try {
+            Class<?> c = Class.forName(cls, true, cl);
+            return c.getDeclaredConstructor().newInstance();
+        } catch (ClassNotFoundException e) {
+            throw new UsageException(flag + " " + cls + ": no such class on the class path"
+                    + " (add its folder or jar to GOAL_MANAGER_CLASSPATH)");
+        } catch (NoSuchMethodException e) {
+            throw new UsageException(flag + " " + cls + ": the class needs a public no-argument constructor");
+        } catch (ReflectiveOperationException | LinkageError e) {
+            Throwable t = e.getCause() != null ? e.getCause() : e;
+            throw new UsageException(flag + " " + cls + ": cannot create it: " + t);
+        }
+    }
+}

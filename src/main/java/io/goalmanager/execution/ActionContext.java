@@ -1,0 +1,211 @@
+package io.goalmanager.execution;
+
+import io.goalmanager.db.ActionEntry;
+import io.goalmanager.db.OperatorContext;
+import io.goalmanager.fol.Predicate;
+import io.goalmanager.fol.Symbol;
+import io.goalmanager.fol.Term;
+import io.goalmanager.goal.ActionStatus;
+import org.apache.logging.log4j.Level;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Random;
+
+/**
+ * The scope of one running action (or async block): its variables (slots resolved when the script
+ * was compiled), its actor, its caller, and the signals that stop it (cancel, suspend, timeout,
+ * violated overall conditions). Statements call {@link #checkpoint()} before every step.
+ */
+public final class ActionContext implements OperatorContext {
+    final ActionInterpreter interp;
+    final ActionContext parent;
+    final ActionEntry entry;
+    final CompiledAction code;
+    final Object[] slots;
+    final Symbol actor;
+    final int depth;
+    final ContextRecord record;
+    final boolean async;
+
+    /** Finally blocks and interrupt hooks run shielded: cancels and timeouts wait until they end. */
+    int shield;
+    private int seenEpoch;
+    volatile boolean timedOut;
+    volatile Term violatedOverall;
+    OverallWatcher watcher;
+    final List<AsyncHandle> children = new ArrayList<>(0);
+
+    ActionContext(ActionInterpreter interp, ActionContext parent, ActionEntry entry, CompiledAction code,
+                  Object[] slots, Symbol actor, ContextRecord record, boolean async) {
+        this.interp = interp;
+        this.parent = parent;
+        this.entry = entry;
+        this.code = code;
+        this.slots = slots;
+        this.actor = actor;
+        this.depth = parent == null ? 0 : parent.depth + (async ? 0 : 1);
+        this.record = record;
+        this.async = async;
+        this.shield = parent != null && parent.shield > 0 ? 1 : 0;
+        this.seenEpoch = interp.epoch;
+    }
+
+    /** The actor of this context: {@code ?actor}. */
+    public Symbol getActor() {
+        return actor;
+    }
+
+    /** The action this context runs, or null for a goal's root context. */
+    public ActionEntry getEntry() {
+        return entry;
+    }
+
+    public ActionInterpreter getInterpreter() {
+        return interp;
+    }
+
+    public ContextRecord getRecord() {
+        return record;
+    }
+
+    /** True when {@code other} is this context or one of its callers (async parents included). */
+    boolean hasAncestorOrSelf(ActionContext other) {
+        for (ActionContext c = this; c != null; c = c.parent) {
+            if (c == other) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /** The nearest enclosing action context (skipping async blocks). */
+    ActionContext actionScope() {
+        ActionContext c = this;
+        while (c.async && c.parent != null) {
+            c = c.parent;
+        }
+        return c;
+    }
+
+    // ------------------------------------------------------------------ signals
+
+    /**
+     * Called before every step: throws when the goal is cancelled, waits while it is suspended,
+     * fails the step when an enclosing action timed out or its overall conditions stopped holding.
+     */
+    void checkpoint() {
+        if (interp.epoch != seenEpoch || watcher != null) {
+            slowCheckpoint();
+        }
+    }
+
+    private void slowCheckpoint() {
+        if (shield > 0) {
+            return;
+        }
+        int epoch = interp.epoch;
+        if (interp.cancelRequested) {
+            throw new CancelSignal();
+        }
+        if (interp.suspendRequested) {
+            interp.awaitResume(this);
+            if (interp.cancelRequested) {
+                throw new CancelSignal();
+            }
+        }
+        for (ActionContext c = this; c != null; c = c.parent) {
+            if (c.timedOut) {
+                throw ActionFailure.fail("timeout", new Symbol(c.entry == null ? "goal" : c.entry.getName()));
+            }
+            Term v = c.violatedOverall;
+            if (v != null) {
+                throw new ActionFailure(ActionStatus.FAIL_OVERALLCONDITIONS, v);
+            }
+        }
+        if (watcher != null) {
+            Term failed = watcher.evaluateNow();
+            if (failed != null) {
+                violatedOverall = failed;
+                throw new ActionFailure(ActionStatus.FAIL_OVERALLCONDITIONS, failed);
+            }
+        }
+        seenEpoch = epoch;
+    }
+
+    /** A blocking wait that cancels, timeouts and violated overall conditions can cut short. */
+    interface Blocking<T> {
+        T run() throws Exception;
+    }
+
+    /**
+     * Runs a blocking operation: the thread is registered so that signals interrupt it, and the
+     * pool may start a spare worker meanwhile. On an interrupt the pending signal is raised; an
+     * interrupt without a signal (spurious) runs the operation again.
+     */
+    <T> T block(Blocking<T> op) {
+        Thread t = Thread.currentThread();
+        interp.env.executor.beginBlocking();
+        interp.blocked.put(t, this);
+        try {
+            while (true) {
+                try {
+                    if (shield == 0) {
+                        checkpoint();
+                    }
+                    return op.run();
+                } catch (InterruptedException e) {
+                    if (interp.env.isClosed()) {
+                        throw new CancelSignal();
+                    }
+                    // loop: checkpoint() raises the signal that interrupted us, if any
+                } catch (RuntimeException e) {
+                    throw e;
+                } catch (Exception e) {
+                    throw ActionFailure.exception(e);
+                }
+            }
+        } finally {
+            interp.blocked.remove(t);
+            Thread.interrupted();
+            interp.env.executor.endBlocking();
+        }
+    }
+
+    // ------------------------------------------------------------------ OperatorContext
+
+    @Override
+    public void sleep(long millis) {
+        if (millis <= 0) {
+            checkpoint();
+            return;
+        }
+        long deadline = System.nanoTime() + millis * 1_000_000L;
+        block(() -> {
+            long left;
+            while ((left = deadline - System.nanoTime()) > 0) {
+                Thread.sleep(left / 1_000_000L, (int) (left % 1_000_000L));
+            }
+            return null;
+        });
+    }
+
+    @Override
+    public void log(String level, String message) {
+        Level l = Level.getLevel(level.toUpperCase(java.util.Locale.ROOT));
+        if (l == null || l == Level.OFF || l == Level.ALL || l == Level.FATAL) {
+            throw new ActionFailure(ActionStatus.FAIL, new Predicate("unknownLogLevel", new Symbol(level)));
+        }
+        interp.env.scriptLog(interp.goalId, l, message);
+    }
+
+    @Override
+    public ClassLoader classLoader() {
+        return interp.env.classLoader;
+    }
+
+    @Override
+    public Random random() {
+        return interp.env.random;
+    }
+}

@@ -1,0 +1,830 @@
+package io.goalmanager.execution;
+
+import io.goalmanager.asl.ast.Observability;
+import io.goalmanager.db.ActionEntry;
+import io.goalmanager.db.ObserverDatabase;
+import io.goalmanager.db.PrimitiveEntry;
+import io.goalmanager.fol.Predicate;
+import io.goalmanager.fol.Symbol;
+import io.goalmanager.fol.Term;
+import io.goalmanager.fol.Variable;
+import io.goalmanager.goal.ActionStatus;
+import io.goalmanager.state.ChangeCause;
+import io.goalmanager.state.StateMachine;
+import org.apache.logging.log4j.LogManager;
+import org.apache.logging.log4j.Logger;
+import org.apache.logging.log4j.ThreadContext;
+
+import java.lang.reflect.InvocationTargetException;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.Future;
+import java.util.concurrent.ScheduledFuture;
+import java.util.concurrent.TimeUnit;
+
+/**
+ * Runs one goal's actions (seed section 3.2.1): the action life cycle of SPEC.md section 4 for
+ * every script and primitive called, async blocks on further threads, and the signals that reach
+ * a running goal from outside (cancel, suspend, resume).
+ */
+public final class ActionInterpreter {
+    private static final Logger TRACE = LogManager.getLogger("io.goalmanager.trace");
+    private static final List<Map<Variable, Symbol>> NO = List.of();
+    private static final List<Map<Variable, Symbol>> YES = List.of(Map.of());
+
+    final ExecutionEnvironment env;
+    final long goalId;
+    final StateMachine state;
+    final boolean simulate;
+    private final ContextRecord root;
+    private final ActionContext rootContext;
+
+    volatile boolean cancelRequested;
+    volatile boolean suspendRequested;
+    volatile int epoch;
+    final Map<Thread, ActionContext> blocked = new ConcurrentHashMap<>();
+    private final Map<Long, AsyncHandle> asyncs = new ConcurrentHashMap<>();
+    private final List<ActionContext> hooked = new CopyOnWriteArrayList<>();
+    private volatile SuspendListener suspendListener;
+    private boolean suspended;
+
+    /** Told when the goal actually stops for a suspension and when it goes on again. */
+    public interface SuspendListener {
+        void suspended();
+
+        void resumed();
+    }
+
+    /**
+     * @param state    the state the goal acts on: the real one, or a copy for a simulated goal
+     * @param simulate true when primitives must not be invoked (their effects are assumed)
+     */
+    public ActionInterpreter(ExecutionEnvironment env, long goalId, String goalText, StateMachine state,
+                             boolean simulate, Symbol actor) {
+        this.env = env;
+        this.goalId = goalId;
+        this.state = state;
+        this.simulate = simulate;
+        this.root = new ContextRecord(ContextRecord.Kind.GOAL, goalText);
+        this.rootContext = new ActionContext(this, null, null, rootCode(), new Object[] {actor}, actor, root, false);
+    }
+
+    private static CompiledAction rootCode() {
+        return new CompiledAction(null, Map.of("?actor", 0), new Class<?>[] {Symbol.class}, new int[0],
+                new Nodes.Expr[0], new int[0], new Nodes.Expr[0], new CompiledAction.Clause[0],
+                new CompiledAction.Clause[0], new CompiledAction.Clause[0], new CompiledAction.Effect[0],
+                new CompiledAction.Effect[0], new CompiledAction.Effect[0], new CompiledAction.Effect[0],
+                new Template[0], null, new Nodes.Expr[0], new Nodes.Expr[0], new Nodes.Expr[0]);
+    }
+
+    public long getGoalId() {
+        return goalId;
+    }
+
+    /** The state this goal acts on (a copy for a simulated goal). */
+    public StateMachine getState() {
+        return state;
+    }
+
+    public boolean isSimulation() {
+        return simulate;
+    }
+
+    /** The goal's context tree. */
+    public ContextRecord getRoot() {
+        return root;
+    }
+
+    /** The context the goal's top level runs in (no action, the goal's actor). */
+    public ActionContext getRootContext() {
+        return rootContext;
+    }
+
+    public ExecutionEnvironment getEnvironment() {
+        return env;
+    }
+
+    public void setSuspendListener(SuspendListener l) {
+        this.suspendListener = l;
+    }
+
+    // ------------------------------------------------------------------ signals from outside
+
+    /** Cancels the goal: running steps stop (blocked ones are interrupted), finally blocks and hooks run. */
+    public void cancel() {
+        cancelRequested = true;
+        synchronized (this) {
+            notifyAll();
+        }
+        epoch++;
+        for (Thread t : blocked.keySet()) {
+            t.interrupt();
+        }
+    }
+
+    /** Asks the goal to stop before its next step (a running primitive finishes first). */
+    public void suspend() {
+        suspendRequested = true;
+        epoch++;
+    }
+
+    /** Lets a suspended goal go on. */
+    public void resume() {
+        synchronized (this) {
+            suspendRequested = false;
+            notifyAll();
+        }
+        epoch++;
+    }
+
+    public boolean isCancelRequested() {
+        return cancelRequested;
+    }
+
+    /** Interrupts what the contexts under {@code target} are blocked in (timeouts, overall conditions). */
+    void signal(ActionContext target) {
+        epoch++;
+        for (Map.Entry<Thread, ActionContext> e : blocked.entrySet()) {
+            if (e.getValue().hasAncestorOrSelf(target)) {
+                e.getKey().interrupt();
+            }
+        }
+    }
+
+    /** Called from a checkpoint while a suspension is requested: runs the suspend hooks once and waits. */
+    void awaitResume(ActionContext ctx) {
+        boolean first;
+        synchronized (this) {
+            if (!suspendRequested || cancelRequested) {
+                return;
+            }
+            first = !suspended;
+            suspended = true;
+        }
+        if (first) {
+            runHooks(h -> h.code.suspendHooks);
+            SuspendListener l = suspendListener;
+            if (l != null) {
+                l.suspended();
+            }
+        }
+        boolean last = false;
+        env.executor.beginBlocking();
+        try {
+            synchronized (this) {
+                while (suspendRequested && !cancelRequested) {
+                    try {
+                        wait();
+                    } catch (InterruptedException e) {
+                        if (env.isClosed()) {
+                            throw new CancelSignal();
+                        }
+                    }
+                }
+                if (suspended) {
+                    suspended = false;
+                    last = true;
+                }
+            }
+        } finally {
+            env.executor.endBlocking();
+        }
+        if (last && !cancelRequested) {
+            runHooks(h -> h.code.resumeHooks);
+            SuspendListener l = suspendListener;
+            if (l != null) {
+                l.resumed();
+            }
+        }
+    }
+
+    private void runHooks(java.util.function.Function<ActionContext, Nodes.Expr[]> which) {
+        for (ActionContext c : hooked) {
+            for (Nodes.Expr hook : which.apply(c)) {
+                runHook(c, hook);
+            }
+        }
+    }
+
+    private void runHook(ActionContext c, Nodes.Expr hook) {
+        ActionContext h = new ActionContext(this, c, c.entry, c.code, c.slots, c.actor, c.record, true);
+        h.shield = 1;
+        try {
+            hook.eval(h);
+        } catch (RuntimeException e) {
+            TRACE.warn("interrupt hook of {} failed: {}", c.entry.getName(), e.getMessage());
+        }
+    }
+
+    // ------------------------------------------------------------------ running actions
+
+    /**
+     * Runs {@code entry} as a call from {@code caller}: the whole life cycle (forbidden check,
+     * locks, pre and obligation conditions, always effects, body with overall conditions and
+     * timeout, verification of observable effects, success or failure effects). Returns the
+     * return value (a {@link Nodes.MultiValue} for several), throws {@link ActionFailure}.
+     */
+    Object invoke(ActionContext caller, ActionEntry entry, Object[] args, Symbol actor) {
+        caller.checkpoint();
+        if (caller.depth + 1 > env.maxDepth) {
+            throw ActionFailure.fail("stackDepthExceeded", new Symbol(String.valueOf(env.maxDepth)));
+        }
+        CompiledAction code = env.compiled(entry);
+        Object[] slots = new Object[code.slotCount()];
+        slots[0] = actor;
+        ContextRecord rec = caller.record.child(ContextRecord.Kind.ACTION, describe(entry, actor, args));
+        ActionContext ctx = new ActionContext(this, caller, entry, code, slots, actor, rec, false);
+        ActionStatus status = ActionStatus.FAIL;
+        Term condition = null;
+        List<String> held = null;
+        ScheduledFuture<?> timer = null;
+        boolean failureEffects = true;
+        boolean hooksRegistered = false;
+        for (ExecutionListener l : env.listeners) {
+            l.actionStarted(this, rec);
+        }
+        try {
+            bindInputs(ctx, code, args);
+            // 1. forbidden
+            if (!env.constraints.isEmpty()) {
+                List<Term> effects = new ArrayList<>(code.post.length);
+                for (Template t : code.post) {
+                    effects.add(t.bind(slots));
+                }
+                Term why = env.constraints.whyForbidden(entry, effects);
+                if (why != null) {
+                    failureEffects = false;
+                    throw new ActionFailure(ActionStatus.FAIL_FORBIDDEN, why);
+                }
+            }
+            // 2. locks, FIFO
+            if (!entry.getLocks().isEmpty()) {
+                held = new ArrayList<>();
+                for (String lock : entry.getLocks()) {
+                    env.locks.acquire(ctx, lock);
+                    held.add(lock);
+                }
+            }
+            // 3. pre and obligation conditions
+            Term failed = Conditions.check(ctx, code.pre, true);
+            if (failed != null) {
+                throw new ActionFailure(ActionStatus.FAIL_PRECONDITIONS, failed);
+            }
+            failed = Conditions.check(ctx, code.obligation, true);
+            if (failed != null) {
+                throw new ActionFailure(ActionStatus.FAIL_OBLIGATIONS, failed);
+            }
+            rec.setStatus(ActionStatus.APPROVED);
+            if (code.cancelHooks.length + code.suspendHooks.length + code.resumeHooks.length > 0) {
+                hooked.add(ctx);
+                hooksRegistered = true;
+            }
+            // 4. always effects
+            apply(ctx, code.always);
+            rec.setStatus(ActionStatus.PROGRESS);
+            // 5. overall conditions, watched while the body runs
+            if (code.overall.length > 0) {
+                failed = Conditions.check(ctx, code.overall, true);
+                if (failed != null) {
+                    throw new ActionFailure(ActionStatus.FAIL_OVERALLCONDITIONS, failed);
+                }
+                ctx.watcher = new OverallWatcher(ctx, code.overall);
+                state.addListener(ctx.watcher);
+            }
+            // 6. timeout
+            if (entry.getTimeout() > 0) {
+                timer = env.timer.schedule(() -> {
+                    ctx.timedOut = true;
+                    signal(ctx);
+                }, entry.getTimeout(), TimeUnit.MILLISECONDS);
+            }
+            Object result = null;
+            if (code.body != null) {
+                try {
+                    code.body.exec(ctx);
+                } catch (ExitSignal x) {
+                    if (x.status != ActionStatus.SUCCESS) {
+                        throw new ActionFailure(x.status, x.condition);
+                    }
+                }
+            } else {
+                result = callPrimitive(ctx, (PrimitiveEntry) entry, args, actor);
+            }
+            awaitChildren(ctx);
+            ctx.checkpoint();
+            // 7. verify observable effects, then apply success effects
+            if (hasObservable(code)) {
+                rec.setStatus(ActionStatus.VERIFYING_EFFECTS);
+                Term unverified = verify(ctx, code.always);
+                if (unverified == null) {
+                    unverified = verify(ctx, code.success);
+                }
+                if (unverified != null) {
+                    throw new ActionFailure(ActionStatus.FAIL_POSTCONDITIONS, unverified);
+                }
+            }
+            apply(ctx, code.success);
+            status = ActionStatus.SUCCESS;
+            return code.body == null ? result : results(ctx, code);
+        } catch (ActionFailure f) {
+            status = f.getStatus();
+            condition = f.getCondition();
+            if (failureEffects) {
+                applyQuietly(ctx, code.failure);
+            }
+            throw f;
+        } catch (CancelSignal c) {
+            status = ActionStatus.CANCEL;
+            for (Nodes.Expr hook : code.cancelHooks) {
+                runHook(ctx, hook);
+            }
+            applyQuietly(ctx, code.nonperf);
+            throw c;
+        } catch (RuntimeException e) {
+            ActionFailure f = ActionFailure.exception(e);
+            status = f.getStatus();
+            condition = f.getCondition();
+            applyQuietly(ctx, code.failure);
+            throw f;
+        } finally {
+            if (timer != null) {
+                timer.cancel(false);
+            }
+            if (ctx.watcher != null) {
+                state.removeListener(ctx.watcher);
+            }
+            if (hooksRegistered) {
+                hooked.remove(ctx);
+            }
+            if (status != ActionStatus.SUCCESS) {
+                awaitChildrenQuietly(ctx);
+            }
+            if (held != null) {
+                for (int i = held.size() - 1; i >= 0; i--) {
+                    env.locks.release(ctx, held.get(i));
+                }
+            }
+            rec.end(status, condition);
+            if (TRACE.isDebugEnabled()) {
+                TRACE.debug("goal {} {} -> {}{}", goalId, rec.getText(), status, condition == null ? "" : " " + condition);
+            }
+            for (ExecutionListener l : env.listeners) {
+                l.actionEnded(this, rec);
+            }
+        }
+    }
+
+    private static boolean hasObservable(CompiledAction code) {
+        for (CompiledAction.Effect e : code.always) {
+            if (e.mode != Observability.INFER) {
+                return true;
+            }
+        }
+        for (CompiledAction.Effect e : code.success) {
+            if (e.mode != Observability.INFER) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    private void bindInputs(ActionContext ctx, CompiledAction code, Object[] args) {
+        Object[] slots = ctx.slots;
+        int[] in = code.inputSlots;
+        for (int i = 0; i < in.length; i++) {
+            Object v;
+            if (i < args.length) {
+                v = args[i];
+            } else if (code.inputDefaults[i] != null) {
+                v = Nodes.single(code.inputDefaults[i].eval(ctx));
+            } else {
+                throw new ActionFailure(ActionStatus.FAIL_NOTFOUND, new Predicate("missingArgument",
+                        new Symbol(code.entry.getName()), new Symbol(code.entry.getInputs().get(i).name())));
+            }
+            slots[in[i]] = convertArg(code, code.entry.getInputs().get(i).name(), v, code.slotTypes[in[i]]);
+        }
+        for (int i = 0; i < code.returnSlots.length; i++) {
+            if (code.returnDefaults[i] != null) {
+                slots[code.returnSlots[i]] = convertArg(code, code.entry.getReturns().get(i).name(),
+                        Nodes.single(code.returnDefaults[i].eval(ctx)), code.slotTypes[code.returnSlots[i]]);
+            }
+        }
+    }
+
+    private static Object convertArg(CompiledAction code, String role, Object v, Class<?> type) {
+        try {
+            return Values.convert(v, type);
+        } catch (ClassCastException e) {
+            throw new ActionFailure(ActionStatus.FAIL, new Predicate("badArgument", new Symbol(code.entry.getName()),
+                    new Symbol(role), new Symbol(String.valueOf(e.getMessage()))));
+        }
+    }
+
+    private static Object results(ActionContext ctx, CompiledAction code) {
+        int[] r = code.returnSlots;
+        if (r.length == 0) {
+            return null;
+        }
+        if (r.length == 1) {
+            return ctx.slots[r[0]];
+        }
+        Object[] out = new Object[r.length];
+        for (int i = 0; i < r.length; i++) {
+            out[i] = ctx.slots[r[i]];
+        }
+        return new Nodes.MultiValue(out);
+    }
+
+    private static String describe(ActionEntry e, Symbol actor, Object[] args) {
+        StringBuilder sb = new StringBuilder(e.getName()).append('(').append(Values.print(actor));
+        for (Object a : args) {
+            sb.append(',').append(Values.toSymbol(a));
+        }
+        return sb.append(')').toString();
+    }
+
+    private void apply(ActionContext ctx, CompiledAction.Effect[] effects) {
+        if (effects.length == 0) {
+            return;
+        }
+        ChangeCause cause = null;
+        for (CompiledAction.Effect e : effects) {
+            Predicate p = e.template.bind(ctx.slots);
+            if (!p.isGround() && !p.isNegation()) {
+                TRACE.warn("goal {}: effect {} of {} has unbound variables and is not asserted", goalId, p,
+                        ctx.entry.getName());
+                continue;
+            }
+            if (cause == null) {
+                cause = new ChangeCause(goalId, ctx.record.getText());
+            }
+            state.applyEffect(p, cause);
+        }
+    }
+
+    private void applyQuietly(ActionContext ctx, CompiledAction.Effect[] effects) {
+        try {
+            apply(ctx, effects);
+        } catch (RuntimeException e) {
+            TRACE.warn("goal {}: effects of {} could not be applied: {}", goalId, ctx.entry.getName(), e.getMessage());
+        }
+    }
+
+    /** Null when every observable effect is observed to hold; else the first that is not, negated. */
+    private Term verify(ActionContext ctx, CompiledAction.Effect[] effects) {
+        for (CompiledAction.Effect e : effects) {
+            if (e.mode == Observability.INFER) {
+                continue;
+            }
+            Predicate p = e.template.bind(ctx.slots);
+            List<Map<Variable, Symbol>> seen = observeOnly(ctx, p);
+            if (seen == null) {
+                if (e.mode == Observability.OBSERVE && !simulate) {
+                    return new Predicate("not", new Predicate("observable", p)); // flagged observable, no observer
+                }
+                continue; // nobody can observe it: assumed to hold
+            }
+            if (seen.isEmpty()) {
+                return Conditions.negate(p);
+            }
+        }
+        return null;
+    }
+
+    // ------------------------------------------------------------------ conditions and observations
+
+    /**
+     * The solutions of {@code p} (empty when it does not hold): observed when an observer exists
+     * (and the mode allows), else inferred from the belief.
+     */
+    List<Map<Variable, Symbol>> holds(ActionContext ctx, Predicate p, Observability mode) {
+        if (mode != Observability.INFER) {
+            List<Map<Variable, Symbol>> seen = observeOnly(ctx, p);
+            if (seen != null) {
+                return seen;
+            }
+            if (mode == Observability.OBSERVE && !simulate) {
+                return NO;
+            }
+        }
+        return state.query(p);
+    }
+
+    /**
+     * Observes {@code p} ({@code not(q)}: observes q and negates): its solutions, or null when no
+     * observer can observe it (always null in a simulation: primitives are not invoked).
+     */
+    List<Map<Variable, Symbol>> observeOnly(ActionContext ctx, Predicate p) {
+        boolean negated = p.isNegation() && p.get(0) instanceof Term;
+        Term q = negated ? (Term) p.get(0) : p;
+        List<ObserverDatabase.Observation> observers = env.db.getObservers().find(q);
+        if (observers.isEmpty() || (simulate && allPrimitive(observers))) {
+            return null;
+        }
+        List<Map<Variable, Symbol>> result = NO;
+        for (ObserverDatabase.Observation o : observers) {
+            if (simulate && o.observer().isPrimitive()) {
+                continue;
+            }
+            List<Map<Variable, Symbol>> r = callObserver(ctx, o.observer(), Predicate.of(q));
+            if (!r.isEmpty()) {
+                result = r;
+                break;
+            }
+        }
+        if (negated) {
+            return result.isEmpty() ? YES : NO;
+        }
+        return result;
+    }
+
+    private static boolean allPrimitive(List<ObserverDatabase.Observation> list) {
+        for (ObserverDatabase.Observation o : list) {
+            if (!o.observer().isPrimitive()) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    @SuppressWarnings("unchecked")
+    private List<Map<Variable, Symbol>> callObserver(ActionContext ctx, ActionEntry observer, Predicate q) {
+        ContextRecord rec = ctx.record.child(ContextRecord.Kind.OBSERVATION, observer.getName() + "(" + q + ")");
+        Object r;
+        try {
+            if (observer instanceof PrimitiveEntry) {
+                r = callPrimitive(ctx, (PrimitiveEntry) observer, new Object[] {q}, ctx.actor);
+            } else {
+                r = Nodes.single(invoke(ctx, observer, new Object[] {q}, ctx.actor));
+            }
+        } catch (ActionFailure f) {
+            rec.end(f.getStatus(), f.getCondition());
+            TRACE.warn("goal {}: observer {} failed on {}: {}", goalId, observer.getName(), q, f.getMessage());
+            return NO;
+        }
+        if (!(r instanceof List)) {
+            rec.end(ActionStatus.FAIL_RETURNVALUE, null);
+            TRACE.warn("goal {}: observer {} returned {} instead of a list of bindings", goalId, observer.getName(),
+                    r == null ? "null" : r.getClass().getName());
+            return NO;
+        }
+        List<Map<Variable, Symbol>> out = new ArrayList<>();
+        for (Object m : (List<Object>) r) {
+            if (!(m instanceof Map)) {
+                rec.end(ActionStatus.FAIL_RETURNVALUE, null);
+                return NO;
+            }
+            Map<Variable, Symbol> b = new HashMap<>();
+            for (Map.Entry<Object, Object> e : ((Map<Object, Object>) m).entrySet()) {
+                if (e.getKey() instanceof Variable && e.getValue() != null) {
+                    b.put((Variable) e.getKey(), Values.toSymbol(e.getValue()));
+                }
+            }
+            out.add(b);
+        }
+        rec.end(ActionStatus.SUCCESS, null);
+        return out;
+    }
+
+    // ------------------------------------------------------------------ primitives
+
+    /**
+     * Calls a primitive's method on a primitive thread while the caller waits, so that cancels,
+     * timeouts and violated overall conditions stop the wait (and interrupt the primitive) even
+     * when the primitive ignores interrupts. Not invoked in a simulation.
+     */
+    Object callPrimitive(ActionContext ctx, PrimitiveEntry p, Object[] args, Symbol actor) {
+        java.lang.reflect.Method m = p.getMethod();
+        Class<?>[] types = m.getParameterTypes();
+        Object[] javaArgs = new Object[types.length];
+        int k = 0;
+        try {
+            if (p.passesActor()) {
+                javaArgs[k] = Values.convert(actor, types[k]);
+                k++;
+            }
+            for (int i = 0; i < args.length && k < types.length; i++, k++) {
+                javaArgs[k] = Values.convert(args[i], types[k]);
+            }
+        } catch (ClassCastException e) {
+            throw new ActionFailure(ActionStatus.FAIL, new Predicate("badArgument", new Symbol(p.getName()),
+                    new Symbol(String.valueOf(e.getMessage()))));
+        }
+        if (k < types.length) {
+            throw new ActionFailure(ActionStatus.FAIL_NOTFOUND, new Predicate("missingArgument", new Symbol(p.getName())));
+        }
+        if (simulate) {
+            return defaultValue(m.getReturnType());
+        }
+        String goal = String.valueOf(goalId);
+        Future<Object> f = env.primitives.submit(() -> {
+            ThreadContext.put("goal", goal);
+            try {
+                return m.invoke(p.getComponent(), javaArgs);
+            } finally {
+                ThreadContext.remove("goal");
+            }
+        });
+        try {
+            return ctx.block(() -> {
+                try {
+                    return f.get();
+                } catch (ExecutionException e) {
+                    throw new PrimitiveFailed(e.getCause());
+                }
+            });
+        } catch (PrimitiveFailed e) {
+            Throwable cause = e.getCause();
+            if (cause instanceof InvocationTargetException) {
+                cause = cause.getCause();
+            }
+            if (cause instanceof ActionFailure) {
+                throw (ActionFailure) cause;
+            }
+            throw ActionFailure.exception(cause);
+        } catch (RuntimeException e) {
+            f.cancel(true); // cancelled, timed out, or overall conditions violated: stop the primitive
+            throw e;
+        }
+    }
+
+    /** Carries a primitive's exception out of the blocking wait. */
+    private static final class PrimitiveFailed extends RuntimeException {
+        PrimitiveFailed(Throwable cause) {
+            super(cause == null ? "primitive failed" : cause.toString(), cause, false, false);
+        }
+    }
+
+    private static Object defaultValue(Class<?> t) {
+        if (!t.isPrimitive() || t == void.class) {
+            return null;
+        }
+        if (t == boolean.class) {
+            return false;
+        }
+        if (t == char.class) {
+            return '\0';
+        }
+        return Values.convert(0, t);
+    }
+
+    // ------------------------------------------------------------------ async
+
+    /** Starts an async block on a copy of the variables; returns its id. */
+    long startAsync(ActionContext ctx, Nodes.Stmt body) {
+        long id = env.asyncIds.incrementAndGet();
+        ContextRecord rec = ctx.record.child(ContextRecord.Kind.ASYNC, "async#" + id);
+        ActionContext child = new ActionContext(this, ctx, ctx.entry, ctx.code, ctx.slots.clone(), ctx.actor, rec, true);
+        AsyncHandle h = new AsyncHandle(id, child);
+        synchronized (ctx.children) {
+            ctx.children.add(h);
+        }
+        asyncs.put(id, h);
+        String goal = String.valueOf(goalId);
+        rec.setStatus(ActionStatus.PROGRESS);
+        env.executor.execute(() -> {
+            ThreadContext.put("goal", goal);
+            ActionStatus s = ActionStatus.SUCCESS;
+            Term cond = null;
+            try {
+                body.exec(child);
+                awaitChildren(child);
+            } catch (ExitSignal x) {
+                s = x.status;
+                cond = x.condition;
+                awaitChildrenQuietly(child);
+            } catch (ActionFailure f) {
+                s = f.getStatus();
+                cond = f.getCondition();
+                awaitChildrenQuietly(child);
+            } catch (CancelSignal c) {
+                s = ActionStatus.CANCEL;
+                awaitChildrenQuietly(child);
+            } catch (RuntimeException e) {
+                s = ActionStatus.FAIL;
+                cond = ActionFailure.exception(e).getCondition();
+            } finally {
+                rec.end(s, cond);
+                h.complete(s);
+                ThreadContext.remove("goal");
+            }
+        });
+        return id;
+    }
+
+    /** Waits for an async block: its final status, or PROGRESS when {@code millis} passed first. */
+    ActionStatus join(ActionContext ctx, long id, long millis) {
+        AsyncHandle h = asyncs.get(id);
+        if (h == null) {
+            throw new ActionFailure(ActionStatus.FAIL, new Predicate("not", new Predicate("found",
+                    new Predicate("async", new Symbol(String.valueOf(id))))));
+        }
+        ActionStatus s = ctx.block(() -> h.await(millis));
+        return s == null ? ActionStatus.PROGRESS : s;
+    }
+
+    /** An action completes only after its async blocks; an un-joined failed one fails it with FAIL_CHILD. */
+    private void awaitChildren(ActionContext ctx) {
+        List<AsyncHandle> kids;
+        synchronized (ctx.children) {
+            if (ctx.children.isEmpty()) {
+                return;
+            }
+            kids = new ArrayList<>(ctx.children);
+        }
+        AsyncHandle failed = null;
+        for (AsyncHandle h : kids) {
+            boolean joinedBefore = h.joined();
+            ActionStatus s = ctx.block(() -> h.await(-1));
+            if (s.isFailure() && !joinedBefore && failed == null) {
+                failed = h;
+            }
+        }
+        for (AsyncHandle h : kids) {
+            asyncs.remove(h.id);
+        }
+        if (failed != null) {
+            throw new ActionFailure(ActionStatus.FAIL_CHILD, new Predicate("failed",
+                    new Predicate("async", new Symbol(String.valueOf(failed.id))), new Symbol(failed.status().name())));
+        }
+    }
+
+    private void awaitChildrenQuietly(ActionContext ctx) {
+        List<AsyncHandle> kids;
+        synchronized (ctx.children) {
+            if (ctx.children.isEmpty()) {
+                return;
+            }
+            kids = new ArrayList<>(ctx.children);
+        }
+        for (AsyncHandle h : kids) {
+            while (h.status() == null) {
+                try {
+                    env.executor.beginBlocking();
+                    try {
+                        h.await(100);
+                    } finally {
+                        env.executor.endBlocking();
+                    }
+                } catch (InterruptedException e) {
+                    if (env.isClosed()) {
+                        return;
+                    }
+                }
+            }
+            asyncs.remove(h.id);
+        }
+    }
+
+    // ------------------------------------------------------------------ entry points for the goal layer
+
+    /** Runs an action as a step of this goal, from {@code ctx} (the root context for a goal's top level). */
+    public Object runAction(ActionContext ctx, ActionEntry entry, Object[] args, Symbol actor) {
+        return invoke(ctx, entry, args, actor);
+    }
+
+    /** True when the pre-conditions of {@code entry} hold now with these input values (nothing is bound or run). */
+    public boolean preconditionsHold(ActionContext caller, ActionEntry entry, Object[] args, Symbol actor) {
+        CompiledAction code = env.compiled(entry);
+        Object[] slots = new Object[code.slotCount()];
+        slots[0] = actor;
+        ActionContext probe = new ActionContext(this, caller, entry, code, slots, actor, caller.record, false);
+        try {
+            bindInputs(probe, code, args);
+            return Conditions.check(probe, code.pre, true) == null && Conditions.check(probe, code.obligation, true) == null;
+        } catch (ActionFailure e) {
+            return false;
+        }
+    }
+
+    /** Why {@code entry} with these inputs is forbidden by the constraints, or null. */
+    public Term whyForbidden(ActionContext caller, ActionEntry entry, Object[] args, Symbol actor) {
+        if (env.constraints.isEmpty()) {
+            return null;
+        }
+        CompiledAction code = env.compiled(entry);
+        Object[] slots = new Object[code.slotCount()];
+        slots[0] = actor;
+        ActionContext probe = new ActionContext(this, caller, entry, code, slots, actor, caller.record, false);
+        try {
+            bindInputs(probe, code, args);
+        } catch (ActionFailure e) {
+            return null;
+        }
+        List<Term> effects = new ArrayList<>();
+        for (Template t : code.post) {
+            effects.add(t.bind(slots));
+        }
+        return env.constraints.whyForbidden(entry, effects);
+    }
+
+    /** Whether {@code goal} holds now: observed when it can be, else inferred. */
+    public boolean goalHolds(ActionContext ctx, Predicate goal) {
+        return !holds(ctx, goal, Observability.DEFAULT).isEmpty();
+    }
+}

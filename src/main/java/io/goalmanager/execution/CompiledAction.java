@@ -1,0 +1,97 @@
+package io.goalmanager.execution;
+
+import io.goalmanager.annotations.ConditionType;
+import io.goalmanager.asl.ast.Observability;
+import io.goalmanager.db.ActionEntry;
+
+import java.util.Map;
+
+/**
+ * An action compiled once for execution: the slots of its variables, its roles, conditions and
+ * effects as templates, the body as a tree of nodes (scripts) and its interrupt hooks.
+ */
+final class CompiledAction {
+    /** One CNF clause: holds when one of its atoms holds. */
+    static final class Clause {
+        final ConditionType kind;
+        final Atom[] atoms;
+
+        Clause(ConditionType kind, Atom[] atoms) {
+            this.kind = kind;
+            this.atoms = atoms;
+        }
+    }
+
+    /** One predicate of a clause. */
+    static final class Atom {
+        final Template template;
+        final Observability mode;
+
+        Atom(Template template, Observability mode) {
+            this.template = template;
+            this.mode = mode;
+        }
+    }
+
+    /** One effect. */
+    static final class Effect {
+        final Template template;
+        final Observability mode;
+
+        Effect(Template template, Observability mode) {
+            this.template = template;
+            this.mode = mode;
+        }
+    }
+
+    final ActionEntry entry;
+    final Map<String, Integer> slotIndex;
+    final Class<?>[] slotTypes;
+    final int[] inputSlots;
+    final Nodes.Expr[] inputDefaults;
+    final int[] returnSlots;
+    final Nodes.Expr[] returnDefaults;
+    final Clause[] pre;
+    final Clause[] overall;
+    final Clause[] obligation;
+    final Effect[] always;
+    final Effect[] success;
+    final Effect[] failure;
+    final Effect[] nonperf;
+    /** Post-conditions (success and always effects, side effects excluded), for constraint checks. */
+    final Template[] post;
+    final Nodes.Stmt body;
+    final Nodes.Expr[] cancelHooks;
+    final Nodes.Expr[] suspendHooks;
+    final Nodes.Expr[] resumeHooks;
+
+    CompiledAction(ActionEntry entry, Map<String, Integer> slotIndex, Class<?>[] slotTypes, int[] inputSlots,
+                   Nodes.Expr[] inputDefaults, int[] returnSlots, Nodes.Expr[] returnDefaults,
+                   Clause[] pre, Clause[] overall, Clause[] obligation,
+                   Effect[] always, Effect[] success, Effect[] failure, Effect[] nonperf, Template[] post,
+                   Nodes.Stmt body, Nodes.Expr[] cancelHooks, Nodes.Expr[] suspendHooks, Nodes.Expr[] resumeHooks) {
+        this.entry = entry;
+        this.slotIndex = slotIndex;
+        this.slotTypes = slotTypes;
+        this.inputSlots = inputSlots;
+        this.inputDefaults = inputDefaults;
+        this.returnSlots = returnSlots;
+        this.returnDefaults = returnDefaults;
+        this.pre = pre;
+        this.overall = overall;
+        this.obligation = obligation;
+        this.always = always;
+        this.success = success;
+        this.failure = failure;
+        this.nonperf = nonperf;
+        this.post = post;
+        this.body = body;
+        this.cancelHooks = cancelHooks;
+        this.suspendHooks = suspendHooks;
+        this.resumeHooks = resumeHooks;
+    }
+
+    int slotCount() {
+        return slotTypes.length;
+    }
+}

@@ -1,0 +1,103 @@
+package io.goalmanager.execution;
+
+import io.goalmanager.fol.Term;
+import io.goalmanager.goal.ActionStatus;
+
+import java.util.ArrayList;
+import java.util.List;
+
+/**
+ * One node of a goal's context tree: the goal itself, an action call (with its bound arguments),
+ * or an async block, with its status, times and fail condition. The editor's goal viewer and the
+ * service show it live. A node keeps at most {@link #MAX_CHILDREN} children (the newest), so that
+ * loops of calls do not grow without bound.
+ */
+public final class ContextRecord {
+    /** Children kept per node; older ones are dropped and counted. */
+    public static final int MAX_CHILDREN = 200;
+
+    /** What the node stands for. */
+    public enum Kind { GOAL, ACTION, ASYNC, OBSERVATION }
+
+    private final Kind kind;
+    private final String text;
+    private final long started = System.currentTimeMillis();
+    private volatile long ended;
+    private volatile ActionStatus status = ActionStatus.INITIALIZED;
+    private volatile Term failCondition;
+    private final List<ContextRecord> children = new ArrayList<>(0);
+    private int dropped;
+
+    public ContextRecord(Kind kind, String text) {
+        this.kind = kind;
+        this.text = text;
+    }
+
+    ContextRecord child(Kind kind, String text) {
+        ContextRecord c = new ContextRecord(kind, text);
+        synchronized (children) {
+            if (children.size() >= MAX_CHILDREN) {
+                children.remove(0);
+                dropped++;
+            }
+            children.add(c);
+        }
+        return c;
+    }
+
+    void setStatus(ActionStatus s) {
+        status = s;
+    }
+
+    void end(ActionStatus s, Term condition) {
+        failCondition = condition;
+        status = s;
+        ended = System.currentTimeMillis();
+    }
+
+    public Kind getKind() {
+        return kind;
+    }
+
+    /** The call as made, with its arguments bound: {@code walk(self,kitchen)}. */
+    public String getText() {
+        return text;
+    }
+
+    public ActionStatus getStatus() {
+        return status;
+    }
+
+    public Term getFailCondition() {
+        return failCondition;
+    }
+
+    /** Epoch milliseconds. */
+    public long getStarted() {
+        return started;
+    }
+
+    /** Epoch milliseconds, 0 while running. */
+    public long getEnded() {
+        return ended;
+    }
+
+    /** A snapshot of the children, oldest first. */
+    public List<ContextRecord> getChildren() {
+        synchronized (children) {
+            return new ArrayList<>(children);
+        }
+    }
+
+    /** Children dropped because the node had too many. */
+    public int getDroppedChildren() {
+        synchronized (children) {
+            return dropped;
+        }
+    }
+
+    @Override
+    public String toString() {
+        return text + " " + status + (failCondition == null ? "" : " " + failCondition);
+    }
+}

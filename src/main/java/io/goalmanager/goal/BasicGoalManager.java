@@ -1,0 +1,258 @@
+package io.goalmanager.goal;
+
+import io.goalmanager.execution.ActionFailure;
+import io.goalmanager.execution.ActionInterpreter;
+import io.goalmanager.execution.CancelSignal;
+import io.goalmanager.execution.ExecutionEnvironment;
+import io.goalmanager.fol.Predicate;
+import io.goalmanager.fol.Symbol;
+import io.goalmanager.fol.Term;
+import io.goalmanager.state.StateMachine;
+import org.apache.logging.log4j.LogManager;
+import org.apache.logging.log4j.Logger;
+import org.apache.logging.log4j.ThreadContext;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.ConcurrentSkipListMap;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.RejectedExecutionException;
+import java.util.concurrent.atomic.AtomicLong;
+
+/**
+ * Goal submission and tracking (seed section 3.1.2): each goal gets an {@link ActionInterpreter}
+ * running on the environment's goal threads, concurrently with the others. A SIMULATE goal runs
+ * on a copy of the state machine. Cancel, suspend and resume work on pending and active goals.
+ */
+public final class BasicGoalManager implements AutoCloseable {
+    private static final Logger LOG = LogManager.getLogger(BasicGoalManager.class);
+
+    private final ExecutionEnvironment env;
+    private final GoalResolver resolver;
+    private final AtomicLong ids = new AtomicLong();
+    private final ConcurrentSkipListMap<Long, Goal> goals = new ConcurrentSkipListMap<>();
+    private final List<GoalListener> listeners = new CopyOnWriteArrayList<>();
+    private volatile boolean closed;
+
+    public BasicGoalManager(ExecutionEnvironment env, GoalResolver resolver) {
+        this.env = env;
+        this.resolver = resolver;
+        env.setGoalSolver(resolver);
+    }
+
+    public GoalResolver getResolver() {
+        return resolver;
+    }
+
+    /**
+     * Submits a goal; it starts as soon as a goal thread is free. The actor is the goal's own when
+     * it names one ({@code goal(robot1,at(robot1,kitchen))}, or an action signature's first
+     * argument), else the agent name.
+     */
+    public long submit(Predicate goal, ExecutionType type) {
+        if (closed) {
+            throw new IllegalStateException("the goal manager is closed");
+        }
+        long id = ids.incrementAndGet();
+        Symbol actor = actorOf(goal);
+        StateMachine state = type == ExecutionType.SIMULATE ? env.getState().copy() : env.getState();
+        ActionInterpreter interp = new ActionInterpreter(env, id, goal.toString(), state,
+                type == ExecutionType.SIMULATE, actor);
+        Goal g = new Goal(id, goal, actor, type, interp);
+        interp.setSuspendListener(new ActionInterpreter.SuspendListener() {
+            @Override
+            public void suspended() {
+                if (g.markSuspended()) {
+                    changed(g);
+                }
+            }
+
+            @Override
+            public void resumed() {
+                if (g.markResumed()) {
+                    changed(g);
+                }
+            }
+        });
+        goals.put(id, g);
+        changed(g);
+        try {
+            env.getExecutor().execute(() -> run(g));
+        } catch (RejectedExecutionException e) {
+            finish(g, GoalStatus.CANCELED, ActionStatus.CANCEL, null);
+        }
+        return id;
+    }
+
+    private Symbol actorOf(Predicate goal) {
+        if ((goal.getName().equals("goal") || goal.getName().equals("obs")) && goal.size() == 2
+                && !goal.get(0).isVariable() && !(goal.get(0) instanceof Term)) {
+            return goal.get(0);
+        }
+        Symbol agent = new Symbol(env.getAgentName());
+        GoalResolver.Signature sig = resolver.signatureOf(goal, agent);
+        return sig != null ? sig.actor() : agent;
+    }
+
+    private void run(Goal g) {
+        ThreadContext.put("goal", String.valueOf(g.getId()));
+        try {
+            if (!g.start()) {
+                return;
+            }
+            changed(g);
+            ActionInterpreter interp = g.interpreter();
+            if (interp.isCancelRequested()) {
+                throw new CancelSignal();
+            }
+            resolver.achieve(interp.getRootContext(), g.getPredicate(), g.getActor());
+            finish(g, GoalStatus.SUCCEEDED, ActionStatus.SUCCESS, null);
+        } catch (ActionFailure f) {
+            finish(g, GoalStatus.FAILED, f.getStatus(), f.getCondition());
+        } catch (CancelSignal c) {
+            finish(g, GoalStatus.CANCELED, ActionStatus.CANCEL, null);
+        } catch (RuntimeException | StackOverflowError e) {
+            LOG.error("goal {} ({}) ended by an internal error", g.getId(), g.getPredicate(), e);
+            finish(g, GoalStatus.FAILED, ActionStatus.FAIL, new Predicate("exception",
+                    new Symbol(e.getClass().getName()), new Symbol(String.valueOf(e.getMessage()))));
+        } finally {
+            ThreadContext.remove("goal");
+        }
+    }
+
+    private void finish(Goal g, GoalStatus s, ActionStatus a, Term condition) {
+        if (g.finish(s, a, condition)) {
+            changed(g);
+        }
+    }
+
+    private void changed(Goal g) {
+        if (listeners.isEmpty()) {
+            return;
+        }
+        GoalInfo info = g.info();
+        for (GoalListener l : listeners) {
+            try {
+                l.goalChanged(info);
+            } catch (RuntimeException e) {
+                LOG.warn("goal listener failed", e);
+            }
+        }
+    }
+
+    public Goal getGoal(long id) {
+        return goals.get(id);
+    }
+
+    public GoalStatus getGoalStatus(long id) {
+        Goal g = goals.get(id);
+        return g == null ? GoalStatus.UNKNOWN : g.getStatus();
+    }
+
+    public ActionStatus getActionStatus(long id) {
+        Goal g = goals.get(id);
+        return g == null ? ActionStatus.UNKNOWN : g.getActionStatus();
+    }
+
+    /** Waits until the goal is terminal or the timeout passes; its status then (UNKNOWN for an unknown id). */
+    public GoalStatus join(long id, long timeoutMillis) {
+        Goal g = goals.get(id);
+        if (g == null) {
+            return GoalStatus.UNKNOWN;
+        }
+        try {
+            return g.await(timeoutMillis);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            return g.getStatus();
+        }
+    }
+
+    /** Cancels a pending or active goal; false when it is unknown or already terminal. */
+    public boolean cancel(long id) {
+        Goal g = goals.get(id);
+        if (g == null || g.getStatus().isTerminated()) {
+            return false;
+        }
+        g.interpreter().cancel();
+        if (g.getStatus() == GoalStatus.PENDING) {
+            finish(g, GoalStatus.CANCELED, ActionStatus.CANCEL, null);
+        }
+        return true;
+    }
+
+    /** Suspends a pending or active goal before its next step; false when unknown or terminal. */
+    public boolean suspend(long id) {
+        Goal g = goals.get(id);
+        if (g == null || g.getStatus().isTerminated()) {
+            return false;
+        }
+        g.interpreter().suspend();
+        if (g.getStatus() == GoalStatus.PENDING && g.markSuspended()) {
+            changed(g);
+        }
+        return true;
+    }
+
+    /** Resumes a suspended (or suspending) goal; false when unknown or terminal. */
+    public boolean resume(long id) {
+        Goal g = goals.get(id);
+        if (g == null || g.getStatus().isTerminated()) {
+            return false;
+        }
+        g.interpreter().resume();
+        if (g.markResumed()) {
+            changed(g);
+        }
+        return true;
+    }
+
+    /** Every goal, in submission order. */
+    public List<GoalInfo> getGoals() {
+        List<GoalInfo> out = new ArrayList<>(goals.size());
+        for (Goal g : goals.values()) {
+            out.add(g.info());
+        }
+        return out;
+    }
+
+    public void addListener(GoalListener l) {
+        listeners.add(l);
+    }
+
+    public void removeListener(GoalListener l) {
+        listeners.remove(l);
+    }
+
+    /** Cancels every goal that has not ended and waits (up to {@code millis}) for them to end. */
+    public void cancelAll(long millis) {
+        for (Goal g : goals.values()) {
+            if (!g.getStatus().isTerminated()) {
+                cancel(g.getId());
+            }
+        }
+        long deadline = System.currentTimeMillis() + millis;
+        for (Goal g : goals.values()) {
+            long left = deadline - System.currentTimeMillis();
+            if (left <= 0) {
+                break;
+            }
+            try {
+                g.await(left);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                return;
+            }
+        }
+    }
+
+    /** Cancels and joins every goal, then stops the goal threads. */
+    @Override
+    public void close() {
+        closed = true;
+        cancelAll(5_000);
+        for (Goal g : goals.values()) {
+            finish(g, GoalStatus.CANCELED, ActionStatus.CANCEL, null);
+        }
+    }
+}

@@ -1,0 +1,165 @@
+package io.goalmanager.goal;
+
+import io.goalmanager.execution.ActionInterpreter;
+import io.goalmanager.execution.ContextRecord;
+import io.goalmanager.fol.Predicate;
+import io.goalmanager.fol.Symbol;
+import io.goalmanager.fol.Term;
+import io.goalmanager.state.StateMachine;
+
+import java.util.List;
+
+/**
+ * A submitted goal and its execution. Status changes are atomic; a terminal status (SUCCEEDED,
+ * FAILED, CANCELED) never changes again.
+ */
+public final class Goal {
+    private final long id;
+    private final Predicate predicate;
+    private final Symbol actor;
+    private final ExecutionType type;
+    private final ActionInterpreter interpreter;
+    private final long submitted = System.currentTimeMillis();
+    private volatile GoalStatus status = GoalStatus.PENDING;
+    private volatile ActionStatus finalActionStatus;
+    private volatile Term failCondition;
+    private volatile long started;
+    private volatile long ended;
+    private boolean suspendWhilePending;
+
+    Goal(long id, Predicate predicate, Symbol actor, ExecutionType type, ActionInterpreter interpreter) {
+        this.id = id;
+        this.predicate = predicate;
+        this.actor = actor;
+        this.type = type;
+        this.interpreter = interpreter;
+    }
+
+    public long getId() {
+        return id;
+    }
+
+    public Predicate getPredicate() {
+        return predicate;
+    }
+
+    public Symbol getActor() {
+        return actor;
+    }
+
+    public ExecutionType getType() {
+        return type;
+    }
+
+    public GoalStatus getStatus() {
+        return status;
+    }
+
+    /** The fail condition once failed, else null. */
+    public Term getFailCondition() {
+        return failCondition;
+    }
+
+    /** The goal's context tree (actions called, their statuses). */
+    public ContextRecord getContextTree() {
+        return interpreter.getRoot();
+    }
+
+    /** The state this goal acts on: for a SIMULATE goal, the simulated state (readable after the end). */
+    public StateMachine getState() {
+        return interpreter.getState();
+    }
+
+    ActionInterpreter interpreter() {
+        return interpreter;
+    }
+
+    /** The status of the goal's action: the running top-level action, or the final one. */
+    public ActionStatus getActionStatus() {
+        ActionStatus f = finalActionStatus;
+        if (f != null) {
+            return f;
+        }
+        if (status == GoalStatus.PENDING) {
+            return ActionStatus.INITIALIZED;
+        }
+        List<ContextRecord> top = interpreter.getRoot().getChildren();
+        if (top.isEmpty()) {
+            return ActionStatus.INITIALIZED;
+        }
+        ActionStatus s = top.get(top.size() - 1).getStatus();
+        return status == GoalStatus.SUSPENDED && !s.isTerminated() ? ActionStatus.SUSPEND : s;
+    }
+
+    public GoalInfo info() {
+        Term fc = failCondition;
+        return new GoalInfo(id, predicate.toString(), actor.toString(), type, status, getActionStatus(),
+                fc == null ? null : fc.toString(), submitted, started, ended);
+    }
+
+    // ------------------------------------------------------------------ transitions
+
+    /** PENDING -> ACTIVE (or SUSPENDED when a suspend came first); false when already terminal. */
+    synchronized boolean start() {
+        if (status.isTerminated()) {
+            return false;
+        }
+        started = System.currentTimeMillis();
+        status = suspendWhilePending ? GoalStatus.SUSPENDED : GoalStatus.ACTIVE;
+        return true;
+    }
+
+    synchronized boolean markSuspended() {
+        if (status.isTerminated()) {
+            return false;
+        }
+        if (status == GoalStatus.PENDING) {
+            suspendWhilePending = true;
+            return true;
+        }
+        status = GoalStatus.SUSPENDED;
+        return true;
+    }
+
+    synchronized boolean markResumed() {
+        if (status.isTerminated()) {
+            return false;
+        }
+        suspendWhilePending = false;
+        if (status == GoalStatus.SUSPENDED) {
+            status = GoalStatus.ACTIVE;
+        }
+        return true;
+    }
+
+    /** Ends the goal; false when it had already ended (the first end wins). */
+    synchronized boolean finish(GoalStatus s, ActionStatus actionStatus, Term condition) {
+        if (status.isTerminated()) {
+            return false;
+        }
+        failCondition = condition;
+        finalActionStatus = actionStatus;
+        ended = System.currentTimeMillis();
+        status = s;
+        notifyAll();
+        return true;
+    }
+
+    /** Waits until terminal or {@code timeoutMillis} pass (0 or negative: no wait); the status then. */
+    synchronized GoalStatus await(long timeoutMillis) throws InterruptedException {
+        long deadline = System.currentTimeMillis() + timeoutMillis;
+        while (!status.isTerminated()) {
+            long left = deadline - System.currentTimeMillis();
+            if (left <= 0) {
+                break;
+            }
+            wait(left);
+        }
+        return status;
+    }
+
+    @Override
+    public String toString() {
+        return "goal " + id + " " + predicate + " " + status;
+    }
+}

@@ -1,0 +1,181 @@
+package io.goalmanager.goal;
+
+import io.goalmanager.asl.ast.Role;
+import io.goalmanager.db.ActionDatabase;
+import io.goalmanager.db.ActionEntry;
+import io.goalmanager.execution.ActionContext;
+import io.goalmanager.execution.ActionFailure;
+import io.goalmanager.execution.ActionInterpreter;
+import io.goalmanager.execution.GoalSolver;
+import io.goalmanager.fol.Predicate;
+import io.goalmanager.fol.Symbol;
+import io.goalmanager.fol.Term;
+import io.goalmanager.fol.Unifier;
+import io.goalmanager.fol.Variable;
+import io.goalmanager.selector.ActionSelector;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+
+/**
+ * How a goal is reached (seed section 2.1; SPEC.md section 5): an action signature is called;
+ * a state that already holds succeeds at once; otherwise the candidates whose post-conditions
+ * unify with it are filtered (forbidden, pre-conditions) and the Action Selector picks one, after
+ * which the state must hold. Used for submitted goals and for {@code goal:} steps alike.
+ */
+public final class GoalResolver implements GoalSolver {
+    private final ActionDatabase db;
+    private final ActionConstraints constraints;
+    private volatile ActionSelector selector;
+
+    public GoalResolver(ActionDatabase db, ActionConstraints constraints, ActionSelector selector) {
+        this.db = db;
+        this.constraints = constraints;
+        this.selector = selector;
+    }
+
+    public void setSelector(ActionSelector selector) {
+        this.selector = selector;
+    }
+
+    public ActionSelector getSelector() {
+        return selector;
+    }
+
+    /** An action call a goal stands for: the entry, its actor and its input values. */
+    public record Signature(ActionEntry entry, Symbol actor, Object[] args) {
+    }
+
+    /**
+     * The action named like {@code goal} whose inputs fit its arguments, with the actor as first
+     * argument ({@code walkForward(self)}) or without it ({@code walkForward()}, the given actor);
+     * null when {@code goal} is a state.
+     */
+    public Signature signatureOf(Predicate goal, Symbol actor) {
+        List<Symbol> args = goal.getArgs();
+        if (!args.isEmpty() && !args.get(0).isVariable() && !(args.get(0) instanceof Term)) {
+            Symbol who = args.get(0);
+            ActionEntry e = db.lookup(goal.getName(), args.size() - 1, who.getName());
+            if (e != null) {
+                return new Signature(e, who, args.subList(1, args.size()).toArray());
+            }
+        }
+        ActionEntry e = db.lookup(goal.getName(), args.size(), actor.getName());
+        return e == null ? null : new Signature(e, actor, args.toArray());
+    }
+
+    @Override
+    public void achieve(ActionContext ctx, Predicate goal, Symbol actor) {
+        ActionInterpreter interp = ctx.getInterpreter();
+        // goal(actor, state) and obs(actor, state)
+        if ((goal.getName().equals("goal") || goal.getName().equals("obs")) && goal.size() == 2
+                && goal.get(1) instanceof Term) {
+            Symbol who = goal.get(0).isVariable() ? actor : goal.get(0);
+            Predicate state = Predicate.of((Term) goal.get(1));
+            if (goal.getName().equals("obs")) {
+                if (!interp.goalHolds(ctx, state)) {
+                    throw new ActionFailure(ActionStatus.FAIL_POSTCONDITIONS, new Predicate("not", state));
+                }
+                return;
+            }
+            achieve(ctx, state, who);
+            return;
+        }
+        Signature sig = signatureOf(goal, actor);
+        if (sig != null) {
+            interp.runAction(ctx, sig.entry(), sig.args(), sig.actor());
+            return;
+        }
+        achieveState(ctx, goal, actor);
+    }
+
+    private void achieveState(ActionContext ctx, Predicate goal, Symbol actor) {
+        ActionInterpreter interp = ctx.getInterpreter();
+        Predicate bad = constraints.badState(goal);
+        if (bad != null && !goal.isNegation()) {
+            throw new ActionFailure(ActionStatus.FAIL_FORBIDDEN, new Predicate("forbidden", bad));
+        }
+        if (interp.goalHolds(ctx, goal)) {
+            return;
+        }
+        List<ActionDatabase.Candidate> candidates = db.candidatesFor(goal);
+        if (candidates.isEmpty()) {
+            throw new ActionFailure(ActionStatus.FAIL_NOTFOUND, new Predicate("not",
+                    new Predicate("found", new Predicate("actionFor", goal))));
+        }
+        List<ActionDatabase.Candidate> permissible = new ArrayList<>();
+        List<Object[]> permissibleArgs = new ArrayList<>();
+        List<Symbol> permissibleActors = new ArrayList<>();
+        Term forbidden = null;
+        int notForbidden = 0;
+        for (ActionDatabase.Candidate c : candidates) {
+            ActionEntry e = c.entry();
+            Symbol who = actorOf(c.bindings(), actor);
+            if (e.getAgent() != null && !e.getAgent().equals(who.getName())) {
+                continue;
+            }
+            Object[] args = argsOf(e, c.bindings());
+            if (args == null) {
+                continue; // a required input the goal does not determine
+            }
+            Term why = interp.whyForbidden(ctx, e, args, who);
+            if (why != null) {
+                if (forbidden == null) {
+                    forbidden = why;
+                }
+                continue;
+            }
+            notForbidden++;
+            if (!interp.preconditionsHold(ctx, e, args, who)) {
+                continue;
+            }
+            permissible.add(c);
+            permissibleArgs.add(args);
+            permissibleActors.add(who);
+        }
+        if (permissible.isEmpty()) {
+            if (notForbidden == 0 && forbidden != null) {
+                throw new ActionFailure(ActionStatus.FAIL_FORBIDDEN, forbidden);
+            }
+            throw new ActionFailure(ActionStatus.FAIL_PRECONDITIONS, new Predicate("not",
+                    new Predicate("permissible", new Predicate("actionFor", goal))));
+        }
+        ActionDatabase.Candidate chosen = selector.select(goal, List.copyOf(permissible), interp.getState());
+        int i = chosen == null ? -1 : permissible.indexOf(chosen);
+        if (i < 0) {
+            throw new ActionFailure(ActionStatus.FAIL_FORBIDDEN, new Predicate("not",
+                    new Predicate("selected", new Predicate("actionFor", goal))));
+        }
+        interp.runAction(ctx, chosen.entry(), permissibleArgs.get(i), permissibleActors.get(i));
+        if (!interp.goalHolds(ctx, goal)) {
+            throw new ActionFailure(ActionStatus.FAIL_POSTCONDITIONS, new Predicate("not", goal));
+        }
+    }
+
+    private static Symbol actorOf(Map<Variable, Symbol> b, Symbol actor) {
+        Symbol s = Unifier.resolve(new Variable("?actor"), b);
+        return s.isVariable() ? actor : s;
+    }
+
+    /** Input values from the unifier; null when a required input stays unknown. */
+    private static Object[] argsOf(ActionEntry e, Map<Variable, Symbol> b) {
+        List<Role> roles = e.getInputs();
+        List<Object> out = new ArrayList<>(roles.size());
+        for (Role r : roles) {
+            Symbol v = Unifier.resolve(new Variable(r.name(), r.semanticType()), b);
+            if (v.isVariable()) {
+                v = Unifier.resolve(new Variable(r.name()), b);
+            }
+            if (v.isVariable()) {
+                if (r.hasDefault()) {
+                    break; // this and the rest take their defaults
+                }
+                out.add(null); // left for the action's conditions to bind
+                continue;
+            }
+            out.add(v);
+        }
+        return out.toArray();
+    }
+}

@@ -1,0 +1,28 @@
+package io.goalmanager.goal;
+
+/** The state of the execution of a goal (seed section 2.1.4). */
+public enum GoalStatus {
+    /** The goal is not found. */
+    UNKNOWN,
+    /** Submitted but not yet being executed. */
+    PENDING,
+    /** Execution of the goal is in progress. */
+    ACTIVE,
+    /** Execution of the goal has been suspended. */
+    SUSPENDED,
+    /** Execution of the goal has been cancelled. */
+    CANCELED,
+    /** The goal executed successfully. */
+    SUCCEEDED,
+    /** Execution failed. */
+    FAILED;
+
+    /** True for CANCELED, SUCCEEDED and FAILED: the status never changes again. */
+    public boolean isTerminated() {
+        return this == CANCELED || this == SUCCEEDED || this == FAILED;
+    }
+
+    public boolean isFailure() {
+        return this == FAILED;
+    }
+}
