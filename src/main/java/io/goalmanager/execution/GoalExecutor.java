@@ -26,6 +26,7 @@ public final class GoalExecutor implements Executor, AutoCloseable {
     private int workers;
     private int idle;
     private int blocked;
+    private int starting; // started workers that have not asked for a task yet
     private int serial;
     private boolean closed;
 
@@ -49,7 +50,7 @@ public final class GoalExecutor implements Executor, AutoCloseable {
                 throw new RejectedExecutionException(name + " is closed");
             }
             queue.addLast(task);
-            if (idle > queue.size() - 1) {
+            if (idle + starting > queue.size() - 1) {
                 notify();
                 return;
             }
@@ -71,7 +72,11 @@ public final class GoalExecutor implements Executor, AutoCloseable {
         }
         synchronized (this) {
             blocked++;
-            if (!queue.isEmpty() && idle == 0 && workers < maxWorkers && !closed) {
+            // Start spares for the waiting tasks, at most as many as are blocked now: when every
+            // task blocks (2,000 sleeping goals) the pool doubles quickly; short tasks start none.
+            int waiting = queue.size() - idle - starting;
+            int start = Math.min(waiting, Math.min(blocked, maxWorkers - workers));
+            for (int i = 0; i < start && !closed; i++) {
                 startWorker();
             }
         }
@@ -89,12 +94,17 @@ public final class GoalExecutor implements Executor, AutoCloseable {
     private void startWorker() {
         Worker w = new Worker(this, name + "-" + (++serial));
         workers++;
+        starting++;
         threads.add(w);
         w.start();
     }
 
     private Runnable take(Worker w) throws InterruptedException {
         synchronized (this) {
+            if (w.fresh) {
+                w.fresh = false;
+                starting--;
+            }
             long deadline = 0;
             while (queue.isEmpty()) {
                 if (closed) {
@@ -181,6 +191,7 @@ public final class GoalExecutor implements Executor, AutoCloseable {
 
     private static final class Worker extends Thread {
         final GoalExecutor pool;
+        boolean fresh = true;
 
         Worker(GoalExecutor pool, String name) {
             super(null, null, name, pool.stackSize);
