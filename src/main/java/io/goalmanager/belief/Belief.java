@@ -29,6 +29,21 @@ public interface Belief extends AutoCloseable {
     boolean retractFact(Term fact);
 
     /**
+     * Removes every fact that is an instance of {@code pattern} (a ground pattern: that fact) and
+     * returns the facts removed, so that callers can record exactly what went. The default
+     * implementation is not atomic; implementations should override it.
+     */
+    default List<Term> retractMatching(Term pattern) {
+        List<Term> gone = new java.util.ArrayList<>();
+        for (Term f : facts()) {
+            if (io.goalmanager.fol.Unifier.isInstanceOf(f, pattern.untyped()) && retractFact(f)) {
+                gone.add(f);
+            }
+        }
+        return gone;
+    }
+
+    /**
      * Every solution of {@code query} by Prolog resolution over facts and rules. Each map binds the
      * query's variables (keys are the query's own {@link Variable} objects). An empty list means the
      * query does not hold; a ground query that holds gives one empty map. {@code not(p)} is negation

@@ -1,0 +1,216 @@
+package io.goalmanager.belief;
+
+import io.goalmanager.fol.Symbol;
+import io.goalmanager.fol.Term;
+import io.goalmanager.fol.Variable;
+
+import java.util.ArrayList;
+import java.util.Collection;
+import java.util.HashMap;
+import java.util.LinkedHashMap;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+
+/**
+ * The ground facts of a belief, kept outside Prolog: a {@link FunctorIndex} per functor.
+ *
+ * <p>Why not in tuProlog: its clause list makes retract linear in the number of clauses (quadratic
+ * over a run) and a query with an unbound first argument scans every clause. Here assert and retract
+ * are a few hash operations and a query reads the smallest index bucket of its bound arguments.
+ *
+ * <p>Not thread-safe: {@link PrologBelief} guards it with its read-write lock. {@link #copy()} is
+ * copy-on-write per functor, so copying a belief for simulation costs O(functors), and the first
+ * change of a functor on either side clones just that functor's index.
+ */
+final class FactStore {
+    private final LinkedHashMap<Functor, FunctorIndex> byFunctor;
+    private int size;
+
+    FactStore() {
+        this.byFunctor = new LinkedHashMap<>();
+    }
+
+    private FactStore(LinkedHashMap<Functor, FunctorIndex> byFunctor, int size) {
+        this.byFunctor = byFunctor;
+        this.size = size;
+    }
+
+    int size() {
+        return size;
+    }
+
+    /** True when at least one fact of this functor is held. */
+    boolean hasFunctor(Functor f) {
+        return byFunctor.containsKey(f);
+    }
+
+    Set<Functor> functors() {
+        return byFunctor.keySet();
+    }
+
+    /** Adds a canonical ground fact; false when it was already there. */
+    boolean add(Term fact) {
+        Functor f = Functor.of(fact);
+        FunctorIndex idx = byFunctor.get(f);
+        if (idx == null) {
+            idx = new FunctorIndex(f.arity());
+            byFunctor.put(f, idx);
+        } else {
+            if (idx.contains(fact)) {
+                return false;
+            }
+            idx = writable(f, idx);
+        }
+        idx.add(fact);
+        size++;
+        return true;
+    }
+
+    /** Removes a canonical ground fact; false when it was not there. */
+    boolean remove(Term fact) {
+        Functor f = Functor.of(fact);
+        FunctorIndex idx = byFunctor.get(f);
+        if (idx == null || !idx.contains(fact)) {
+            return false;
+        }
+        idx = writable(f, idx);
+        idx.remove(fact);
+        size--;
+        if (idx.size() == 0) {
+            byFunctor.remove(f);
+        }
+        return true;
+    }
+
+    /** Removes every fact matching the pattern; returns them in the order they were held. */
+    List<Term> removeMatching(Pattern p) {
+        List<Term> gone = matching(p);
+        for (Term t : gone) {
+            remove(t);
+        }
+        return gone;
+    }
+
+    boolean contains(Term fact) {
+        FunctorIndex idx = byFunctor.get(Functor.of(fact));
+        return idx != null && idx.contains(fact);
+    }
+
+    /** The facts matching the pattern, in assertion order within the bucket read. */
+    List<Term> matching(Pattern p) {
+        Term q = p.term();
+        FunctorIndex idx = byFunctor.get(p.functor());
+        if (idx == null) {
+            return new ArrayList<>(0);
+        }
+        if (q.isGround()) {
+            List<Term> one = new ArrayList<>(1);
+            if (idx.contains(q)) {
+                one.add(q);
+            }
+            return one;
+        }
+        Collection<Term> cands = idx.candidates(q);
+        List<Term> out = new ArrayList<>(Math.min(cands.size(), 16));
+        Symbol[] values = new Symbol[p.slotCount()];
+        for (Term t : cands) {
+            if (p.match(t, values)) {
+                out.add(t);
+            }
+        }
+        return out;
+    }
+
+    /** True when some fact matches the pattern (stops at the first). */
+    boolean holds(Pattern p) {
+        Term q = p.term();
+        FunctorIndex idx = byFunctor.get(p.functor());
+        if (idx == null) {
+            return false;
+        }
+        if (q.isGround()) {
+            return idx.contains(q);
+        }
+        Symbol[] values = new Symbol[p.slotCount()];
+        for (Term t : idx.candidates(q)) {
+            if (p.match(t, values)) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /**
+     * The solutions of the pattern (at most {@code max}) as bindings keyed by the caller's
+     * variables: {@code keys.get(i)} takes the value of slot {@code keySlots[i]}.
+     */
+    List<Map<Variable, Symbol>> solutions(Pattern p, List<Variable> keys, int[] keySlots, int max) {
+        Term q = p.term();
+        FunctorIndex idx = byFunctor.get(p.functor());
+        if (idx == null) {
+            return new ArrayList<>(0);
+        }
+        if (q.isGround()) {
+            List<Map<Variable, Symbol>> one = new ArrayList<>(1);
+            if (idx.contains(q)) {
+                one.add(new HashMap<>(2));
+            }
+            return one;
+        }
+        Collection<Term> cands = idx.candidates(q);
+        List<Map<Variable, Symbol>> out = new ArrayList<>(Math.min(cands.size(), 16));
+        Symbol[] values = new Symbol[p.slotCount()];
+        for (Term t : cands) {
+            if (p.match(t, values)) {
+                Map<Variable, Symbol> m = new HashMap<>(keys.size() * 2);
+                for (int i = 0; i < keySlots.length; i++) {
+                    m.put(keys.get(i), values[keySlots[i]]);
+                }
+                out.add(m);
+                if (out.size() >= max) {
+                    break;
+                }
+            }
+        }
+        return out;
+    }
+
+    /** A snapshot of every fact, functor by functor in first-assertion order. */
+    Set<Term> snapshot() {
+        Set<Term> out = new LinkedHashSet<>(size * 4 / 3 + 1);
+        for (FunctorIndex idx : byFunctor.values()) {
+            out.addAll(idx.all());
+        }
+        return out;
+    }
+
+    /** A copy sharing every functor index copy-on-write. */
+    FactStore copy() {
+        for (FunctorIndex idx : byFunctor.values()) {
+            idx.share();
+        }
+        return new FactStore(new LinkedHashMap<>(byFunctor), size);
+    }
+
+    /** Lets go of the shared indexes (so the other holders may change them in place again). */
+    void release() {
+        for (FunctorIndex idx : byFunctor.values()) {
+            idx.release();
+        }
+        byFunctor.clear();
+        size = 0;
+    }
+
+    /** The index of {@code f}, cloned first when another belief still holds it. */
+    private FunctorIndex writable(Functor f, FunctorIndex idx) {
+        if (!idx.isShared()) {
+            return idx;
+        }
+        FunctorIndex own = idx.cloneIndex();
+        byFunctor.put(f, own);
+        idx.release();
+        return own;
+    }
+}

@@ -1,0 +1,55 @@
+package io.goalmanager.belief;
+
+import alice.tuprolog.Library;
+import alice.tuprolog.Struct;
+import io.goalmanager.fol.Term;
+
+import java.util.List;
+
+/**
+ * The tuProlog library through which Prolog rules reach the facts of the belief's {@link FactStore}.
+ *
+ * <p>Its one primitive {@code '$gm_facts'(Goal, List)} unifies {@code List} with the store facts
+ * matching {@code Goal}, read through the store's argument indexes. For every functor with store
+ * facts, the engine holds one clause
+ * {@code f(A1..An) :- '$gm_facts'(f(A1..An), L), member(f(A1..An), L).}, so a rule calling
+ * {@code f} sees those facts as if they were clauses. (tuProlog primitives are deterministic, hence
+ * the list and {@code member/2} for backtracking.)
+ *
+ * <p>Public only because tuProlog calls primitives by reflection; not part of the project's API.
+ * One instance per engine, bound to one belief's store.
+ */
+public final class StoreBridge extends Library {
+    private static final long serialVersionUID = 1L;
+
+    /** The name of the primitive, as Prolog sees it. */
+    static final String PRIMITIVE = "$gm_facts";
+
+    private final transient FactStore store;
+
+    StoreBridge(FactStore store) {
+        this.store = store;
+    }
+
+    /**
+     * {@code '$gm_facts'(Goal, List)}: the store facts that are instances of {@code Goal}, in store
+     * order. Runs inside a Prolog query, on the thread that holds the belief's lock.
+     *
+     * @param goal the goal pattern (a callable term)
+     * @param list unified with the list of matching facts
+     * @return whether the unification succeeded
+     */
+    public boolean $gm_facts_2(alice.tuprolog.Term goal, alice.tuprolog.Term list) {
+        alice.tuprolog.Term g = goal.getTerm();
+        if (!(g instanceof Struct)) {
+            return false;
+        }
+        Term pattern = PrologTerms.fromPrologTop(g);
+        List<Term> facts = store.matching(new Pattern(pattern));
+        Struct l = new Struct();
+        for (int i = facts.size() - 1; i >= 0; i--) {
+            l = new Struct(PrologTerms.toProlog(facts.get(i)), l);
+        }
+        return unify(list, l);
+    }
+}
