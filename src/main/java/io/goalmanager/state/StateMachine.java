@@ -3,6 +3,7 @@ package io.goalmanager.state;
 import io.goalmanager.belief.Belief;
 import io.goalmanager.belief.PrologBelief;
 import io.goalmanager.fol.Fol;
+import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
 import io.goalmanager.fol.Variable;
@@ -16,15 +17,26 @@ import java.util.List;
 import java.util.Map;
 import java.util.concurrent.CopyOnWriteArrayList;
 
+import org.apache.logging.log4j.LogManager;
+import org.apache.logging.log4j.Logger;
+
 /**
  * The state of the world as the Goal Manager believes it: a {@link Belief} (facts and Prolog
  * rules), a bounded history of changes with their causes, and listeners told of every change.
  *
- * <p>Thread-safe. {@link #copy()} gives an independent clone used to simulate goals without acting.
- * Effects are applied with {@link #applyEffect}: {@code not(p)} retracts {@code p}, anything else
- * is asserted.
+ * <p>Thread-safe. A change of the belief and its history entry happen together under one lock, so
+ * the history's order is the order the belief changed in, and {@link #copy()} sees a belief and a
+ * history that match. Listeners are called after the change, outside that lock, on the changing
+ * thread (so they may query or change the state); with several changing threads they may be called
+ * out of sequence order, which {@link StateChange#getSequence()} restores. A listener that throws
+ * is logged and does not stop the others.
+ *
+ * <p>{@link #copy()} gives an independent clone used to simulate goals without acting. Effects are
+ * applied with {@link #applyEffect}: {@code not(p)} retracts {@code p}, anything else is asserted.
  */
 public class StateMachine implements AutoCloseable {
+    private static final Logger LOG = LogManager.getLogger(StateMachine.class);
+
     /** Default number of changes the history keeps (the oldest are dropped first). */
     public static final int DEFAULT_HISTORY_LIMIT = 100_000;
 
@@ -32,6 +44,8 @@ public class StateMachine implements AutoCloseable {
     private final int historyLimit;
     private final ArrayDeque<StateChange> history = new ArrayDeque<>();
     private final CopyOnWriteArrayList<StateListener> listeners = new CopyOnWriteArrayList<>();
+    /** Guards history and sequence, and makes "change the belief, record it" one step. */
+    private final Object changeLock = new Object();
     private long sequence;
 
     /** A state machine over a fresh embedded Prolog belief. */
@@ -63,26 +77,55 @@ public class StateMachine implements AutoCloseable {
         return retractFact(asTerm(fact), ChangeCause.EXTERNAL);
     }
 
+    /** Asserts a fact; when the belief changed, records it (history entry, listeners) with its cause. */
     public boolean assertFact(Term fact, ChangeCause cause) {
-        boolean changed = belief.assertFact(fact);
-        if (changed) {
-            record(StateChange.Kind.ASSERT, fact, cause);
+        StateChange change = null;
+        synchronized (changeLock) {
+            if (belief.assertFact(fact)) {
+                change = record(StateChange.Kind.ASSERT, fact, cause);
+            }
         }
-        return changed;
+        notifyListeners(change);
+        return change != null;
     }
 
+    /**
+     * Retracts a fact; with variables every matching fact goes and each one removed gets its own
+     * history entry (the fact as it was held). Returns true when the belief changed.
+     */
     public boolean retractFact(Term fact, ChangeCause cause) {
-        boolean changed = belief.retractFact(fact);
-        if (changed) {
-            record(StateChange.Kind.RETRACT, fact, cause);
+        List<StateChange> changes = new ArrayList<>(1);
+        synchronized (changeLock) {
+            if (fact.isGround()) {
+                if (belief.retractFact(fact)) {
+                    changes.add(record(StateChange.Kind.RETRACT, fact, cause));
+                }
+            } else {
+                for (Term gone : belief.retractMatching(fact)) {
+                    changes.add(record(StateChange.Kind.RETRACT, gone, cause));
+                }
+            }
         }
-        return changed;
+        for (StateChange c : changes) {
+            notifyListeners(c);
+        }
+        return !changes.isEmpty();
     }
 
-    /** Applies an effect: {@code not(p)} (or {@code ~p}) retracts {@code p}, any other term is asserted. */
+    /**
+     * Applies an effect: {@code not(p)} (or {@code ~p}) retracts {@code p}, any other term is
+     * asserted. {@code not(raining)} (a bare name inside) retracts the nullary {@code raining}.
+     */
     public boolean applyEffect(Term effect, ChangeCause cause) {
-        if (effect.isNegation() && effect.get(0) instanceof Term) {
-            return retractFact((Term) effect.get(0), cause);
+        if (effect.isNegation()) {
+            Symbol inner = effect.get(0);
+            if (inner instanceof Term) {
+                return retractFact((Term) inner, cause);
+            }
+            if (!inner.isVariable() && !inner.isNumber()) {
+                return retractFact(new Predicate(inner.getName()), cause);
+            }
+            throw new IllegalArgumentException("cannot apply effect " + effect);
         }
         return assertFact(effect, cause);
     }
@@ -119,28 +162,37 @@ public class StateMachine implements AutoCloseable {
      * never reach this state machine (seed 3.1.2: simulated goals run on a clone).
      */
     public StateMachine copy() {
-        StateMachine c = new StateMachine(belief.copy(), historyLimit);
-        synchronized (this) {
+        synchronized (changeLock) {
+            StateMachine c = new StateMachine(belief.copy(), historyLimit);
             c.history.addAll(history);
             c.sequence = sequence;
+            return c;
         }
-        return c;
+    }
+
+    /** The maximum number of changes the history keeps (0: none). */
+    public int getHistoryLimit() {
+        return historyLimit;
     }
 
     /** The recorded changes, oldest first (a snapshot). */
-    public synchronized List<StateChange> getHistory() {
-        return new ArrayList<>(history);
+    public List<StateChange> getHistory() {
+        synchronized (changeLock) {
+            return new ArrayList<>(history);
+        }
     }
 
     /** The changes caused by one goal, oldest first. */
-    public synchronized List<StateChange> getHistory(long goalId) {
-        List<StateChange> out = new ArrayList<>();
-        for (StateChange c : history) {
-            if (c.getCause().getGoalId() == goalId) {
-                out.add(c);
+    public List<StateChange> getHistory(long goalId) {
+        synchronized (changeLock) {
+            List<StateChange> out = new ArrayList<>();
+            for (StateChange c : history) {
+                if (c.getCause().getGoalId() == goalId) {
+                    out.add(c);
+                }
             }
+            return out;
         }
-        return out;
     }
 
     public void addListener(StateListener listener) {
@@ -151,19 +203,29 @@ public class StateMachine implements AutoCloseable {
         listeners.remove(listener);
     }
 
-    private void record(StateChange.Kind kind, Term fact, ChangeCause cause) {
-        StateChange change;
-        synchronized (this) {
-            change = new StateChange(++sequence, System.currentTimeMillis(), kind, fact, cause);
-            if (historyLimit > 0) {
-                if (history.size() >= historyLimit) {
-                    history.removeFirst();
-                }
-                history.addLast(change);
+    /** Numbers and keeps a change. Caller holds changeLock. */
+    private StateChange record(StateChange.Kind kind, Term fact, ChangeCause cause) {
+        StateChange change = new StateChange(++sequence, System.currentTimeMillis(), kind, fact,
+                cause == null ? ChangeCause.EXTERNAL : cause);
+        if (historyLimit > 0) {
+            if (history.size() >= historyLimit) {
+                history.removeFirst();
             }
+            history.addLast(change);
+        }
+        return change;
+    }
+
+    private void notifyListeners(StateChange change) {
+        if (change == null) {
+            return;
         }
         for (StateListener l : listeners) {
-            l.stateChanged(change);
+            try {
+                l.stateChanged(change);
+            } catch (RuntimeException e) {
+                LOG.warn("state listener {} failed on {}: {}", l, change, e.toString(), e);
+            }
         }
     }
 
