@@ -79,6 +79,10 @@ public final class Fol {
         }
         if (c == '"' || c == '\'') {
             String s = quoted(c);
+            if (pos < text.length() && text.charAt(pos) == '(') {
+                // a quoted functor name, as the canonical printer writes names that are not plain
+                return compound(s);
+            }
             return new Symbol(s, type());
         }
         if (c == '-' || c == '+' || Character.isDigit(c)) {
@@ -95,31 +99,7 @@ public final class Fol {
         int afterName = pos;
         skipSpace();
         if (pos < text.length() && text.charAt(pos) == '(') {
-            pos++;
-            List<Symbol> args = new ArrayList<>();
-            skipSpace();
-            if (pos < text.length() && text.charAt(pos) == ')') {
-                pos++;
-                return new Predicate(name, args);
-            }
-            while (true) {
-                skipSpace();
-                args.add(symbol(false));
-                skipSpace();
-                if (pos >= text.length()) {
-                    throw error("expected ',' or ')' but the text ended");
-                }
-                char d = text.charAt(pos);
-                if (d == ',') {
-                    pos++;
-                } else if (d == ')') {
-                    pos++;
-                    break;
-                } else {
-                    throw error("expected ',' or ')', found '" + d + "'");
-                }
-            }
-            return new Predicate(name, args);
+            return compound(name);
         }
         pos = afterName;
         String t = type();
@@ -128,6 +108,34 @@ public final class Fol {
             return new Variable(name, t);
         }
         return new Symbol(name, t);
+    }
+
+    /** The arguments of {@code name(...)}; {@code pos} is at the opening parenthesis. */
+    private Predicate compound(String name) {
+        pos++;
+        List<Symbol> args = new ArrayList<>();
+        skipSpace();
+        if (pos < text.length() && text.charAt(pos) == ')') {
+            pos++;
+            return new Predicate(name, args);
+        }
+        while (true) {
+            skipSpace();
+            args.add(symbol(false));
+            skipSpace();
+            if (pos >= text.length()) {
+                throw error("expected ',' or ')' but the text ended");
+            }
+            char d = text.charAt(pos);
+            if (d == ',') {
+                pos++;
+            } else if (d == ')') {
+                pos++;
+                return new Predicate(name, args);
+            } else {
+                throw error("expected ',' or ')', found '" + d + "'");
+            }
+        }
     }
 
     /** An optional {@code :type} suffix directly after a constant or variable. */

@@ -70,10 +70,26 @@ final class Lexing {
         return i == n;
     }
 
+    /**
+     * A constant's name as text the parser reads back as the same constant: quoted unless plain and
+     * not spelled like a Prolog-style variable ({@code A}, {@code _x} would read back as variables).
+     */
+    static String quoteConstant(String s) {
+        if (!s.isEmpty() && (Character.isUpperCase(s.charAt(0)) || s.charAt(0) == '_')) {
+            return quote(s);
+        }
+        return quoteIfNeeded(s);
+    }
+
+    /** A functor name or constant, quoted unless it is a plain identifier or a number. */
     static String quoteIfNeeded(String s) {
         if (isPlainName(s) || isNumber(s)) {
             return s;
         }
+        return quote(s);
+    }
+
+    private static String quote(String s) {
         StringBuilder sb = new StringBuilder(s.length() + 2).append('"');
         for (int i = 0; i < s.length(); i++) {
             char c = s.charAt(i);

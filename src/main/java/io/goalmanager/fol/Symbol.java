@@ -79,7 +79,7 @@ public class Symbol {
      */
     @Override
     public String toString() {
-        String n = Lexing.quoteIfNeeded(name);
+        String n = Lexing.quoteConstant(name);
         return type == null ? n : n + ":" + type;
     }
 

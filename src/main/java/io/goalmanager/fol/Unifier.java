@@ -65,6 +65,11 @@ public final class Unifier {
     }
 
     private static boolean bind(Variable v, Symbol value, Map<Variable, Symbol> bindings) {
+        // a typed variable takes only constants of its type (or untyped ones), as constants do
+        if (v.getType() != null && !value.isVariable() && !(value instanceof Term) && value.getType() != null
+                && !v.getType().equals(value.getType())) {
+            return false;
+        }
         if (occurs(v, value, bindings)) {
             return false;
         }
