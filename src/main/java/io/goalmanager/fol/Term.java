@@ -2,7 +2,6 @@ package io.goalmanager.fol;
 
 import java.util.ArrayList;
 import java.util.Arrays;
-import java.util.Collections;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
@@ -23,16 +22,19 @@ public class Term extends Symbol {
 
     public Term(String name, List<? extends Symbol> args) {
         super(name, null);
-        List<Symbol> copy = new ArrayList<>(args.size());
+        Symbol[] copy = new Symbol[args.size()];
         boolean g = true;
+        int i = 0;
         for (Symbol a : args) {
             if (a == null) {
                 throw new IllegalArgumentException("null argument in term " + name);
             }
-            copy.add(a);
+            copy[i++] = a;
             g &= a.isGround();
         }
-        this.args = Collections.unmodifiableList(copy);
+        // List.of: one compact object (fields inline up to two elements) instead of wrapper + list +
+        // array; fewer objects to chase when terms are compared in large hash sets
+        this.args = List.of(copy);
         this.ground = g;
     }
 
