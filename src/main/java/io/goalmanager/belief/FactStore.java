@@ -57,13 +57,16 @@ final class FactStore {
         if (idx == null) {
             idx = new FunctorIndex(f.arity());
             byFunctor.put(f, idx);
-        } else {
+        } else if (idx.isShared()) {
             if (idx.contains(fact)) {
                 return false;
             }
             idx = writable(f, idx);
         }
-        idx.add(fact);
+        // one lookup in the (large) fact set when the index is our own: add says whether it was new
+        if (!idx.add(fact)) {
+            return false;
+        }
         size++;
         return true;
     }
@@ -72,11 +75,18 @@ final class FactStore {
     boolean remove(Term fact) {
         Functor f = Functor.of(fact);
         FunctorIndex idx = byFunctor.get(f);
-        if (idx == null || !idx.contains(fact)) {
+        if (idx == null) {
             return false;
         }
-        idx = writable(f, idx);
-        idx.remove(fact);
+        if (idx.isShared()) {
+            if (!idx.contains(fact)) {
+                return false;
+            }
+            idx = writable(f, idx);
+        }
+        if (!idx.remove(fact)) {
+            return false;
+        }
         size--;
         if (idx.size() == 0) {
             byFunctor.remove(f);

@@ -81,7 +81,7 @@ final class PrologEngine {
             head = new Struct(f.name(), args);
         }
         Var list = new Var("L");
-        Struct body = new Struct(",", new Struct(StoreBridge.PRIMITIVE, head, list), new Struct("member", head, list));
+        Struct body = new Struct(",", new Struct(StoreBridge.PRIMITIVE, head, list), new Struct(StoreBridge.MEMBER, head, list));
         // first, so that a functor's store facts come before its rules' solutions whatever the load order
         prolog.getTheoryManager().assertA(new Struct(":-", head, body), true, null, false);
     }

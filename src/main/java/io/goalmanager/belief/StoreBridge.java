@@ -12,9 +12,9 @@ import java.util.List;
  * <p>Its one primitive {@code '$gm_facts'(Goal, List)} unifies {@code List} with the store facts
  * matching {@code Goal}, read through the store's argument indexes. For every functor with store
  * facts, the engine holds one clause
- * {@code f(A1..An) :- '$gm_facts'(f(A1..An), L), member(f(A1..An), L).}, so a rule calling
+ * {@code f(A1..An) :- '$gm_facts'(f(A1..An), L), '$gm_in'(f(A1..An), L).}, so a rule calling
  * {@code f} sees those facts as if they were clauses. (tuProlog primitives are deterministic, hence
- * the list and {@code member/2} for backtracking.)
+ * the list, walked by {@code '$gm_in'/2} for backtracking.)
  *
  * <p>Public only because tuProlog calls primitives by reflection; not part of the project's API.
  * One instance per engine, bound to one belief's store.
@@ -24,11 +24,24 @@ public final class StoreBridge extends Library {
 
     /** The name of the primitive, as Prolog sees it. */
     static final String PRIMITIVE = "$gm_facts";
+    /** The list walker the bridge clauses use instead of member/2. */
+    static final String MEMBER = "$gm_in";
 
     private final transient FactStore store;
 
     StoreBridge(FactStore store) {
         this.store = store;
+    }
+
+    /**
+     * The list walker of the bridge clauses: like {@code member/2} without its type guard, and
+     * without a choice point for the common one-fact answer (a bound first argument).
+     */
+    @Override
+    public String getTheory() {
+        return "'" + MEMBER + "'(X, [Y]) :- !, X = Y.\n"
+                + "'" + MEMBER + "'(X, [X|_]).\n"
+                + "'" + MEMBER + "'(X, [_|T]) :- '" + MEMBER + "'(X, T).\n";
     }
 
     /**
