@@ -1,0 +1,93 @@
+package io.goalmanager.belief;
+
+import io.goalmanager.fol.Predicate;
+import io.goalmanager.fol.Symbol;
+import io.goalmanager.fol.Term;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
+
+import java.util.ArrayList;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.concurrent.TimeUnit;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+class PrologBeliefConcurrencyTest {
+    private static final int THREADS = 8;
+    private static final int PER_THREAD = 1_500;
+
+    private static Term item(int thread, int i) {
+        return new Predicate("item", new Symbol("t" + thread), new Symbol(Integer.toString(i)));
+    }
+
+    /**
+     * 8 threads assert their own facts, retract every third one, and query (store-only and through
+     * Prolog rules, copying now and then) all along; the final contents must be exactly what the
+     * threads left, and no operation may throw.
+     */
+    @Test
+    @Timeout(value = 60, unit = TimeUnit.SECONDS)
+    void concurrentChangesAndQueriesLoseNothing() throws Exception {
+        PrologBelief belief = new PrologBelief();
+        belief.loadTheory("mine(T, I) :- item(T, I).\nhas(T) :- item(T, _).", "rules.pl");
+        ExecutorService pool = Executors.newFixedThreadPool(THREADS);
+        CountDownLatch start = new CountDownLatch(1);
+        List<Future<Integer>> results = new ArrayList<>();
+        for (int t = 0; t < THREADS; t++) {
+            int thread = t;
+            results.add(pool.submit(() -> {
+                start.await();
+                int seen = 0;
+                for (int i = 0; i < PER_THREAD; i++) {
+                    assertThat(belief.assertFact(item(thread, i))).isTrue();
+                    // what this thread asserted is visible to it at once, from the store and via rules
+                    assertThat(belief.holds(item(thread, i))).isTrue();
+                    if (i % 3 == 0) {
+                        assertThat(belief.retractFact(item(thread, i))).isTrue();
+                        assertThat(belief.holds(item(thread, i))).isFalse();
+                    }
+                    if (i % 3 != 0 && i % 25 == 2) {
+                        Predicate q = new Predicate("mine", new Symbol("t" + thread), new Symbol(Integer.toString(i)));
+                        assertThat(belief.holds(q)).isTrue();
+                        seen += belief.query(Predicate.parse("item(t" + thread + ",?x)")).size();
+                    }
+                    if (i % 500 == 7) {
+                        PrologBelief copy = belief.copy();
+                        assertThat(copy.holds(item(thread, i))).isEqualTo(i % 3 != 0);
+                        copy.assertFact(item(thread, 1_000_000));
+                        copy.close();
+                    }
+                }
+                return seen;
+            }));
+        }
+        start.countDown();
+        for (Future<Integer> f : results) {
+            assertThat(f.get(60, TimeUnit.SECONDS)).isPositive();
+        }
+        pool.shutdown();
+        assertThat(pool.awaitTermination(10, TimeUnit.SECONDS)).isTrue();
+
+        Set<Term> expected = new HashSet<>();
+        for (int t = 0; t < THREADS; t++) {
+            for (int i = 0; i < PER_THREAD; i++) {
+                if (i % 3 != 0) {
+                    expected.add(item(t, i));
+                }
+            }
+        }
+        assertThat(belief.facts()).containsExactlyInAnyOrderElementsOf(expected);
+        assertThat(belief.size()).isEqualTo(expected.size());
+        for (int t = 0; t < THREADS; t++) {
+            assertThat(belief.query(Predicate.parse("item(t" + t + ",?x)"))).hasSize(PER_THREAD - PER_THREAD / 3);
+            assertThat(belief.holds(Predicate.parse("has(t" + t + ")"))).isTrue();
+        }
+        belief.close();
+    }
+}
