@@ -1,0 +1,310 @@
+package io.goalmanager.bench;
+
+import alice.tuprolog.InvalidLibraryException;
+import alice.tuprolog.InvalidTheoryException;
+import alice.tuprolog.NoMoreSolutionException;
+import alice.tuprolog.Prolog;
+import alice.tuprolog.SolveInfo;
+import alice.tuprolog.Struct;
+import alice.tuprolog.Theory;
+import alice.tuprolog.Var;
+import io.goalmanager.belief.PrologBelief;
+import io.goalmanager.fol.Predicate;
+import io.goalmanager.fol.Symbol;
+import io.goalmanager.fol.Term;
+import io.goalmanager.fol.Variable;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Random;
+import java.util.function.IntSupplier;
+
+/**
+ * The belief against raw tuProlog doing the same work, at 1k, 10k and 100k facts.
+ *
+ * <p>Data at size N: 200 {@code connected/2} facts (a hallway linked to 100 rooms, each room to the
+ * next), then {@code at(obj<i>,room<i%100>)} and {@code owner(obj<i>,person<i>)}, half each. Rules:
+ * {@code reachable(X) :- connected(hallway,X).} and
+ * {@code reachable(X) :- connected(hallway,Y), connected(Y,X).}
+ *
+ * <p>Figures are medians over many timed batches after warm-up, in microseconds per operation.
+ * Raw tuProlog's retract is linear in the clauses of a functor, so its retract is measured at 1k
+ * and 10k only; its queries at every size.
+ */
+final class BeliefBenchmark implements Bench.Benchmark {
+    private static final int[] DEFAULT_SIZES = {1_000, 10_000, 100_000};
+    private static final int RAW_RETRACT_MAX = 10_000;
+    private static final int ROOMS = 100;
+    private static final String RULES = "reachable(X) :- connected(hallway,X).\n"
+            + "reachable(X) :- connected(hallway,Y), connected(Y,X).\n";
+    private static final String[] LIBRARIES = {"alice.tuprolog.lib.BasicLibrary", "alice.tuprolog.lib.ISOLibrary"};
+
+    /** Seconds spent on one measurement (a third of it warm-up). */
+    private final double budget;
+    /** Solutions of the many-solutions query, by size. */
+    private final Map<Integer, Integer> solutionsMany = new LinkedHashMap<>();
+
+    BeliefBenchmark() {
+        this(Double.parseDouble(System.getProperty("bench.budget", "0.6")));
+    }
+
+    BeliefBenchmark(double budgetSeconds) {
+        this.budget = budgetSeconds;
+    }
+
+    @Override
+    public void run(Report report) throws Exception {
+        report.note("belief: PrologBelief vs raw tuProlog 3.3.0; medians in us per operation");
+        Map<String, Double> figures = new LinkedHashMap<>();
+        int[] sizes = sizes();
+        int rounds = Integer.getInteger("bench.rounds", 3);
+        // A silent pass first: the JIT has compiled the belief and tuProlog before anything counts
+        // (without it, the first size's Prolog figures measure the interpreter on a busy 2-core box).
+        BeliefBenchmark warmUp = new BeliefBenchmark(budget / 2);
+        Report silent = new Report(new java.io.PrintStream(java.io.OutputStream.nullOutputStream()));
+        warmUp.benchBelief(sizes[0], silent, new LinkedHashMap<>());
+        warmUp.benchRaw(sizes[0], silent, new LinkedHashMap<>());
+        // rounds interleave the sizes, and each figure is the median of its rounds' medians: a
+        // shared 2-core machine has slow stretches that would otherwise land on one size only
+        Map<String, List<Double>> byRound = new LinkedHashMap<>();
+        for (int r = 0; r < rounds; r++) {
+            for (int n : sizes) {
+                Map<String, Double> one = new LinkedHashMap<>();
+                benchBelief(n, silent, one);
+                one.forEach((k, v) -> byRound.computeIfAbsent(k, x -> new ArrayList<>()).add(v));
+            }
+        }
+        for (Map.Entry<String, List<Double>> e : byRound.entrySet()) {
+            double[] a = e.getValue().stream().mapToDouble(Double::doubleValue).toArray();
+            put(report, figures, e.getKey(), Report.median(a));
+            if (e.getKey().startsWith("belief.query_bound_arg2_many.")) {
+                String n = e.getKey().substring("belief.query_bound_arg2_many.".length());
+                report.line("belief.query_bound_arg2_many.solutions." + n, solutionsMany.get(Integer.parseInt(n)), "solutions");
+            }
+        }
+        if (Boolean.parseBoolean(System.getProperty("bench.raw", "true"))) {
+            for (int n : sizes) {
+                benchRaw(n, report, figures);
+            }
+        }
+        for (String op : new String[] {"retract_assert", "query_ground", "query_bound_arg1", "query_bound_arg2"}) {
+            Double small = figures.get("belief." + op + ".1000");
+            Double big = figures.get("belief." + op + ".100000");
+            if (small != null && big != null) {
+                report.line("belief." + op + ".growth_1k_to_100k", big / small, "x");
+            }
+        }
+        for (String key : new ArrayList<>(figures.keySet())) {
+            if (!key.startsWith("raw.")) {
+                continue;
+            }
+            String rest = key.substring("raw.".length());
+            Double ours = figures.get("belief." + rest);
+            if (ours != null) {
+                report.line("belief.ratio_vs_raw." + rest, ours / figures.get(key), "");
+            }
+        }
+    }
+
+    /** {@code -Dbench.sizes=1000,100000} picks other sizes (at least 400 facts each). */
+    private static int[] sizes() {
+        String p = System.getProperty("bench.sizes");
+        if (p == null || p.isBlank()) {
+            return DEFAULT_SIZES;
+        }
+        return java.util.Arrays.stream(p.split(",")).mapToInt(x -> Math.max(400, Integer.parseInt(x.trim()))).toArray();
+    }
+
+    // ------------------------------------------------------------------ data
+
+    private static Term at(int i) {
+        return new Predicate("at", new Symbol("obj" + i), new Symbol("room" + (i % ROOMS)));
+    }
+
+    private static Term owner(int i) {
+        return new Predicate("owner", new Symbol("obj" + i), new Symbol("person" + i));
+    }
+
+    private static List<Term> data(int n) {
+        List<Term> facts = new ArrayList<>(n);
+        for (int j = 0; j < ROOMS; j++) {
+            facts.add(new Predicate("connected", new Symbol("hallway"), new Symbol("room" + j)));
+            facts.add(new Predicate("connected", new Symbol("room" + j), new Symbol("room" + ((j + 1) % ROOMS))));
+        }
+        int half = (n - facts.size()) / 2;
+        for (int i = 0; i < half; i++) {
+            facts.add(at(i));
+        }
+        for (int i = 0; facts.size() < n; i++) {
+            facts.add(owner(i));
+        }
+        return facts;
+    }
+
+    private static int objects(int n) {
+        return (n - 2 * ROOMS) / 2;
+    }
+
+    // ------------------------------------------------------------------ our belief
+
+    private void benchBelief(int n, Report report, Map<String, Double> figures) {
+        PrologBelief b = new PrologBelief();
+        for (Term f : data(n)) {
+            b.assertFact(f);
+        }
+        b.loadTheory(RULES, "bench-rules.pl");
+        int objs = objects(n);
+        Random rnd = new Random(42);
+        IntSupplier pick = () -> rnd.nextInt(objs);
+        // every operation builds its term afresh, like a goal's effect or condition arriving (and as
+        // the raw runs build their Structs): a pre-built probe array would be one more cold structure
+        Term[] reach = new Term[ROOMS];
+        for (int j = 0; j < ROOMS; j++) {
+            reach[j] = new Predicate("reachable", new Symbol("room" + j));
+        }
+        Term many = new Predicate("at", new Variable("?obj"), new Symbol("room5"));
+        check(b.query(reach[7]).size() == 2, "reachable(room7) has 2 solutions");
+        check(b.query(many).size() == objs / ROOMS + (objs % ROOMS > 5 ? 1 : 0), "at(?obj,room5) count");
+        check(b.size() == n, "size " + n);
+
+        String s = "." + n;
+        put(report, figures, "belief.retract_assert" + s, measure(() -> {
+            int i = pick.getAsInt();
+            b.retractFact(at(i));
+            b.assertFact(at(i));
+        }));
+        check(b.size() == n, "size after retract/assert");
+        put(report, figures, "belief.query_ground" + s, measure(() -> b.query(at(pick.getAsInt()))));
+        put(report, figures, "belief.query_bound_arg1" + s, measure(() ->
+                b.query(new Predicate("at", new Symbol("obj" + pick.getAsInt()), new Variable("?room")))));
+        put(report, figures, "belief.query_bound_arg2" + s, measure(() ->
+                b.query(new Predicate("owner", new Variable("?obj"), new Symbol("person" + pick.getAsInt())))));
+        put(report, figures, "belief.query_bound_arg2_many" + s, measure(() -> b.query(many)));
+        solutionsMany.put(n, b.query(many).size());
+        put(report, figures, "belief.not_query" + s, measure(() -> b.holds(new Predicate("not",
+                new Predicate("at", new Symbol("obj" + pick.getAsInt()), new Symbol("nowhere"))))));
+        put(report, figures, "belief.rule_query" + s, measure(() -> b.query(reach[rnd.nextInt(ROOMS)])));
+        put(report, figures, "belief.rule_holds" + s, measure(() -> b.holds(reach[rnd.nextInt(ROOMS)])));
+        put(report, figures, "belief.copy" + s, measure(() -> b.copy().close()));
+        put(report, figures, "belief.copy_then_assert" + s, measure(() -> {
+            PrologBelief c = b.copy();
+            c.assertFact(at(objs + 1));
+            c.close();
+        }));
+        b.close();
+    }
+
+    // ------------------------------------------------------------------ raw tuProlog
+
+    private static Struct rawAt(int i) {
+        return new Struct("at", new Struct("obj" + i), new Struct("room" + (i % ROOMS)));
+    }
+
+    private static Struct toStruct(Term t) {
+        alice.tuprolog.Term[] args = new alice.tuprolog.Term[t.size()];
+        for (int i = 0; i < args.length; i++) {
+            args[i] = new Struct(t.get(i).getName());
+        }
+        return new Struct(t.getName(), args);
+    }
+
+    private void benchRaw(int n, Report report, Map<String, Double> figures)
+            throws InvalidLibraryException, InvalidTheoryException {
+        Prolog p = new Prolog(LIBRARIES);
+        for (Term f : data(n)) {
+            p.getTheoryManager().assertZ(toStruct(f), true, null, false);
+        }
+        p.addTheory(new Theory(RULES));
+        int objs = objects(n);
+        Random rnd = new Random(42);
+        String s = "." + n;
+        check(solutions(p, new Struct("reachable", new Struct("room7"))) == 2, "raw reachable(room7)");
+        if (n <= RAW_RETRACT_MAX) {
+            put(report, figures, "raw.retract_assert" + s, measure(() -> {
+                int i = rnd.nextInt(objs);
+                p.solve(new Struct("retract", rawAt(i)));
+                p.solve(new Struct("assertz", rawAt(i)));
+            }));
+            check(solutions(p, new Struct("at", new Var("O"), new Var("R"))) == objs, "raw size after retract");
+        } else {
+            report.note("raw.retract_assert" + s + ": not measured (linear per retract: minutes at this size)");
+        }
+        put(report, figures, "raw.query_ground" + s, measure(() -> solutions(p, rawAt(rnd.nextInt(objs)))));
+        put(report, figures, "raw.query_bound_arg1" + s, measure(() ->
+                solutions(p, new Struct("at", new Struct("obj" + rnd.nextInt(objs)), new Var("R")))));
+        put(report, figures, "raw.query_bound_arg2" + s, measure(() ->
+                solutions(p, new Struct("owner", new Var("O"), new Struct("person" + rnd.nextInt(objs))))));
+        put(report, figures, "raw.query_bound_arg2_many" + s, measure(() ->
+                solutions(p, new Struct("at", new Var("O"), new Struct("room5")))));
+        put(report, figures, "raw.rule_query" + s, measure(() ->
+                solutions(p, new Struct("reachable", new Struct("room" + rnd.nextInt(ROOMS))))));
+    }
+
+    /** Solves and counts every solution, as the belief's query does. */
+    private static int solutions(Prolog p, Struct goal) {
+        int count = 0;
+        SolveInfo info = p.solve(goal);
+        try {
+            while (info.isSuccess()) {
+                count++;
+                if (!p.hasOpenAlternatives()) {
+                    break;
+                }
+                info = p.solveNext();
+            }
+        } catch (NoMoreSolutionException e) {
+            // done
+        } finally {
+            p.solveEnd();
+        }
+        return count;
+    }
+
+    // ------------------------------------------------------------------ timing
+
+    private static void put(Report report, Map<String, Double> figures, String name, double micros) {
+        figures.put(name, micros);
+        report.line(name, micros, "us");
+    }
+
+    /**
+     * Median microseconds per call of {@code op}: warm-up for a third of the budget, then timed
+     * batches (sized to take about 20 us each, so the clock's cost does not count) for the rest.
+     */
+    private double measure(Runnable op) {
+        System.gc(); // the garbage of the last measurement is not collected during this one
+        long budgetNs = (long) (budget * 1e9);
+        long warmEnd = System.nanoTime() + budgetNs / 3;
+        int warm = 0;
+        while (System.nanoTime() < warmEnd || warm < 3) {
+            op.run();
+            warm++;
+        }
+        long t0 = System.nanoTime();
+        op.run();
+        long one = Math.max(1, System.nanoTime() - t0);
+        int batch = (int) Math.max(1, Math.min(10_000, 20_000 / one));
+        List<Double> samples = new ArrayList<>();
+        long end = System.nanoTime() + budgetNs * 2 / 3;
+        while ((System.nanoTime() < end && samples.size() < 200_000) || samples.size() < 5) {
+            long s = System.nanoTime();
+            for (int i = 0; i < batch; i++) {
+                op.run();
+            }
+            samples.add((System.nanoTime() - s) / 1e3 / batch);
+        }
+        double[] a = new double[samples.size()];
+        for (int i = 0; i < a.length; i++) {
+            a[i] = samples.get(i);
+        }
+        return Report.median(a);
+    }
+
+    private static void check(boolean ok, String what) {
+        if (!ok) {
+            throw new IllegalStateException("benchmark self-check failed: " + what);
+        }
+    }
+}
