@@ -53,10 +53,12 @@ public class StateMachine implements AutoCloseable {
         this(new PrologBelief(), DEFAULT_HISTORY_LIMIT);
     }
 
+    /** A state machine over {@code belief} (not copied) with the default history limit. */
     public StateMachine(Belief belief) {
         this(belief, DEFAULT_HISTORY_LIMIT);
     }
 
+    /** A state machine over {@code belief} keeping at most {@code historyLimit} changes (0: none). */
     public StateMachine(Belief belief, int historyLimit) {
         this.belief = belief;
         this.historyLimit = Math.max(0, historyLimit);
@@ -135,6 +137,7 @@ public class StateMachine implements AutoCloseable {
         return belief.holds(asTerm(query));
     }
 
+    /** True when the query has a solution. */
     public boolean holds(Term query) {
         return belief.holds(query);
     }
@@ -144,6 +147,7 @@ public class StateMachine implements AutoCloseable {
         return belief.query(asTerm(query));
     }
 
+    /** Every solution of the query, keyed by the query's own variables. */
     public List<Map<Variable, Symbol>> query(Term query) {
         return belief.query(query);
     }
@@ -195,10 +199,12 @@ public class StateMachine implements AutoCloseable {
         }
     }
 
+    /** Adds a listener told of every later change. */
     public void addListener(StateListener listener) {
         listeners.add(listener);
     }
 
+    /** Removes a listener. */
     public void removeListener(StateListener listener) {
         listeners.remove(listener);
     }
@@ -233,6 +239,7 @@ public class StateMachine implements AutoCloseable {
         return Fol.parsePredicate(text);
     }
 
+    /** Drops the listeners and closes the belief. */
     @Override
     public void close() {
         listeners.clear();
