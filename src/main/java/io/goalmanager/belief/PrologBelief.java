@@ -255,6 +255,19 @@ public class PrologBelief implements Belief {
 
     @Override
     public boolean holds(Term query) {
+        if (query.isGround()) {
+            // the most frequent question (a ground condition): no variables to collect or bind
+            Term q = Terms.normalize(query);
+            lock.readLock().lock();
+            try {
+                ensureOpen();
+                if (storeAnswers(q)) {
+                    return storeHolds(q);
+                }
+            } finally {
+                lock.readLock().unlock();
+            }
+        }
         return !ask(query, 1).isEmpty();
     }
 

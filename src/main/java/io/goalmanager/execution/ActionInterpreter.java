@@ -36,6 +36,7 @@ public final class ActionInterpreter {
     private static final Logger TRACE = LogManager.getLogger("io.goalmanager.trace");
     private static final List<Map<Variable, Symbol>> NO = List.of();
     private static final List<Map<Variable, Symbol>> YES = List.of(Map.of());
+    private static final CompiledAction ROOT_CODE = rootCode();
 
     final ExecutionEnvironment env;
     final long goalId;
@@ -64,14 +65,14 @@ public final class ActionInterpreter {
      * @param state    the state the goal acts on: the real one, or a copy for a simulated goal
      * @param simulate true when primitives must not be invoked (their effects are assumed)
      */
-    public ActionInterpreter(ExecutionEnvironment env, long goalId, String goalText, StateMachine state,
+    public ActionInterpreter(ExecutionEnvironment env, long goalId, Object goalText, StateMachine state,
                              boolean simulate, Symbol actor) {
         this.env = env;
         this.goalId = goalId;
         this.state = state;
         this.simulate = simulate;
         this.root = new ContextRecord(ContextRecord.Kind.GOAL, goalText);
-        this.rootContext = new ActionContext(this, null, null, rootCode(), new Object[] {actor}, actor, root, false);
+        this.rootContext = new ActionContext(this, null, null, ROOT_CODE, new Object[] {actor}, actor, root, false);
     }
 
     private static CompiledAction rootCode() {
@@ -237,7 +238,7 @@ public final class ActionInterpreter {
         CompiledAction code = env.compiled(entry);
         Object[] slots = new Object[code.slotCount()];
         slots[0] = actor;
-        ContextRecord rec = caller.record.child(ContextRecord.Kind.ACTION, describe(entry, actor, args));
+        ContextRecord rec = caller.record.child(ContextRecord.Kind.ACTION, new CallText(entry, actor, args));
         ActionContext ctx = new ActionContext(this, caller, entry, code, slots, actor, rec, false);
         ActionStatus status = ActionStatus.FAIL;
         Term condition = null;
@@ -440,12 +441,26 @@ public final class ActionInterpreter {
         return new Nodes.MultiValue(out);
     }
 
-    private static String describe(ActionEntry e, Symbol actor, Object[] args) {
-        StringBuilder sb = new StringBuilder(e.getName()).append('(').append(Values.print(actor));
-        for (Object a : args) {
-            sb.append(',').append(Values.toSymbol(a));
+    /** The text of a call, {@code walk(self,kitchen)}, made only when someone reads it. */
+    private static final class CallText {
+        private final ActionEntry entry;
+        private final Symbol actor;
+        private final Object[] args;
+
+        CallText(ActionEntry entry, Symbol actor, Object[] args) {
+            this.entry = entry;
+            this.actor = actor;
+            this.args = args.clone();
         }
-        return sb.append(')').toString();
+
+        @Override
+        public String toString() {
+            StringBuilder sb = new StringBuilder(entry.getName()).append('(').append(Values.print(actor));
+            for (Object a : args) {
+                sb.append(',').append(Values.toSymbol(a));
+            }
+            return sb.append(')').toString();
+        }
     }
 
     private void apply(ActionContext ctx, CompiledAction.Effect[] effects) {
@@ -461,7 +476,7 @@ public final class ActionInterpreter {
                 continue;
             }
             if (cause == null) {
-                cause = new ChangeCause(goalId, ctx.record.getText());
+                cause = new ChangeCause(goalId, ctx.record::getText);
             }
             state.applyEffect(p, cause);
         }
@@ -511,6 +526,9 @@ public final class ActionInterpreter {
             if (mode == Observability.OBSERVE && !simulate) {
                 return NO;
             }
+        }
+        if (p.isGround()) {
+            return state.holds(p) ? YES : NO; // nothing to bind: the cheaper question
         }
         return state.query(p);
     }

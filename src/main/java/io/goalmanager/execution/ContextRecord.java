@@ -20,7 +20,7 @@ public final class ContextRecord {
     public enum Kind { GOAL, ACTION, ASYNC, OBSERVATION }
 
     private final Kind kind;
-    private final String text;
+    private volatile Object text;
     private final long started = System.currentTimeMillis();
     private volatile long ended;
     private volatile ActionStatus status = ActionStatus.INITIALIZED;
@@ -33,7 +33,13 @@ public final class ContextRecord {
         this.text = text;
     }
 
-    ContextRecord child(Kind kind, String text) {
+    /** A record whose text is made from {@code text.toString()} when first asked for. */
+    ContextRecord(Kind kind, Object text) {
+        this.kind = kind;
+        this.text = text;
+    }
+
+    ContextRecord child(Kind kind, Object text) {
         ContextRecord c = new ContextRecord(kind, text);
         synchronized (children) {
             if (children.size() >= MAX_CHILDREN) {
@@ -61,7 +67,12 @@ public final class ContextRecord {
 
     /** The call as made, with its arguments bound: {@code walk(self,kitchen)}. */
     public String getText() {
-        return text;
+        Object t = text;
+        if (!(t instanceof String)) {
+            t = String.valueOf(t);
+            text = t;
+        }
+        return (String) t;
     }
 
     public ActionStatus getStatus() {
@@ -98,6 +109,6 @@ public final class ContextRecord {
 
     @Override
     public String toString() {
-        return text + " " + status + (failCondition == null ? "" : " " + failCondition);
+        return getText() + " " + status + (failCondition == null ? "" : " " + failCondition);
     }
 }

@@ -47,6 +47,7 @@ public final class ExecutionEnvironment implements AutoCloseable {
     final AtomicLong asyncIds = new AtomicLong();
     final Map<Object, CompiledAction> compiled = new ConcurrentHashMap<>();
     final List<ExecutionListener> listeners = new CopyOnWriteArrayList<>();
+    private final List<ScriptLogListener> logListeners = new CopyOnWriteArrayList<>();
     private final Logger scriptLogger = LogManager.getLogger("asl");
     private volatile GoalSolver goalSolver;
     private volatile boolean closed;
@@ -133,7 +134,18 @@ public final class ExecutionEnvironment implements AutoCloseable {
         compiled.remove(entry);
     }
 
+    public void addLogListener(ScriptLogListener l) {
+        logListeners.add(l);
+    }
+
+    public void removeLogListener(ScriptLogListener l) {
+        logListeners.remove(l);
+    }
+
     void scriptLog(long goalId, Level level, String message) {
+        for (ScriptLogListener l : logListeners) {
+            l.logged(goalId, level.name(), message);
+        }
         if (goalId > 0 && !String.valueOf(goalId).equals(ThreadContext.get("goal"))) {
             ThreadContext.put("goal", String.valueOf(goalId));
         }

@@ -1,34 +1,43 @@
 package io.goalmanager.execution;
 
-import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.concurrent.ConcurrentLinkedDeque;
+import java.util.concurrent.ConcurrentLinkedQueue;
 import java.util.concurrent.Executor;
 import java.util.concurrent.RejectedExecutionException;
 import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicInteger;
+import java.util.concurrent.locks.LockSupport;
 
 /**
  * The threads goals and async blocks run on: a few core workers that take tasks back to back
- * (cheap for many short goals), plus spare workers started while tasks wait and workers are
- * blocked (sleeping, joining, waiting for a lock or a primitive), so that 2,000 sleeping goals
- * do not queue behind each other. Spare workers end after a short idle time. Threads are named
- * {@code NAME-N}, have a large stack (deep recursion in scripts), and all end on {@link #close()}.
+ * (cheap for many short goals: an idle worker spins a moment before it parks, so a stream of
+ * goals does not pay a thread wake-up each), plus spare workers started while tasks wait and
+ * workers are blocked (sleeping, joining, waiting for a lock or a primitive), so that 2,000
+ * sleeping goals do not queue behind each other. Spare workers end after a short idle time.
+ * Threads are named {@code NAME-N}, have a large stack (deep recursion in scripts), and all end
+ * on {@link #close()}.
  */
 public final class GoalExecutor implements Executor, AutoCloseable {
-    private static final long SPARE_IDLE_MILLIS = 2_000;
+    private static final long SPARE_IDLE_NANOS = TimeUnit.SECONDS.toNanos(2);
+    private static final int SPINS = 200;
 
     private final String name;
     private final int coreWorkers;
     private final int maxWorkers;
     private final long stackSize;
-    private final ArrayDeque<Runnable> queue = new ArrayDeque<>();
+    private final ConcurrentLinkedQueue<Runnable> queue = new ConcurrentLinkedQueue<>();
+    private final AtomicInteger queued = new AtomicInteger();
+    private final AtomicInteger spinning = new AtomicInteger();
+    private final ConcurrentLinkedDeque<Worker> parked = new ConcurrentLinkedDeque<>();
     private final List<Thread> threads = new ArrayList<>();
+    // guarded by this
     private int workers;
-    private int idle;
     private int blocked;
-    private int starting; // started workers that have not asked for a task yet
+    private int starting;
     private int serial;
-    private boolean closed;
+    private volatile boolean closed;
 
     /**
      * @param name        thread name prefix
@@ -45,19 +54,22 @@ public final class GoalExecutor implements Executor, AutoCloseable {
 
     @Override
     public void execute(Runnable task) {
+        if (closed) {
+            throw new RejectedExecutionException(name + " is closed");
+        }
+        queue.offer(task);
+        queued.incrementAndGet();
+        if (spinning.get() > 0) {
+            return; // a spinning worker takes it
+        }
+        Worker w = parked.pollFirst();
+        if (w != null) {
+            LockSupport.unpark(w);
+            return;
+        }
         synchronized (this) {
-            if (closed) {
-                throw new RejectedExecutionException(name + " is closed");
-            }
-            queue.addLast(task);
-            if (idle + starting > queue.size() - 1) {
-                notify();
-                return;
-            }
-            if (workers - blocked < coreWorkers && workers < maxWorkers) {
-                startWorker(); // too few runnable workers: the others are blocked
-            } else {
-                notify();
+            if (workers - blocked - starting < coreWorkers && workers < maxWorkers && !closed) {
+                startWorker(); // too few runnable workers: the others are blocked (or none yet)
             }
         }
     }
@@ -74,7 +86,7 @@ public final class GoalExecutor implements Executor, AutoCloseable {
             blocked++;
             // Start spares for the waiting tasks, at most as many as are blocked now: when every
             // task blocks (2,000 sleeping goals) the pool doubles quickly; short tasks start none.
-            int waiting = queue.size() - idle - starting;
+            int waiting = queued.get() - starting - parked.size() - spinning.get();
             int start = Math.min(waiting, Math.min(blocked, maxWorkers - workers));
             for (int i = 0; i < start && !closed; i++) {
                 startWorker();
@@ -99,39 +111,70 @@ public final class GoalExecutor implements Executor, AutoCloseable {
         w.start();
     }
 
-    private Runnable take(Worker w) throws InterruptedException {
-        synchronized (this) {
-            if (w.fresh) {
-                w.fresh = false;
+    private Runnable poll() {
+        Runnable t = queue.poll();
+        if (t != null) {
+            queued.decrementAndGet();
+        }
+        return t;
+    }
+
+    /** The next task, or null when the worker should end (closed, or an idle spare). */
+    private Runnable take(Worker w) {
+        if (w.fresh) {
+            w.fresh = false;
+            synchronized (this) {
                 starting--;
             }
-            long deadline = 0;
-            while (queue.isEmpty()) {
-                if (closed) {
-                    return null;
+        }
+        while (!closed) {
+            Runnable t = poll();
+            if (t != null) {
+                return t;
+            }
+            spinning.incrementAndGet();
+            try {
+                for (int i = 0; i < SPINS && t == null; i++) {
+                    Thread.onSpinWait();
+                    t = poll();
                 }
-                boolean spare = workers > coreWorkers;
-                if (spare) {
-                    long now = System.currentTimeMillis();
-                    if (deadline == 0) {
-                        deadline = now + SPARE_IDLE_MILLIS;
-                    } else if (now >= deadline) {
-                        return null;
+            } finally {
+                spinning.decrementAndGet();
+            }
+            if (t != null) {
+                return t;
+            }
+            boolean spare;
+            synchronized (this) {
+                spare = workers > coreWorkers;
+            }
+            parked.addFirst(w);
+            // re-check after announcing ourselves: a task offered just before is not lost
+            t = poll();
+            if (t != null) {
+                parked.remove(w);
+                return t;
+            }
+            if (closed) {
+                parked.remove(w);
+                return null;
+            }
+            long start = System.nanoTime();
+            if (spare) {
+                LockSupport.parkNanos(this, SPARE_IDLE_NANOS);
+            } else {
+                LockSupport.park(this);
+            }
+            boolean stillParked = parked.remove(w);
+            if (spare && stillParked && System.nanoTime() - start >= SPARE_IDLE_NANOS && queued.get() == 0) {
+                synchronized (this) {
+                    if (workers > coreWorkers) {
+                        return null; // an idle spare ends
                     }
-                }
-                idle++;
-                try {
-                    if (spare) {
-                        wait(Math.max(1, deadline - System.currentTimeMillis()));
-                    } else {
-                        wait();
-                    }
-                } finally {
-                    idle--;
                 }
             }
-            return queue.pollFirst();
         }
+        return null;
     }
 
     private void exit(Worker w) {
@@ -153,11 +196,11 @@ public final class GoalExecutor implements Executor, AutoCloseable {
         List<Thread> copy;
         synchronized (this) {
             closed = true;
-            queue.clear();
-            notifyAll();
             copy = new ArrayList<>(threads);
         }
+        queue.clear();
         for (Thread t : copy) {
+            LockSupport.unpark(t);
             t.interrupt();
         }
         long deadline = System.currentTimeMillis() + 5_000;
@@ -203,15 +246,7 @@ public final class GoalExecutor implements Executor, AutoCloseable {
         public void run() {
             try {
                 while (true) {
-                    Runnable task;
-                    try {
-                        task = pool.take(this);
-                    } catch (InterruptedException e) {
-                        if (pool.closed) {
-                            return;
-                        }
-                        continue;
-                    }
+                    Runnable task = pool.take(this);
                     if (task == null) {
                         return;
                     }

@@ -4,8 +4,10 @@ import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Variable;
 
-import java.util.HashMap;
+import java.util.AbstractMap;
+import java.util.HashSet;
 import java.util.Map;
+import java.util.Set;
 
 /**
  * A predicate of a script (condition, effect, predicate value) with its variables resolved to
@@ -43,17 +45,54 @@ final class Template {
         if (vars.length == 0) {
             return predicate;
         }
-        Map<Variable, Symbol> m = null;
+        Symbol[] bound = null;
         for (int i = 0; i < vars.length; i++) {
             Object v = values[slots[i]];
             if (v != null) {
-                if (m == null) {
-                    m = new HashMap<>(vars.length * 2);
+                if (bound == null) {
+                    bound = new Symbol[vars.length];
                 }
-                m.put(vars[i], Values.toSymbol(v));
+                bound[i] = Values.toSymbol(v);
             }
         }
-        return m == null ? predicate : predicate.substitute(m);
+        return bound == null ? predicate : predicate.substitute(new SlotBindings(vars, bound));
+    }
+
+    /** A tiny read-only map over the template's variables (a linear scan beats hashing for a few). */
+    private static final class SlotBindings extends AbstractMap<Variable, Symbol> {
+        private final Variable[] keys;
+        private final Symbol[] values;
+
+        SlotBindings(Variable[] keys, Symbol[] values) {
+            this.keys = keys;
+            this.values = values;
+        }
+
+        @Override
+        public Symbol get(Object key) {
+            for (int i = 0; i < keys.length; i++) {
+                if (keys[i] == key || keys[i].equals(key)) {
+                    return values[i];
+                }
+            }
+            return null;
+        }
+
+        @Override
+        public boolean isEmpty() {
+            return false;
+        }
+
+        @Override
+        public Set<Map.Entry<Variable, Symbol>> entrySet() {
+            Set<Map.Entry<Variable, Symbol>> out = new HashSet<>();
+            for (int i = 0; i < keys.length; i++) {
+                if (values[i] != null) {
+                    out.add(new SimpleImmutableEntry<>(keys[i], values[i]));
+                }
+            }
+            return out;
+        }
     }
 
     /** Stores the values a solution gives to variables whose slots are still empty. */

@@ -15,6 +15,7 @@ public class Term extends Symbol {
     private final List<Symbol> args;
     private final boolean ground;
     private int hash;
+    private String functor;
 
     public Term(String name, Symbol... args) {
         this(name, Arrays.asList(args));
@@ -53,7 +54,12 @@ public class Term extends Symbol {
 
     /** {@code name/arity}, the key the belief and the action database index by. */
     public String getFunctor() {
-        return name + "/" + args.size();
+        String f = functor;
+        if (f == null) {
+            f = name + "/" + args.size();
+            functor = f;
+        }
+        return f;
     }
 
     @Override

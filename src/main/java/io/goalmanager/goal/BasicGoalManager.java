@@ -14,7 +14,8 @@ import org.apache.logging.log4j.ThreadContext;
 
 import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.ConcurrentSkipListMap;
+import java.util.Comparator;
+import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.RejectedExecutionException;
 import java.util.concurrent.atomic.AtomicLong;
@@ -30,7 +31,7 @@ public final class BasicGoalManager implements AutoCloseable {
     private final ExecutionEnvironment env;
     private final GoalResolver resolver;
     private final AtomicLong ids = new AtomicLong();
-    private final ConcurrentSkipListMap<Long, Goal> goals = new ConcurrentSkipListMap<>();
+    private final ConcurrentHashMap<Long, Goal> goals = new ConcurrentHashMap<>();
     private final List<GoalListener> listeners = new CopyOnWriteArrayList<>();
     private volatile boolean closed;
 
@@ -54,10 +55,10 @@ public final class BasicGoalManager implements AutoCloseable {
             throw new IllegalStateException("the goal manager is closed");
         }
         long id = ids.incrementAndGet();
-        Symbol actor = actorOf(goal);
+        GoalResolver.Signature sig = signatureOrNull(goal);
+        Symbol actor = sig != null ? sig.actor() : actorOf(goal);
         StateMachine state = type == ExecutionType.SIMULATE ? env.getState().copy() : env.getState();
-        ActionInterpreter interp = new ActionInterpreter(env, id, goal.toString(), state,
-                type == ExecutionType.SIMULATE, actor);
+        ActionInterpreter interp = new ActionInterpreter(env, id, goal, state, type == ExecutionType.SIMULATE, actor);
         Goal g = new Goal(id, goal, actor, type, interp);
         interp.setSuspendListener(new ActionInterpreter.SuspendListener() {
             @Override
@@ -77,11 +78,19 @@ public final class BasicGoalManager implements AutoCloseable {
         goals.put(id, g);
         changed(g);
         try {
-            env.getExecutor().execute(() -> run(g));
+            env.getExecutor().execute(() -> run(g, sig));
         } catch (RejectedExecutionException e) {
             finish(g, GoalStatus.CANCELED, ActionStatus.CANCEL, null);
         }
         return id;
+    }
+
+    /** The action call a goal stands for, or null for a state goal. */
+    private GoalResolver.Signature signatureOrNull(Predicate goal) {
+        if ((goal.getName().equals("goal") || goal.getName().equals("obs")) && goal.size() == 2) {
+            return null;
+        }
+        return resolver.signatureOf(goal, new Symbol(env.getAgentName()));
     }
 
     private Symbol actorOf(Predicate goal) {
@@ -89,13 +98,12 @@ public final class BasicGoalManager implements AutoCloseable {
                 && !goal.get(0).isVariable() && !(goal.get(0) instanceof Term)) {
             return goal.get(0);
         }
-        Symbol agent = new Symbol(env.getAgentName());
-        GoalResolver.Signature sig = resolver.signatureOf(goal, agent);
-        return sig != null ? sig.actor() : agent;
+        return new Symbol(env.getAgentName());
     }
 
-    private void run(Goal g) {
-        ThreadContext.put("goal", String.valueOf(g.getId()));
+    private void run(Goal g, GoalResolver.Signature sig) {
+        // the goal id reaches log lines through ThreadContext: set by the first line a goal logs
+        // (putting it for every goal would copy log4j's context map twice per goal)
         try {
             if (!g.start()) {
                 return;
@@ -105,7 +113,11 @@ public final class BasicGoalManager implements AutoCloseable {
             if (interp.isCancelRequested()) {
                 throw new CancelSignal();
             }
-            resolver.achieve(interp.getRootContext(), g.getPredicate(), g.getActor());
+            if (sig != null && env.getActionDatabase().getVersion() == sig.version()) {
+                interp.runAction(interp.getRootContext(), sig.entry(), sig.args(), sig.actor());
+            } else {
+                resolver.achieve(interp.getRootContext(), g.getPredicate(), g.getActor());
+            }
             finish(g, GoalStatus.SUCCEEDED, ActionStatus.SUCCESS, null);
         } catch (ActionFailure f) {
             finish(g, GoalStatus.FAILED, f.getStatus(), f.getCondition());
@@ -116,7 +128,9 @@ public final class BasicGoalManager implements AutoCloseable {
             finish(g, GoalStatus.FAILED, ActionStatus.FAIL, new Predicate("exception",
                     new Symbol(e.getClass().getName()), new Symbol(String.valueOf(e.getMessage()))));
         } finally {
-            ThreadContext.remove("goal");
+            if (ThreadContext.containsKey("goal")) {
+                ThreadContext.remove("goal");
+            }
         }
     }
 
@@ -209,8 +223,10 @@ public final class BasicGoalManager implements AutoCloseable {
 
     /** Every goal, in submission order. */
     public List<GoalInfo> getGoals() {
-        List<GoalInfo> out = new ArrayList<>(goals.size());
-        for (Goal g : goals.values()) {
+        List<Goal> list = new ArrayList<>(goals.values());
+        list.sort(Comparator.comparingLong(Goal::getId));
+        List<GoalInfo> out = new ArrayList<>(list.size());
+        for (Goal g : list) {
             out.add(g.info());
         }
         return out;

@@ -43,8 +43,11 @@ public final class GoalResolver implements GoalSolver {
         return selector;
     }
 
-    /** An action call a goal stands for: the entry, its actor and its input values. */
-    public record Signature(ActionEntry entry, Symbol actor, Object[] args) {
+    /**
+     * An action call a goal stands for: the entry, its actor and its input values, found when the
+     * Action Database was at {@code version}.
+     */
+    public record Signature(ActionEntry entry, Symbol actor, Object[] args, long version) {
     }
 
     /**
@@ -53,16 +56,17 @@ public final class GoalResolver implements GoalSolver {
      * null when {@code goal} is a state.
      */
     public Signature signatureOf(Predicate goal, Symbol actor) {
+        long version = db.getVersion();
         List<Symbol> args = goal.getArgs();
         if (!args.isEmpty() && !args.get(0).isVariable() && !(args.get(0) instanceof Term)) {
             Symbol who = args.get(0);
             ActionEntry e = db.lookup(goal.getName(), args.size() - 1, who.getName());
             if (e != null) {
-                return new Signature(e, who, args.subList(1, args.size()).toArray());
+                return new Signature(e, who, args.subList(1, args.size()).toArray(), version);
             }
         }
         ActionEntry e = db.lookup(goal.getName(), args.size(), actor.getName());
-        return e == null ? null : new Signature(e, actor, args.toArray());
+        return e == null ? null : new Signature(e, actor, args.toArray(), version);
     }
 
     @Override

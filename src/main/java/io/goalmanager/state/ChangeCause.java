@@ -9,9 +9,18 @@ public final class ChangeCause {
     public static final ChangeCause EXTERNAL = new ChangeCause(0, "external");
 
     private final long goalId;
-    private final String source;
+    private final Object source;
 
     public ChangeCause(long goalId, String source) {
+        this.goalId = goalId;
+        this.source = source;
+    }
+
+    /**
+     * A cause whose text is made only when asked for (from the supplier), so that recording a
+     * change costs no string building.
+     */
+    public ChangeCause(long goalId, java.util.function.Supplier<String> source) {
         this.goalId = goalId;
         this.source = source;
     }
@@ -23,11 +32,12 @@ public final class ChangeCause {
 
     /** The action (as it was called) or other source of the change. */
     public String getSource() {
-        return source;
+        return source instanceof java.util.function.Supplier
+                ? String.valueOf(((java.util.function.Supplier<?>) source).get()) : String.valueOf(source);
     }
 
     @Override
     public String toString() {
-        return goalId == 0 ? source : "goal " + goalId + ": " + source;
+        return goalId == 0 ? getSource() : "goal " + goalId + ": " + getSource();
     }
 }
