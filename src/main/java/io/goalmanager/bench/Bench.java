@@ -24,6 +24,8 @@ public final class Bench {
     static Map<String, Supplier<Benchmark>> benchmarks() {
         Map<String, Supplier<Benchmark>> m = new LinkedHashMap<>();
         m.put("belief", BeliefBenchmark::new);
+        m.put("interpreter", InterpreterBench::new);
+        m.put("goals", GoalsBench::new);
         return m;
     }
 

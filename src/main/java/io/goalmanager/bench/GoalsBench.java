@@ -18,7 +18,7 @@ import java.util.List;
  * goals/s; Jason 3.2.1 runs comparable goals at about 136,000/s here); and 2,000 goals that
  * each sleep 1 s at the same time (target: all done within 3 s, memory reported).
  */
-public final class GoalsBench {
+public final class GoalsBench implements Bench.Benchmark {
     private static final String SCRIPT = String.join("\n",
             "() = tick(Symbol ?n) {",
             "  conditions : {",
@@ -35,10 +35,20 @@ public final class GoalsBench {
 
     private static final Symbol SELF = new Symbol("self");
 
-    private GoalsBench() {
+    GoalsBench() {
     }
 
+    @Override
+    public void run(Report report) throws Exception {
+        measure(report, new String[0]);
+    }
+
+    /** Runs it alone: {@code [iterations-or-goals [runs [sleepers]]]}. */
     public static void main(String[] args) throws Exception {
+        measure(new Report(System.out), args);
+    }
+
+    static void measure(Report report, String[] args) throws Exception {
         int goals = args.length > 0 ? Integer.parseInt(args[0]) : 10_000;
         int runs = args.length > 1 ? Integer.parseInt(args[1]) : 7;
         int sleepers = args.length > 2 ? Integer.parseInt(args[2]) : 2_000;
@@ -49,11 +59,11 @@ public final class GoalsBench {
                 rates[r] = rate;
             }
         }
-        double median = BenchUtil.median(rates);
-        BenchUtil.print("goals.small_goals." + goals + ".goals_per_second", median, "goals/s");
-        BenchUtil.print("goals.small_goals.ratio_vs_target_150000", median / 150_000.0, "x");
-        BenchUtil.print("goals.small_goals.ratio_vs_jason_136000", median / 136_000.0, "x");
-        sleepingGoals(sleepers);
+        double median = Report.median(rates);
+        report.line("goals.small_goals." + goals + ".goals_per_second", median, "goals/s");
+        report.line("goals.small_goals.ratio_vs_target_150000", median / 150_000.0, "x");
+        report.line("goals.small_goals.ratio_vs_jason_136000", median / 136_000.0, "x");
+        sleepingGoals(report, sleepers);
     }
 
     private static GoalManagerImpl newManager() {
@@ -97,7 +107,7 @@ public final class GoalsBench {
         }
     }
 
-    private static void sleepingGoals(int n) throws IOException {
+    private static void sleepingGoals(Report report, int n) throws IOException {
         try (GoalManagerImpl gm = newManager()) {
             long[] ids = new long[n];
             long t0 = System.nanoTime();
@@ -116,12 +126,12 @@ public final class GoalsBench {
             }
             double seconds = (System.nanoTime() - t0) / 1e9;
             peakThreads = Math.max(peakThreads, ManagementFactory.getThreadMXBean().getPeakThreadCount());
-            BenchUtil.print("goals.sleeping_goals." + n + ".wall_time", seconds, "s");
-            BenchUtil.print("goals.sleeping_goals.ratio_vs_target_3s", seconds / 3.0, "x");
-            BenchUtil.print("goals.sleeping_goals.peak_threads", peakThreads, "threads");
-            BenchUtil.print("goals.sleeping_goals.peak_rss", peakRssMiB(), "MiB");
+            report.line("goals.sleeping_goals." + n + ".wall_time", seconds, "s");
+            report.line("goals.sleeping_goals.ratio_vs_target_3s", seconds / 3.0, "x");
+            report.line("goals.sleeping_goals.peak_threads", peakThreads, "threads");
+            report.line("goals.sleeping_goals.peak_rss", peakRssMiB(), "MiB");
             Runtime rt = Runtime.getRuntime();
-            BenchUtil.print("goals.sleeping_goals.heap_used_after", (rt.totalMemory() - rt.freeMemory()) / 1048576.0, "MiB");
+            report.line("goals.sleeping_goals.heap_used_after", (rt.totalMemory() - rt.freeMemory()) / 1048576.0, "MiB");
         }
     }
 

@@ -10,7 +10,7 @@ import java.lang.reflect.Method;
  * per iteration, against the same loop in Java calling the operator reflectively, in the same run.
  * Targets: at most 200 ns per iteration, and within 20x of the reflective Java loop.
  */
-public final class InterpreterBench {
+public final class InterpreterBench implements Bench.Benchmark {
     private static final String SCRIPT = String.join("\n",
             "() = count(int ?n) {",
             "  java.lang.Double !sum = 0.0;",
@@ -19,10 +19,20 @@ public final class InterpreterBench {
             "  }",
             "}");
 
-    private InterpreterBench() {
+    InterpreterBench() {
     }
 
+    @Override
+    public void run(Report report) throws Exception {
+        measure(report, new String[0]);
+    }
+
+    /** Runs it alone: {@code [iterations-or-goals [runs [sleepers]]]}. */
     public static void main(String[] args) throws Exception {
+        measure(new Report(System.out), args);
+    }
+
+    static void measure(Report report, String[] args) throws Exception {
         int n = args.length > 0 ? Integer.parseInt(args[0]) : 1_000_000;
         int runs = args.length > 1 ? Integer.parseInt(args[1]) : 7;
         try (GoalManagerImpl gm = GoalManagerImpl.builder().build()) {
@@ -38,14 +48,14 @@ public final class InterpreterBench {
                 asl[r] = runAsl(gm, n) / n;
                 java[r] = runJava(n) / n;
             }
-            double a = BenchUtil.median(asl);
-            double j = BenchUtil.median(java);
-            BenchUtil.print("interpreter.for_loop_op_plus.ns_per_iteration", a, "ns");
-            BenchUtil.print("interpreter.for_loop_op_plus.iterations_per_second", 1e9 / a, "it/s");
-            BenchUtil.print("interpreter.java_reflective_loop.ns_per_iteration", j, "ns");
-            BenchUtil.print("interpreter.ratio_vs_java_reflective", a / j, "x");
-            BenchUtil.print("interpreter.ratio_vs_target_200ns", a / 200.0, "x");
-            BenchUtil.print("interpreter.ratio_vs_jason_530ns", a / 530.0, "x");
+            double a = Report.median(asl);
+            double j = Report.median(java);
+            report.line("interpreter.for_loop_op_plus.ns_per_iteration", a, "ns");
+            report.line("interpreter.for_loop_op_plus.iterations_per_second", 1e9 / a, "it/s");
+            report.line("interpreter.java_reflective_loop.ns_per_iteration", j, "ns");
+            report.line("interpreter.ratio_vs_java_reflective", a / j, "x");
+            report.line("interpreter.ratio_vs_target_200ns", a / 200.0, "x");
+            report.line("interpreter.ratio_vs_jason_530ns", a / 530.0, "x");
         }
     }
 
