@@ -17,6 +17,7 @@ import io.goalmanager.fol.Predicate;
 import io.goalmanager.goal.ActionConstraints;
 import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.BasicGoalManager;
+import io.goalmanager.goal.BuiltinActions;
 import io.goalmanager.goal.ExecutionType;
 import io.goalmanager.goal.Goal;
 import io.goalmanager.goal.GoalInfo;
@@ -72,6 +73,7 @@ public final class GoalManagerImpl implements GoalManager {
         this.env = new ExecutionEnvironment("gm-" + agentName, db, ops, state, constraints, agentName, cl, b.maxDepth);
         ActionSelector selector = b.selector != null ? b.selector : new UtilitarianActionSelector();
         this.goals = new BasicGoalManager(env, new GoalResolver(db, constraints, selector));
+        registerComponent(new BuiltinActions(goals));
         db.addListener(new DatabaseListener() {
             @Override
             public void entryAdded(ActionEntry entry) {

@@ -65,9 +65,11 @@ public final class ComponentScanner {
                         + " ?arg0, ?arg1, ... and conditions naming ?" + "object will not bind (compile with javac -parameters)");
                 warnedNames = true;
             }
-            boolean passesActor = params.length > 0 && params[0].getName().equals("actor");
+            boolean passesContext = params.length > 0 && params[0].getType() == CallContext.class;
+            int first = passesContext ? 1 : 0;
+            boolean passesActor = params.length > first && params[first].getName().equals("actor");
             List<Role> inputs = new ArrayList<>();
-            for (int i = passesActor ? 1 : 0; i < params.length; i++) {
+            for (int i = first + (passesActor ? 1 : 0); i < params.length; i++) {
                 inputs.add(new Role("?" + params[i].getName(), new TypeRef(params[i].getType(),
                         params[i].getType().getName()), null, null));
             }
@@ -113,7 +115,7 @@ public final class ComponentScanner {
                 }
             }
             entries.add(new PrimitiveEntry(component, m, inputs, returns, conditions, effects, observes,
-                    passesActor, observer, agent));
+                    passesActor, passesContext, observer, agent));
         }
         return new Scan(entries, warnings);
     }

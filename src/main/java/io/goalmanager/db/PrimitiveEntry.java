@@ -13,16 +13,18 @@ public final class PrimitiveEntry extends ActionEntry {
     private final Object component;
     private final Method method;
     private final boolean passesActor;
+    private final boolean passesContext;
     private final boolean observer;
 
     public PrimitiveEntry(Object component, Method method, List<Role> inputs, List<Role> returns,
                           List<ConditionClause> conditions, List<EffectSpec> effects, List<Predicate> observes,
-                          boolean passesActor, boolean observer, String agent) {
+                          boolean passesActor, boolean passesContext, boolean observer, String agent) {
         super(method.getName(), null, inputs, returns, conditions, effects, 0.0, 0.0, 0.0, 1.0, 0L, List.of(),
                 observes, List.of(), component.getClass().getName(), agent);
         this.component = component;
         this.method = method;
         this.passesActor = passesActor;
+        this.passesContext = passesContext;
         this.observer = observer;
     }
 
@@ -38,6 +40,14 @@ public final class PrimitiveEntry extends ActionEntry {
     /** True when the method's first parameter, named {@code actor}, receives the actor. */
     public boolean passesActor() {
         return passesActor;
+    }
+
+    /**
+     * True when the method's first parameter is a {@link CallContext}: it runs on the goal's thread,
+     * also in simulations.
+     */
+    public boolean passesContext() {
+        return passesContext;
     }
 
     /** True when the method is an observer ({@code List<Map<Variable,Symbol>> m(Term)}). */

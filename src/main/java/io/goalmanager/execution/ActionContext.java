@@ -17,7 +17,7 @@ import java.util.Random;
  * was compiled), its actor, its caller, and the signals that stop it (cancel, suspend, timeout,
  * violated overall conditions). Statements call {@link #checkpoint()} before every step.
  */
-public final class ActionContext implements OperatorContext {
+public final class ActionContext implements OperatorContext, io.goalmanager.db.CallContext {
     final ActionInterpreter interp;
     final ActionContext parent;
     final ActionEntry entry;
@@ -52,8 +52,24 @@ public final class ActionContext implements OperatorContext {
     }
 
     /** The actor of this context: {@code ?actor}. */
+    @Override
     public Symbol getActor() {
         return actor;
+    }
+
+    @Override
+    public io.goalmanager.state.StateMachine getState() {
+        return interp.state;
+    }
+
+    @Override
+    public long getGoalId() {
+        return interp.goalId;
+    }
+
+    @Override
+    public boolean isSimulation() {
+        return interp.simulate;
     }
 
     /** The action this context runs, or null for a goal's root context. */

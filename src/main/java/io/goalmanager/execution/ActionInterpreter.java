@@ -622,6 +622,9 @@ public final class ActionInterpreter {
         Object[] javaArgs = new Object[types.length];
         int k = 0;
         try {
+            if (p.passesContext()) {
+                javaArgs[k++] = ctx;
+            }
             if (p.passesActor()) {
                 javaArgs[k] = Values.convert(actor, types[k]);
                 k++;
@@ -635,6 +638,9 @@ public final class ActionInterpreter {
         }
         if (k < types.length) {
             throw new ActionFailure(ActionStatus.FAIL_NOTFOUND, new Predicate("missingArgument", new Symbol(p.getName())));
+        }
+        if (p.passesContext()) {
+            return callInline(p, javaArgs);
         }
         if (simulate) {
             return defaultValue(m.getReturnType());
@@ -668,6 +674,24 @@ public final class ActionInterpreter {
         } catch (RuntimeException e) {
             f.cancel(true); // cancelled, timed out, or overall conditions violated: stop the primitive
             throw e;
+        }
+    }
+
+    /** A context primitive (a built-in action): called on this thread, quick by contract. */
+    private static Object callInline(PrimitiveEntry p, Object[] javaArgs) {
+        try {
+            return p.getMethod().invoke(p.getComponent(), javaArgs);
+        } catch (InvocationTargetException e) {
+            Throwable cause = e.getCause();
+            if (cause instanceof ActionFailure) {
+                throw (ActionFailure) cause;
+            }
+            if (cause instanceof CancelSignal) {
+                throw (CancelSignal) cause;
+            }
+            throw ActionFailure.exception(cause);
+        } catch (IllegalAccessException e) {
+            throw ActionFailure.exception(e);
         }
     }
 

@@ -1,0 +1,98 @@
+package io.goalmanager.goal;
+
+import io.goalmanager.annotations.Action;
+import io.goalmanager.db.CallContext;
+import io.goalmanager.fol.Predicate;
+import io.goalmanager.fol.Symbol;
+import io.goalmanager.fol.Term;
+import io.goalmanager.fol.Variable;
+import io.goalmanager.state.ChangeCause;
+
+import java.util.List;
+import java.util.Map;
+
+/**
+ * Actions every Goal Manager offers its scripts (as DIARC's does): reading and changing the
+ * belief of the goal's state, and submitting and watching other goals. The belief actions act on
+ * the calling goal's state, so they work in simulations too.
+ *
+ * <pre>
+ * act:assertBelief(door(open));   !ok = act:querySupport(at(?actor, kitchen));
+ * !answers = act:queryBelief(at(X, Y));   !id = act:submitGoal(at(robot2, hallway));
+ * </pre>
+ */
+public final class BuiltinActions {
+    private final BasicGoalManager goals;
+
+    public BuiltinActions(BasicGoalManager goals) {
+        this.goals = goals;
+    }
+
+    /** Adds a fact to the goal's state. */
+    @Action
+    public void assertBelief(CallContext ctx, Term fact) {
+        ctx.getState().assertFact(fact, new ChangeCause(ctx.getGoalId(), "assertBelief(" + fact + ")"));
+    }
+
+    /** Removes a fact (with variables: every matching fact). */
+    @Action
+    public void retractBelief(CallContext ctx, Term fact) {
+        ctx.getState().retractFact(fact, new ChangeCause(ctx.getGoalId(), "retractBelief(" + fact + ")"));
+    }
+
+    /** True when the query holds in the goal's state. */
+    @Action
+    public boolean querySupport(CallContext ctx, Term query) {
+        return ctx.getState().holds(query);
+    }
+
+    /** Every solution of the query: a list of bindings of its variables. */
+    @Action
+    public List<Map<Variable, Symbol>> queryBelief(CallContext ctx, Term query) {
+        return ctx.getState().query(query);
+    }
+
+    /** Submits another goal (simulated when the caller is); returns its id. */
+    @Action
+    public long submitGoal(CallContext ctx, Predicate goal) {
+        return goals.submit(goal, ctx.isSimulation() ? ExecutionType.SIMULATE : ExecutionType.ACT);
+    }
+
+    /** Waits until the goal ends or the timeout (ms) passes; its status then. */
+    @Action
+    public GoalStatus joinOnGoal(long goalId, long timeoutMillis) {
+        return goals.join(goalId, timeoutMillis);
+    }
+
+    @Action
+    public boolean cancelGoal(long goalId) {
+        return goals.cancel(goalId);
+    }
+
+    @Action
+    public boolean suspendGoal(long goalId) {
+        return goals.suspend(goalId);
+    }
+
+    @Action
+    public boolean resumeGoal(long goalId) {
+        return goals.resume(goalId);
+    }
+
+    @Action
+    public GoalStatus getGoalStatus(long goalId) {
+        return goals.getGoalStatus(goalId);
+    }
+
+    @Action
+    public io.goalmanager.goal.ActionStatus getActionStatus(long goalId) {
+        return goals.getActionStatus(goalId);
+    }
+
+    /** The fail condition of an ended goal, or null. */
+    @Action
+    public Term getGoalFailCondition(long goalId) {
+        Goal g = goals.getGoal(goalId);
+        return g == null ? null : g.getFailCondition();
+    }
+}
