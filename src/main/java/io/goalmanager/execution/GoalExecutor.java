@@ -68,7 +68,7 @@ public final class GoalExecutor implements Executor, AutoCloseable {
             return;
         }
         synchronized (this) {
-            if (workers - blocked - starting < coreWorkers && workers < maxWorkers && !closed) {
+            if (workers - blocked < coreWorkers && workers < maxWorkers && !closed) {
                 startWorker(); // too few runnable workers: the others are blocked (or none yet)
             }
         }
