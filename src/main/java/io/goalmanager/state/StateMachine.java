@@ -157,7 +157,8 @@ public class StateMachine implements AutoCloseable {
         try {
             belief.loadProlog(file);
         } catch (IOException e) {
-            throw new UncheckedIOException("cannot read " + file + ": " + e.getMessage(), e);
+            String why = e instanceof java.nio.file.NoSuchFileException ? "no such file" : e.getMessage();
+            throw new UncheckedIOException("cannot read " + file + ": " + why, e);
         }
     }
 
