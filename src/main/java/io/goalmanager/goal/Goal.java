@@ -84,11 +84,14 @@ public final class Goal {
             return ActionStatus.INITIALIZED;
         }
         List<ContextRecord> top = interpreter.getRoot().getChildren();
-        if (top.isEmpty()) {
-            return ActionStatus.INITIALIZED;
+        for (int i = top.size() - 1; i >= 0; i--) {
+            ContextRecord r = top.get(i);
+            if (r.getKind() == ContextRecord.Kind.ACTION) {
+                ActionStatus s = r.getStatus();
+                return status == GoalStatus.SUSPENDED && !s.isTerminated() ? ActionStatus.SUSPEND : s;
+            }
         }
-        ActionStatus s = top.get(top.size() - 1).getStatus();
-        return status == GoalStatus.SUSPENDED && !s.isTerminated() ? ActionStatus.SUSPEND : s;
+        return status == GoalStatus.SUSPENDED ? ActionStatus.SUSPEND : ActionStatus.INITIALIZED;
     }
 
     public GoalInfo info() {
