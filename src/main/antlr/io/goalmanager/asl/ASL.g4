@@ -108,7 +108,8 @@ actorPrefix : GVAR | LVAR | STRING | ident ;
 
 callKind : ACT | OP | TSC | GOAL | OBS | STATE ;
 
-callName : ident | opSymbol ;
+// A variable as the name holds the whole predicate: goal:!state; (DIARC scripts build goals at run time).
+callName : ident | opSymbol | variable ;
 
 opSymbol : '+' | '-' | '*' | '/' | '%' | '++' | '--' | '==' | '!=' | '!' | '||' | '&&'
          | '<' | '<=' | '>' | '>=' | '+=' | '-=' | '*=' | '/=' ;
@@ -231,6 +232,10 @@ BAD_STRING : '"' ( '\\' . | ~["\\] )* ;
 
 LINE_COMMENT : '//' ~[\r\n]* -> skip ;
 BLOCK_COMMENT : '/*' .*? '*/' -> skip ;
+
+// A block comment that is never closed: it can only match when no '*/' follows, so a closed comment
+// is always the (shorter) BLOCK_COMMENT. Reported by the loader as unterminated.
+BAD_COMMENT : '/*' ( ~'*' | '*'+ ~[*/] )* '*'* EOF ;
 WS : [ \t\r\n\f]+ -> skip ;
 
 SEMI : ';' ;

@@ -53,6 +53,11 @@ import java.util.Set;
  */
 public final class AslLoader {
     private static final Set<String> SETTINGS = Set.of("benefit", "cost", "minurg", "maxurg", "timeout");
+    /** Packages whose classes an unknown simple type name most likely meant. */
+    private static final List<String> HINT_PACKAGES = List.of("java.util.", "java.util.concurrent.", "java.io.");
+
+    private static final List<String> STATUS_NAMES =
+            java.util.Arrays.stream(ActionStatus.values()).map(Enum::name).toList();
 
     private final ClassLoader classLoader;
     private final java.util.function.Predicate<String> knownOperator;
@@ -121,11 +126,45 @@ public final class AslLoader {
         }
     }
 
+    /** {@code ", did you mean X?"} for the closest known name within two edits, else "". */
+    static String didYouMean(String name, java.util.Collection<String> known) {
+        String best = null;
+        int bestDistance = 3;
+        for (String k : known) {
+            int d = editDistance(name.toLowerCase(java.util.Locale.ROOT), k.toLowerCase(java.util.Locale.ROOT));
+            if (d < bestDistance) {
+                bestDistance = d;
+                best = k;
+            }
+        }
+        return best == null ? "" : ", did you mean " + best + "?";
+    }
+
+    private static int editDistance(String a, String b) {
+        int[] prev = new int[b.length() + 1];
+        int[] cur = new int[b.length() + 1];
+        for (int j = 0; j <= b.length(); j++) {
+            prev[j] = j;
+        }
+        for (int i = 1; i <= a.length(); i++) {
+            cur[0] = i;
+            for (int j = 1; j <= b.length(); j++) {
+                int sub = prev[j - 1] + (a.charAt(i - 1) == b.charAt(j - 1) ? 0 : 1);
+                cur[j] = Math.min(sub, Math.min(prev[j] + 1, cur[j - 1] + 1));
+            }
+            int[] t = prev;
+            prev = cur;
+            cur = t;
+        }
+        return prev[b.length()];
+    }
+
     /** Turns one parse tree into definitions, collecting semantic problems. */
     private final class Builder {
         final String source;
         final List<AslProblem> problems = new ArrayList<>();
         final TypeResolver types = new TypeResolver(classLoader);
+        final Set<String> failedImports = new HashSet<>();
         // per action: names that are defined somewhere, and reads to check against them
         Set<String> defined;
         List<Object[]> reads;
@@ -162,6 +201,8 @@ public final class AslLoader {
                 String alias = imp.ident() == null ? null : imp.ident().getText();
                 if (!types.addImport(name, alias)) {
                     error(imp.qualifiedName(), "unknown class '" + name + "' in import");
+                    // uses of the name are not reported again: the import error says it all
+                    failedImports.add(alias != null ? alias : name.substring(name.lastIndexOf('.') + 1));
                 }
             }
             List<ActionDefinition> defs = new ArrayList<>();
@@ -299,7 +340,9 @@ public final class AslLoader {
             String name = ctx.qualifiedName().getText();
             Class<?> c = types.resolve(name);
             if (c == null) {
-                error(ctx, "unknown type '" + name + "'" + hintFor(name));
+                if (!failedImports.contains(name)) {
+                    error(ctx, "unknown type '" + name + "'" + hintFor(name));
+                }
                 return null;
             }
             if (ctx.typeArgs() != null) {
@@ -315,16 +358,22 @@ public final class AslLoader {
         }
 
         String hintFor(String name) {
-            if (name.indexOf('.') < 0 && Character.isUpperCase(name.charAt(0))) {
-                return " (import it, or write its full name such as java.util." + name + ")";
+            if (name.indexOf('.') >= 0 || !Character.isUpperCase(name.charAt(0))) {
+                return "";
             }
-            return "";
+            for (String pkg : HINT_PACKAGES) {
+                if (types.resolve(pkg + name) != null) {
+                    return " (import " + pkg + name + ", or write the full name)";
+                }
+            }
+            return " (import it, or write its full name with the package)";
         }
 
         void setting(SettingContext s, Map<String, Double> settings) {
             String name = s.ident().getText();
             if (!SETTINGS.contains(name)) {
-                error(s.ident(), "unknown setting '" + name + "' (expected benefit, cost, minurg, maxurg or timeout)");
+                error(s.ident(), "unknown setting '" + name + "'" + didYouMean(name, SETTINGS)
+                        + " (the settings are benefit, cost, minurg, maxurg and timeout)");
                 return;
             }
             double v;
@@ -332,6 +381,10 @@ public final class AslLoader {
                 v = Double.parseDouble(stripSuffix(s.NUMBER().getText()));
             } catch (NumberFormatException e) {
                 error(s.NUMBER().getSymbol(), "malformed number " + s.NUMBER().getText());
+                return;
+            }
+            if (Double.isInfinite(v)) {
+                error(s.NUMBER().getSymbol(), "number " + s.NUMBER().getText() + " is too large");
                 return;
             }
             if (name.equals("timeout") && (v < 0 || v != Math.rint(v))) {
@@ -603,7 +656,8 @@ public final class AslLoader {
                 status = cc.ident().getText();
                 ActionStatus s = ActionStatus.byName(status);
                 if (s == null) {
-                    error(cc.ident(), "unknown action status '" + status + "' in catch (expected FAIL, FAIL_PRECONDITIONS, ...)");
+                    error(cc.ident(), "unknown action status '" + status + "' in catch" + didYouMean(status, STATUS_NAMES)
+                            + " (expected FAIL, FAIL_PRECONDITIONS, ...)");
                 } else if (!s.isFailure() && s != ActionStatus.CANCEL) {
                     error(cc.ident(), "catch(" + status + ") never runs: only failures (and CANCEL) are caught");
                 }
@@ -621,7 +675,8 @@ public final class AslLoader {
                 String s = v.getText();
                 ActionStatus status = ActionStatus.byName(s);
                 if (status == null) {
-                    error(v, "unknown action status '" + s + "' in exit (expected SUCCESS, FAIL, FAIL_PRECONDITIONS, ...)");
+                    error(v, "unknown action status '" + s + "' in exit" + didYouMean(s, STATUS_NAMES)
+                            + " (expected SUCCESS, FAIL, FAIL_PRECONDITIONS, ...)");
                 }
                 return new Expr.Literal(new Symbol(s));
             }
@@ -710,7 +765,22 @@ public final class AslLoader {
             if (actor != null && kind == CallKind.OP) {
                 error(a, "an operator call op: takes no actor prefix");
             }
-            String name = c.callName().getText();
+            String name;
+            if (c.callName().variable() != null) {
+                // goal:!state / obs:?p: the variable holds the predicate to pursue or observe
+                VariableContext nv = c.callName().variable();
+                name = varName(nv);
+                reads.add(new Object[] {name, nv.getStart()});
+                if (kind != CallKind.GOAL && kind != CallKind.OBS) {
+                    error(nv, "the name of an " + kind.keyword() + ": call cannot be a variable"
+                            + " (a predicate held in a variable is pursued with goal:" + name + ")");
+                } else if (!c.value().isEmpty()) {
+                    error(c.value(0), kind.keyword() + ":" + name + " takes no arguments: " + name
+                            + " holds the whole predicate");
+                }
+            } else {
+                name = c.callName().getText();
+            }
             List<Expr> args = new ArrayList<>();
             for (ValueContext v : c.value()) {
                 args.add(value(v));
@@ -779,15 +849,25 @@ public final class AslLoader {
                     return Long.parseLong(digits);
                 }
                 if (last == 'f') {
-                    return Float.parseFloat(digits);
+                    float f = Float.parseFloat(digits);
+                    if (Float.isInfinite(f)) {
+                        error(t, "number " + text + " is too large for a float");
+                        return 0f;
+                    }
+                    return f;
                 }
                 if (last == 'd' || digits.contains(".") || digits.contains("e") || digits.contains("E")) {
-                    return Double.parseDouble(digits);
+                    double d = Double.parseDouble(digits);
+                    if (Double.isInfinite(d)) {
+                        error(t, "number " + text + " is too large for a double");
+                        return 0.0;
+                    }
+                    return d;
                 }
                 long l = Long.parseLong(digits);
                 return l >= Integer.MIN_VALUE && l <= Integer.MAX_VALUE ? (Object) (int) l : (Object) l;
             } catch (NumberFormatException e) {
-                error(t, "malformed number " + text);
+                error(t, "number " + text + " is malformed or too large (a long holds at most 19 digits)");
                 return 0;
             }
         }

@@ -62,6 +62,9 @@ final class SyntaxErrors extends BaseErrorListener {
         if (type == ASLLexer.BAD_STRING) {
             return "unterminated string (no closing \")";
         }
+        if (type == ASLLexer.BAD_COMMENT) {
+            return "unterminated comment (no closing */)";
+        }
         if (type == ASLLexer.UNEXPECTED) {
             return "unexpected character '" + token.getText() + "'";
         }
