@@ -43,6 +43,19 @@ final class SyntaxErrors extends BaseErrorListener {
             return;
         }
         int column = charPositionInLine + 1;
+        Token previous = null;
+        if (msg.startsWith("missing ") && recognizer instanceof Parser) {
+            // a missing ';' or ')' belongs right after the token before it, not on the next line
+            previous = ((Parser) recognizer).getInputStream().LT(-1);
+            if (previous != null && previous.getType() != Token.EOF && previous.getText() != null) {
+                String t = previous.getText();
+                int nl = t.lastIndexOf('\n');
+                line = previous.getLine() + (int) t.chars().filter(ch -> ch == '\n').count();
+                column = nl < 0 ? previous.getCharPositionInLine() + t.length() + 1 : t.length() - nl;
+            } else {
+                previous = null;
+            }
+        }
         if (line == lastLine && column == lastColumn) {
             return; // one message per position
         }
@@ -50,14 +63,14 @@ final class SyntaxErrors extends BaseErrorListener {
         lastColumn = column;
         String text;
         if (offendingSymbol instanceof Token && recognizer instanceof Parser) {
-            text = describe((Parser) recognizer, (Token) offendingSymbol, msg, e);
+            text = describe((Parser) recognizer, (Token) offendingSymbol, previous, msg, e);
         } else {
             text = msg;
         }
         problems.add(new AslProblem(source, line, column, AslProblem.Severity.ERROR, text));
     }
 
-    private static String describe(Parser parser, Token token, String msg, RecognitionException e) {
+    private static String describe(Parser parser, Token token, Token previous, String msg, RecognitionException e) {
         int type = token.getType();
         if (type == ASLLexer.BAD_STRING) {
             return "unterminated string (no closing \")";
@@ -73,7 +86,8 @@ final class SyntaxErrors extends BaseErrorListener {
             // "missing ';' at '}'"
             int at = msg.lastIndexOf(" at ");
             String what = at > 0 ? msg.substring("missing ".length(), at) : msg.substring("missing ".length());
-            return "missing " + friendly(what) + " before " + found;
+            return previous != null ? "missing " + friendly(what) + " after " + show(previous)
+                    : "missing " + friendly(what) + " before " + found;
         }
         IntervalSet expected = null;
         if (e instanceof InputMismatchException || e instanceof NoViableAltException) {
