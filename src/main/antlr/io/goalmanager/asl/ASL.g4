@@ -46,13 +46,15 @@ setting : ident '=' NUMBER ';' ;
 
 conditionsBlock : CONDITIONS ':' '{' conditionItem* '}' ;
 
-conditionItem : condition | orBlock ;
+conditionItem : orBlock | condition ;
 
 orBlock : OR ':' '{' condition* '}' ;
 
 condition : conditionKind observeFlag? ':' predicate ';' ;
 
-conditionKind : PRE | OVERALL | OBLIGATION ;
+// pre, overall or obligation; any other name is reported by the loader (with a suggestion), which
+// reads better than a syntax error and does not derail the rest of the file.
+conditionKind : ident ;
 
 observeFlag : TRUE | FALSE | OBS | INFER ;
 
@@ -60,7 +62,8 @@ effectsBlock : EFFECTS ':' '{' effect* '}' ;
 
 effect : effectKind observeFlag? ':' predicate ';' ;
 
-effectKind : ALWAYS | SUCCESS | FAILURE | NONPERF ;
+// always, success, failure or nonperf; other names are reported by the loader.
+effectKind : ident ;
 
 locksDecl : LOCKS ':' ident (',' ident)* ';' ;
 

@@ -25,7 +25,6 @@ import io.goalmanager.goal.ActionStatus;
 import org.antlr.v4.runtime.BailErrorStrategy;
 import org.antlr.v4.runtime.CharStreams;
 import org.antlr.v4.runtime.CommonTokenStream;
-import org.antlr.v4.runtime.DefaultErrorStrategy;
 import org.antlr.v4.runtime.ParserRuleContext;
 import org.antlr.v4.runtime.Token;
 import org.antlr.v4.runtime.atn.PredictionMode;
@@ -53,6 +52,8 @@ import java.util.Set;
  */
 public final class AslLoader {
     private static final Set<String> SETTINGS = Set.of("benefit", "cost", "minurg", "maxurg", "timeout");
+    private static final List<String> CONDITION_KINDS = List.of("pre", "overall", "obligation");
+    private static final List<String> EFFECT_TYPES = List.of("always", "success", "failure", "nonperf");
     /** Packages whose classes an unknown simple type name most likely meant. */
     private static final List<String> HINT_PACKAGES = List.of("java.util.", "java.util.concurrent.", "java.io.");
 
@@ -120,7 +121,7 @@ public final class AslLoader {
             tokens.seek(0);
             parser.reset();
             parser.addErrorListener(syntax);
-            parser.setErrorHandler(new DefaultErrorStrategy());
+            parser.setErrorHandler(new AslErrorStrategy());
             parser.getInterpreter().setPredictionMode(PredictionMode.LL);
             return parser.script();
         }
@@ -250,8 +251,11 @@ public final class AslLoader {
                     conditions(item.conditionsBlock(), conditions);
                 } else if (item.effectsBlock() != null) {
                     for (EffectContext e : item.effectsBlock().effect()) {
-                        effects.add(new EffectSpec(effectType(e.effectKind()), predicate(e.predicate()),
-                                observability(e.observeFlag()), false));
+                        EffectType type = effectType(e.effectKind());
+                        Predicate p = predicate(e.predicate());
+                        if (type != null) {
+                            effects.add(new EffectSpec(type, p, observability(e.observeFlag()), false));
+                        }
                     }
                 } else if (item.locksDecl() != null) {
                     for (IdentContext id : item.locksDecl().ident()) {
@@ -400,8 +404,11 @@ public final class AslLoader {
             for (ConditionItemContext item : block.conditionItem()) {
                 if (item.condition() != null) {
                     ConditionContext c = item.condition();
-                    out.add(new ConditionClause(conditionType(c.conditionKind()),
-                            List.of(new ConditionAtom(predicate(c.predicate()), observability(c.observeFlag())))));
+                    ConditionType kind = conditionType(c.conditionKind());
+                    ConditionAtom atom = new ConditionAtom(predicate(c.predicate()), observability(c.observeFlag()));
+                    if (kind != null) {
+                        out.add(new ConditionClause(kind, List.of(atom)));
+                    }
                 } else {
                     OrBlockContext or = item.orBlock();
                     List<ConditionContext> cs = or.condition();
@@ -409,42 +416,60 @@ public final class AslLoader {
                         error(or, "an or block needs at least two conditions (it has " + cs.size() + ")");
                         continue;
                     }
-                    ConditionType kind = conditionType(cs.get(0).conditionKind());
+                    ConditionType kind = null;
                     List<ConditionAtom> atoms = new ArrayList<>();
                     for (ConditionContext c : cs) {
                         ConditionType k = conditionType(c.conditionKind());
-                        if (k != kind) {
+                        if (kind == null) {
+                            kind = k;
+                        } else if (k != null && k != kind) {
                             error(c, "an or block cannot mix " + kind.name().toLowerCase() + " and "
                                     + k.name().toLowerCase() + " conditions");
                         }
                         atoms.add(new ConditionAtom(predicate(c.predicate()), observability(c.observeFlag())));
                     }
-                    out.add(new ConditionClause(kind, atoms));
+                    if (kind != null) {
+                        out.add(new ConditionClause(kind, atoms));
+                    }
                 }
             }
         }
 
+        /** The kind of a condition, or null (reported) when the name is not one. */
         ConditionType conditionType(ConditionKindContext k) {
-            if (k.OVERALL() != null) {
-                return ConditionType.OVERALL;
+            String name = k.getText();
+            switch (name) {
+                case "pre":
+                    return ConditionType.PRE;
+                case "overall":
+                    return ConditionType.OVERALL;
+                case "obligation":
+                    return ConditionType.OBLIGATION;
+                default:
+                    error(k, "unknown condition kind '" + name + "'" + didYouMean(name, CONDITION_KINDS)
+                            + " (conditions are pre, overall and obligation; what an action brings about is"
+                            + " written in its effects)");
+                    return null;
             }
-            if (k.OBLIGATION() != null) {
-                return ConditionType.OBLIGATION;
-            }
-            return ConditionType.PRE;
         }
 
+        /** The type of an effect, or null (reported) when the name is not one. */
         EffectType effectType(EffectKindContext k) {
-            if (k.ALWAYS() != null) {
-                return EffectType.ALWAYS;
+            String name = k.getText();
+            switch (name) {
+                case "always":
+                    return EffectType.ALWAYS;
+                case "success":
+                    return EffectType.SUCCESS;
+                case "failure":
+                    return EffectType.FAILURE;
+                case "nonperf":
+                    return EffectType.NONPERF;
+                default:
+                    error(k, "unknown effect type '" + name + "'" + didYouMean(name, EFFECT_TYPES)
+                            + " (the effect types are always, success, failure and nonperf)");
+                    return null;
             }
-            if (k.FAILURE() != null) {
-                return EffectType.FAILURE;
-            }
-            if (k.NONPERF() != null) {
-                return EffectType.NONPERF;
-            }
-            return EffectType.SUCCESS;
         }
 
         Observability observability(ObserveFlagContext f) {

@@ -646,8 +646,8 @@ public final class AslWriter {
             sb.append(ident(name, "typed constant")).append(':').append(ident(s.getType(), "semantic type"));
             return;
         }
-        if (isQualifiedName(name) && !isPrologVariable(name)) {
-            sb.append(name);
+        if (isQualifiedName(name) && !isPrologVariable(name) || name.equals("true") || name.equals("false")) {
+            sb.append(name); // inside a predicate a bare true/false is the constant of that name
         } else if (NUMBER.matcher(name).matches() && name.equals(numberSymbolName(name))) {
             sb.append(name);
         } else {

@@ -4,11 +4,13 @@ import org.antlr.v4.runtime.BaseErrorListener;
 import org.antlr.v4.runtime.InputMismatchException;
 import org.antlr.v4.runtime.NoViableAltException;
 import org.antlr.v4.runtime.Parser;
+import org.antlr.v4.runtime.ParserRuleContext;
 import org.antlr.v4.runtime.RecognitionException;
 import org.antlr.v4.runtime.Recognizer;
 import org.antlr.v4.runtime.Token;
 import org.antlr.v4.runtime.Vocabulary;
 import org.antlr.v4.runtime.misc.IntervalSet;
+import org.antlr.v4.runtime.tree.TerminalNode;
 
 import java.util.ArrayList;
 import java.util.LinkedHashSet;
@@ -81,6 +83,13 @@ final class SyntaxErrors extends BaseErrorListener {
         if (type == ASLLexer.UNEXPECTED) {
             return "unexpected character '" + token.getText() + "'";
         }
+        if (type == Token.EOF) {
+            Token open = unclosedBrace(parser.getContext());
+            if (open != null) {
+                return "unexpected end of file: the { at " + open.getLine() + ":" + (open.getCharPositionInLine() + 1)
+                        + " is never closed";
+            }
+        }
         String found = show(token);
         if (msg.startsWith("missing ")) {
             // "missing ';' at '}'"
@@ -89,6 +98,21 @@ final class SyntaxErrors extends BaseErrorListener {
             return previous != null ? "missing " + friendly(what) + " after " + show(previous)
                     : "missing " + friendly(what) + " before " + found;
         }
+        ParserRuleContext ctx = parser.getContext();
+        if (e instanceof NoViableAltException) {
+            Token start = ((NoViableAltException) e).getStartToken();
+            String orphan = start == null ? null : orphan(start.getType());
+            if (orphan != null && isStatementLevel(ctx)) {
+                return orphan;
+            }
+            if (start != null && start.getTokenIndex() != token.getTokenIndex() && token.getTokenIndex() > 0) {
+                // the alternatives were told apart only at this token: what could start the construct
+                // says nothing useful here, the token before it does
+                Token before = parser.getInputStream().get(token.getTokenIndex() - 1);
+                String hint = hintFor(ctx);
+                return "unexpected " + found + " after " + show(before) + (hint == null ? "" : ", expected " + hint);
+            }
+        }
         IntervalSet expected = null;
         if (e instanceof InputMismatchException || e instanceof NoViableAltException) {
             expected = e.getExpectedTokens();
@@ -96,7 +120,73 @@ final class SyntaxErrors extends BaseErrorListener {
             expected = parser.getExpectedTokens();
         }
         String want = expected == null ? null : expectation(expected, parser.getVocabulary());
+        if (want != null && (ctx instanceof ASLParser.RoleContext || ctx instanceof ASLParser.RoleNameContext)) {
+            want = "the role's name such as ?x after its type";
+        } else if (want != null && want.contains("a name")
+                && (ctx instanceof ASLParser.ActionDefContext || ctx instanceof ASLParser.RoleListContext)) {
+            want = want.replace("a name", "a role such as Symbol ?x");
+        } else if (ctx instanceof ASLParser.ScriptContext && token.getType() == ASLLexer.RBRACE) {
+            return "unexpected '}' outside any action (one '}' too many, or an earlier error ended the action)";
+        } else if (want != null && ctx instanceof ASLParser.ScriptContext && want.contains("'('")) {
+            want += " (an action starts with its return roles: () = name(...) { ... })";
+        } else if (want != null && want.contains("a name")) {
+            if (ctx instanceof ASLParser.EffectsBlockContext) {
+                want = want.replace("a name", "an effect such as success : done(?x);");
+            } else if (ctx instanceof ASLParser.ConditionsBlockContext || ctx instanceof ASLParser.OrBlockContext) {
+                want = want.replace("a name", "a condition such as pre : ready(?actor);");
+            }
+        }
         return "unexpected " + found + (want == null ? "" : ", expected " + want);
+    }
+
+    /** The message for a statement that starts with a word that only continues another one. */
+    private static String orphan(int tokenType) {
+        switch (tokenType) {
+            case ASLLexer.CATCH:
+                return "catch must follow a try block";
+            case ASLLexer.FINALLY:
+                return "finally must follow a try block or its catch blocks";
+            case ASLLexer.ELSE:
+            case ASLLexer.ELSEIF:
+                return "else and elseif must follow an if block";
+            default:
+                return null;
+        }
+    }
+
+    private static boolean isStatementLevel(ParserRuleContext ctx) {
+        return ctx instanceof ASLParser.StatementContext || ctx instanceof ASLParser.ItemContext
+                || ctx instanceof ASLParser.BodyContext || ctx instanceof ASLParser.BlockContext
+                || ctx instanceof ASLParser.DeclarationContext || ctx instanceof ASLParser.JavaTypeContext
+                || ctx instanceof ASLParser.QualifiedNameContext;
+    }
+
+    /** What a construct looks like, for the rules whose mistakes are common. */
+    private static String hintFor(ParserRuleContext ctx) {
+        if (ctx instanceof ASLParser.ForUpdateContext) {
+            return "a for update such as !i++, !i += 2 or !i = op:+(!i, 2)";
+        }
+        if (ctx instanceof ASLParser.ForCondContext) {
+            return "a for condition such as !i lt 10";
+        }
+        if (ctx instanceof ASLParser.CatchClauseContext) {
+            return "catch(STATUS, !e), catch(!e) or catch()";
+        }
+        if (ctx instanceof ASLParser.CallContext) {
+            return "a call such as act:name(...)";
+        }
+        return null;
+    }
+
+    /** The '{' of the innermost rule being parsed that has one but no '}' yet (at end of file). */
+    private static Token unclosedBrace(ParserRuleContext ctx) {
+        for (ParserRuleContext c = ctx; c != null; c = c.getParent()) {
+            TerminalNode open = c.getToken(ASLLexer.LBRACE, 0);
+            if (open != null && c.getToken(ASLLexer.RBRACE, 0) == null) {
+                return open.getSymbol();
+            }
+        }
+        return null;
     }
 
     private static String show(Token t) {
