@@ -1,0 +1,15 @@
+// several semantic errors in one file: all are reported, in position order
+() = first(Symbol ?x) {
+    op:log("info", "?x");
+    speed = 2;
+}
+
+() = second() {
+    try { act:x(); } catch (FAIL, !e) { }
+    exit(WRONG_STATUS);
+}
+() = third() {
+    Foo !f;
+    java.lang.Integer !n;
+    op:log(!nope, !n);
+}
