@@ -94,6 +94,17 @@ public final class AslLoader {
 
     /** Loads script text; {@code source} names it in problems. */
     public LoadResult load(String text, String source) {
+        try {
+            return loadText(text, source);
+        } catch (StackOverflowError e) {
+            // the parser and the tree walk recurse once per nesting level; a machine-made file can
+            // nest deeper than any thread's stack, and that must be a load error, not a crash
+            return new LoadResult(source, List.of(), List.of(new AslProblem(source, 1, 1, AslProblem.Severity.ERROR,
+                    "the script nests too deeply to be loaded (parentheses, braces or terms inside each other)")));
+        }
+    }
+
+    private LoadResult loadText(String text, String source) {
         SyntaxErrors syntax = new SyntaxErrors(source);
         ScriptContext tree = parse(text, source, syntax);
         if (!syntax.problems().isEmpty()) {
