@@ -31,6 +31,18 @@ final class AslErrorStrategy extends DefaultErrorStrategy {
         if (!inErrorRecoveryMode(recognizer)) {
             ATN atn = recognizer.getInterpreter().atn;
             ATNState s = atn.states.get(recognizer.getState());
+            if (recognizer.getContext() instanceof ASLParser.ScriptContext) {
+                int la = recognizer.getInputStream().LA(1);
+                if (la != Token.EOF && !atn.nextTokens(s).contains(la)) {
+                    // stray text between actions: report it once and go on with the next action
+                    // header, a '(' at the start of a line, instead of parsing the text as actions
+                    reportUnwantedToken(recognizer);
+                    while (recognizer.getInputStream().LA(1) != Token.EOF && !atLineStartParen(recognizer.getCurrentToken())) {
+                        recognizer.consume();
+                    }
+                    return;
+                }
+            }
             if (s.getStateType() == ATNState.BLOCK_START) {
                 int la = recognizer.getInputStream().LA(1);
                 IntervalSet next = atn.nextTokens(s);
@@ -40,6 +52,10 @@ final class AslErrorStrategy extends DefaultErrorStrategy {
             }
         }
         super.sync(recognizer);
+    }
+
+    private static boolean atLineStartParen(Token t) {
+        return t.getType() == ASLLexer.LPAREN && t.getCharPositionInLine() == 0;
     }
 
     /** True when {@code la} could come right after one token that is reachable from {@code s} in this rule. */

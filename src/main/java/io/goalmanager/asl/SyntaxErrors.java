@@ -58,6 +58,13 @@ final class SyntaxErrors extends BaseErrorListener {
                 previous = null;
             }
         }
+        if (e instanceof NoViableAltException && ((NoViableAltException) e).getStartToken() != null) {
+            Token start = ((NoViableAltException) e).getStartToken();
+            if (orphan(start.getType()) != null || startsAction(start, recognizer)) {
+                line = start.getLine(); // the word that cannot start here is the error, not what follows it
+                column = start.getCharPositionInLine() + 1;
+            }
+        }
         if (line == lastLine && column == lastColumn) {
             return; // one message per position
         }
@@ -105,6 +112,11 @@ final class SyntaxErrors extends BaseErrorListener {
             if (orphan != null && isStatementLevel(ctx)) {
                 return orphan;
             }
+            if (start != null && startsAction(start, parser)) {
+                Token open = unclosedBrace(ctx);
+                return "a new action starts here, but the { at " + open.getLine() + ":"
+                        + (open.getCharPositionInLine() + 1) + " is never closed";
+            }
             if (start != null && start.getTokenIndex() != token.getTokenIndex() && token.getTokenIndex() > 0) {
                 // the alternatives were told apart only at this token: what could start the construct
                 // says nothing useful here, the token before it does
@@ -127,6 +139,11 @@ final class SyntaxErrors extends BaseErrorListener {
             want = want.replace("a name", "a role such as Symbol ?x");
         } else if (ctx instanceof ASLParser.ScriptContext && token.getType() == ASLLexer.RBRACE) {
             return "unexpected '}' outside any action (one '}' too many, or an earlier error ended the action)";
+        } else if (ctx instanceof ASLParser.ScriptContext && token.getTokenIndex() > 0
+                && parser.getInputStream().get(token.getTokenIndex() - 1).getType() == ASLLexer.RBRACE) {
+            Token end = parser.getInputStream().get(token.getTokenIndex() - 1);
+            return "unexpected " + found + " outside any action (the action before it ended with the } at "
+                    + end.getLine() + ":" + (end.getCharPositionInLine() + 1) + "; is there one } too many?)";
         } else if (want != null && ctx instanceof ASLParser.ScriptContext && want.contains("'('")) {
             want += " (an action starts with its return roles: () = name(...) { ... })";
         } else if (want != null && want.contains("a name")) {
@@ -152,6 +169,18 @@ final class SyntaxErrors extends BaseErrorListener {
             default:
                 return null;
         }
+    }
+
+    /**
+     * True for a '(' at the start of a line inside an action body: by convention the header of
+     * the next action, which means a '}' is missing above it.
+     */
+    private static boolean startsAction(Token start, Recognizer<?, ?> recognizer) {
+        if (start.getType() != ASLLexer.LPAREN || start.getCharPositionInLine() != 0 || !(recognizer instanceof Parser)) {
+            return false;
+        }
+        ParserRuleContext ctx = ((Parser) recognizer).getContext();
+        return isStatementLevel(ctx) && unclosedBrace(ctx) != null;
     }
 
     private static boolean isStatementLevel(ParserRuleContext ctx) {

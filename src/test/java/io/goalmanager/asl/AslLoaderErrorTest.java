@@ -136,8 +136,13 @@ class AslLoaderErrorTest {
         assertThat(errors("() = a(Symbol) { }")).containsExactly("1:14: unexpected ')', expected the role's name such as ?x after its type");
         assertThat(bodyErrors("  for (!i = 0; !i < 3; !i + 1) { }")).first()
                 .isEqualTo("2:27: unexpected '+' after '!i', expected a for update such as !i++, !i += 2 or !i = op:+(!i, 2)");
-        assertThat(bodyErrors("  catch (FAIL) { }")).first().isEqualTo("2:9: catch must follow a try block");
-        assertThat(bodyErrors("  else { }")).first().isEqualTo("2:8: else and elseif must follow an if block");
+        assertThat(bodyErrors("  catch (FAIL) { }")).first().isEqualTo("2:3: catch must follow a try block");
+        assertThat(bodyErrors("  else { }")).first().isEqualTo("2:3: else and elseif must follow an if block");
+        assertThat(errors("() = a() {\n  if (op:f()) {\n    op:g();\n\n}\n() = b() { }\n"))
+                .containsExactly("6:1: a new action starts here, but the { at 1:10 is never closed");
+        assertThat(errors("() = a() {\n  op:sleep(1);\n  }\n  op:sleep(2);\n}\n() = b() {\n  op:sleep(3);\n}\n"))
+                .containsExactly("4:3: unexpected 'op' outside any action (the action before it ended with the } at 3:3;"
+                        + " is there one } too many?)");
         assertThat(errors("() = a() { }\n}")).containsExactly(
                 "2:1: unexpected '}' outside any action (one '}' too many, or an earlier error ended the action)");
         assertThat(errors("a() { }")).first().isEqualTo("1:1: unexpected 'a', expected end of file, 'import' or '('"
