@@ -62,6 +62,8 @@ public final class AslLoader {
 
     private final ClassLoader classLoader;
     private final java.util.function.Predicate<String> knownOperator;
+    /** Type names resolved through the class loader, shared by every file this loader loads. */
+    private final Map<String, java.util.Optional<Class<?>>> typeCache = new java.util.concurrent.ConcurrentHashMap<>();
 
     /** A loader resolving types with the context class loader, without operator checks. */
     public AslLoader() {
@@ -175,7 +177,7 @@ public final class AslLoader {
     private final class Builder {
         final String source;
         final List<AslProblem> problems = new ArrayList<>();
-        final TypeResolver types = new TypeResolver(classLoader);
+        final TypeResolver types = new TypeResolver(classLoader, typeCache);
         final Set<String> failedImports = new HashSet<>();
         // per action: names that are defined somewhere, and reads to check against them
         Set<String> defined;

@@ -3,6 +3,7 @@ package io.goalmanager.asl;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Optional;
 
 /**
  * Resolves the type names of a script to classes: primitives, {@code java.lang} simple names,
@@ -27,15 +28,28 @@ public final class TypeResolver {
 
     private final ClassLoader classLoader;
     private final Map<String, Class<?>> imports = new HashMap<>();
-    private final Map<String, Class<?>> cache = new HashMap<>();
+    private final Map<String, Optional<Class<?>>> cache;
 
+    /** A resolver of its own: names are looked up once per resolver. */
     public TypeResolver(ClassLoader classLoader) {
+        this(classLoader, new HashMap<>());
+    }
+
+    /**
+     * A resolver sharing {@code cache} with others that use the same class loader, so that each
+     * name is looked up once, not once per script (a failed {@code Class.forName} is slow). The
+     * cache holds only what does not depend on a script's imports; it must be thread-safe when the
+     * resolvers sharing it run in several threads.
+     */
+    public TypeResolver(ClassLoader classLoader, Map<String, Optional<Class<?>>> cache) {
         this.classLoader = classLoader;
+        this.cache = cache;
     }
 
     /** Adds an import; returns false when the class does not exist. */
     public boolean addImport(String qualifiedName, String alias) {
-        Class<?> c = resolveQualified(qualifiedName);
+        // a dotted name resolves alike through resolve(), which caches it
+        Class<?> c = qualifiedName.indexOf('.') >= 0 ? resolve(qualifiedName) : resolveQualified(qualifiedName);
         if (c == null) {
             return false;
         }
@@ -50,8 +64,9 @@ public final class TypeResolver {
         if (c != null) {
             return c;
         }
-        if (cache.containsKey(name)) {
-            return cache.get(name);
+        Optional<Class<?>> known = cache.get(name);
+        if (known != null) {
+            return known.orElse(null);
         }
         c = PRIMITIVES.get(name);
         if (c == null) {
@@ -67,7 +82,7 @@ public final class TypeResolver {
                 c = resolveQualified(name);
             }
         }
-        cache.put(name, c);
+        cache.put(name, Optional.ofNullable(c));
         return c;
     }
 

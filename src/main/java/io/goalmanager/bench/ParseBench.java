@@ -4,6 +4,8 @@ import io.goalmanager.asl.AslLoader;
 import io.goalmanager.asl.LoadResult;
 import io.goalmanager.db.OperatorDatabase;
 
+import java.lang.management.ManagementFactory;
+import java.lang.management.ThreadMXBean;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
@@ -60,22 +62,34 @@ public final class ParseBench {
             }
         }
 
+        // wall time is the figure; CPU time of this thread is printed too, since on a busy machine
+        // the wall time also measures the other processes
+        ThreadMXBean threads = ManagementFactory.getThreadMXBean();
+        boolean cpu = threads.isCurrentThreadCpuTimeSupported();
         double[] rates = new double[runs];
+        double[] cpuRates = new double[runs];
         for (int r = 0; r < runs; r++) {
+            long c0 = cpu ? threads.getCurrentThreadCpuTime() : 0;
             long t0 = System.nanoTime();
             loadAll(loader, corpus);
             long t1 = System.nanoTime();
+            long c1 = cpu ? threads.getCurrentThreadCpuTime() : 0;
             rates[r] = lines / ((t1 - t0) / 1e9);
+            cpuRates[r] = cpu ? lines / ((c1 - c0) / 1e9) : Double.NaN;
         }
         double[] errorMs = new double[Math.max(runs, 15)];
+        double[] errorCpuMs = new double[errorMs.length];
         for (int r = 0; r < errorMs.length; r++) {
+            long c0 = cpu ? threads.getCurrentThreadCpuTime() : 0;
             long t0 = System.nanoTime();
             LoadResult res = loader.load(errorFile, "errors.asl");
             long t1 = System.nanoTime();
+            long c1 = cpu ? threads.getCurrentThreadCpuTime() : 0;
             if (res.ok()) {
                 throw new IllegalStateException("the error file loaded without errors");
             }
             errorMs[r] = (t1 - t0) / 1e6;
+            errorCpuMs[r] = cpu ? (c1 - c0) / 1e6 : Double.NaN;
         }
         double rate = median(rates);
         double ms = median(errorMs);
@@ -85,7 +99,11 @@ public final class ParseBench {
                 "parse.ratio_vs_target: lines_per_second %.2fx of %.0f lines/s (%s), error_file %.2fx of %.0f ms budget (%s)%n",
                 rate / TARGET_LINES_PER_SECOND, TARGET_LINES_PER_SECOND, rate >= TARGET_LINES_PER_SECOND ? "met" : "MISSED",
                 ms / TARGET_ERROR_FILE_MS, TARGET_ERROR_FILE_MS, ms < TARGET_ERROR_FILE_MS ? "met" : "MISSED");
-        System.out.printf(Locale.ROOT, "parse.corpus: %d files, %d lines, %d measured runs%n", corpus.size(), lines, runs);
+        System.out.printf(Locale.ROOT, "parse.lines_per_cpu_second: %.0f lines/s (CPU time of the loading thread)%n",
+                median(cpuRates));
+        System.out.printf(Locale.ROOT, "parse.error_file_500_lines_cpu: %.2f ms (CPU time)%n", median(errorCpuMs));
+        System.out.printf(Locale.ROOT, "parse.corpus: %d files, %d lines, %d measured runs, %d processors%n",
+                corpus.size(), lines, runs, Runtime.getRuntime().availableProcessors());
     }
 
     private static void loadAll(AslLoader loader, List<String> corpus) {
