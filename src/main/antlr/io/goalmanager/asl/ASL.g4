@@ -46,13 +46,15 @@ setting : ident '=' NUMBER ';' ;
 
 conditionsBlock : CONDITIONS ':' '{' conditionItem* '}' ;
 
-conditionItem : condition | orBlock ;
+conditionItem : orBlock | condition ;
 
 orBlock : OR ':' '{' condition* '}' ;
 
 condition : conditionKind observeFlag? ':' predicate ';' ;
 
-conditionKind : PRE | OVERALL | OBLIGATION ;
+// pre, overall or obligation; any other name is reported by the loader (with a suggestion), which
+// reads better than a syntax error and does not derail the rest of the file.
+conditionKind : ident ;
 
 observeFlag : TRUE | FALSE | OBS | INFER ;
 
@@ -60,7 +62,8 @@ effectsBlock : EFFECTS ':' '{' effect* '}' ;
 
 effect : effectKind observeFlag? ':' predicate ';' ;
 
-effectKind : ALWAYS | SUCCESS | FAILURE | NONPERF ;
+// always, success, failure or nonperf; other names are reported by the loader.
+effectKind : ident ;
 
 locksDecl : LOCKS ':' ident (',' ident)* ';' ;
 
@@ -108,7 +111,8 @@ actorPrefix : GVAR | LVAR | STRING | ident ;
 
 callKind : ACT | OP | TSC | GOAL | OBS | STATE ;
 
-callName : ident | opSymbol ;
+// A variable as the name holds the whole predicate: goal:!state; (DIARC scripts build goals at run time).
+callName : ident | opSymbol | variable ;
 
 opSymbol : '+' | '-' | '*' | '/' | '%' | '++' | '--' | '==' | '!=' | '!' | '||' | '&&'
          | '<' | '<=' | '>' | '>=' | '+=' | '-=' | '*=' | '/=' ;
@@ -231,6 +235,10 @@ BAD_STRING : '"' ( '\\' . | ~["\\] )* ;
 
 LINE_COMMENT : '//' ~[\r\n]* -> skip ;
 BLOCK_COMMENT : '/*' .*? '*/' -> skip ;
+
+// A block comment that is never closed: it can only match when no '*/' follows, so a closed comment
+// is always the (shorter) BLOCK_COMMENT. Reported by the loader as unterminated.
+BAD_COMMENT : '/*' ( ~'*' | '*'+ ~[*/] )* '*'* EOF ;
 WS : [ \t\r\n\f]+ -> skip ;
 
 SEMI : ';' ;

@@ -25,7 +25,6 @@ import io.goalmanager.goal.ActionStatus;
 import org.antlr.v4.runtime.BailErrorStrategy;
 import org.antlr.v4.runtime.CharStreams;
 import org.antlr.v4.runtime.CommonTokenStream;
-import org.antlr.v4.runtime.DefaultErrorStrategy;
 import org.antlr.v4.runtime.ParserRuleContext;
 import org.antlr.v4.runtime.Token;
 import org.antlr.v4.runtime.atn.PredictionMode;
@@ -53,9 +52,18 @@ import java.util.Set;
  */
 public final class AslLoader {
     private static final Set<String> SETTINGS = Set.of("benefit", "cost", "minurg", "maxurg", "timeout");
+    private static final List<String> CONDITION_KINDS = List.of("pre", "overall", "obligation");
+    private static final List<String> EFFECT_TYPES = List.of("always", "success", "failure", "nonperf");
+    /** Packages whose classes an unknown simple type name most likely meant. */
+    private static final List<String> HINT_PACKAGES = List.of("java.util.", "java.util.concurrent.", "java.io.");
+
+    private static final List<String> STATUS_NAMES =
+            java.util.Arrays.stream(ActionStatus.values()).map(Enum::name).toList();
 
     private final ClassLoader classLoader;
     private final java.util.function.Predicate<String> knownOperator;
+    /** Type names resolved through the class loader, shared by every file this loader loads. */
+    private final Map<String, java.util.Optional<Class<?>>> typeCache = new java.util.concurrent.ConcurrentHashMap<>();
 
     /** A loader resolving types with the context class loader, without operator checks. */
     public AslLoader() {
@@ -88,6 +96,17 @@ public final class AslLoader {
 
     /** Loads script text; {@code source} names it in problems. */
     public LoadResult load(String text, String source) {
+        try {
+            return loadText(text, source);
+        } catch (StackOverflowError e) {
+            // the parser and the tree walk recurse once per nesting level; a machine-made file can
+            // nest deeper than any thread's stack, and that must be a load error, not a crash
+            return new LoadResult(source, List.of(), List.of(new AslProblem(source, 1, 1, AslProblem.Severity.ERROR,
+                    "the script nests too deeply to be loaded (parentheses, braces or terms inside each other)")));
+        }
+    }
+
+    private LoadResult loadText(String text, String source) {
         SyntaxErrors syntax = new SyntaxErrors(source);
         ScriptContext tree = parse(text, source, syntax);
         if (!syntax.problems().isEmpty()) {
@@ -115,17 +134,51 @@ public final class AslLoader {
             tokens.seek(0);
             parser.reset();
             parser.addErrorListener(syntax);
-            parser.setErrorHandler(new DefaultErrorStrategy());
+            parser.setErrorHandler(new AslErrorStrategy());
             parser.getInterpreter().setPredictionMode(PredictionMode.LL);
             return parser.script();
         }
+    }
+
+    /** {@code ", did you mean X?"} for the closest known name within two edits, else "". */
+    static String didYouMean(String name, java.util.Collection<String> known) {
+        String best = null;
+        int bestDistance = 3;
+        for (String k : known) {
+            int d = editDistance(name.toLowerCase(java.util.Locale.ROOT), k.toLowerCase(java.util.Locale.ROOT));
+            if (d < bestDistance) {
+                bestDistance = d;
+                best = k;
+            }
+        }
+        return best == null ? "" : ", did you mean " + best + "?";
+    }
+
+    private static int editDistance(String a, String b) {
+        int[] prev = new int[b.length() + 1];
+        int[] cur = new int[b.length() + 1];
+        for (int j = 0; j <= b.length(); j++) {
+            prev[j] = j;
+        }
+        for (int i = 1; i <= a.length(); i++) {
+            cur[0] = i;
+            for (int j = 1; j <= b.length(); j++) {
+                int sub = prev[j - 1] + (a.charAt(i - 1) == b.charAt(j - 1) ? 0 : 1);
+                cur[j] = Math.min(sub, Math.min(prev[j] + 1, cur[j - 1] + 1));
+            }
+            int[] t = prev;
+            prev = cur;
+            cur = t;
+        }
+        return prev[b.length()];
     }
 
     /** Turns one parse tree into definitions, collecting semantic problems. */
     private final class Builder {
         final String source;
         final List<AslProblem> problems = new ArrayList<>();
-        final TypeResolver types = new TypeResolver(classLoader);
+        final TypeResolver types = new TypeResolver(classLoader, typeCache);
+        final Set<String> failedImports = new HashSet<>();
         // per action: names that are defined somewhere, and reads to check against them
         Set<String> defined;
         List<Object[]> reads;
@@ -162,6 +215,8 @@ public final class AslLoader {
                 String alias = imp.ident() == null ? null : imp.ident().getText();
                 if (!types.addImport(name, alias)) {
                     error(imp.qualifiedName(), "unknown class '" + name + "' in import");
+                    // uses of the name are not reported again: the import error says it all
+                    failedImports.add(alias != null ? alias : name.substring(name.lastIndexOf('.') + 1));
                 }
             }
             List<ActionDefinition> defs = new ArrayList<>();
@@ -209,8 +264,11 @@ public final class AslLoader {
                     conditions(item.conditionsBlock(), conditions);
                 } else if (item.effectsBlock() != null) {
                     for (EffectContext e : item.effectsBlock().effect()) {
-                        effects.add(new EffectSpec(effectType(e.effectKind()), predicate(e.predicate()),
-                                observability(e.observeFlag()), false));
+                        EffectType type = effectType(e.effectKind());
+                        Predicate p = predicate(e.predicate());
+                        if (type != null) {
+                            effects.add(new EffectSpec(type, p, observability(e.observeFlag()), false));
+                        }
                     }
                 } else if (item.locksDecl() != null) {
                     for (IdentContext id : item.locksDecl().ident()) {
@@ -299,7 +357,9 @@ public final class AslLoader {
             String name = ctx.qualifiedName().getText();
             Class<?> c = types.resolve(name);
             if (c == null) {
-                error(ctx, "unknown type '" + name + "'" + hintFor(name));
+                if (!failedImports.contains(name)) {
+                    error(ctx, "unknown type '" + name + "'" + hintFor(name));
+                }
                 return null;
             }
             if (ctx.typeArgs() != null) {
@@ -315,16 +375,22 @@ public final class AslLoader {
         }
 
         String hintFor(String name) {
-            if (name.indexOf('.') < 0 && Character.isUpperCase(name.charAt(0))) {
-                return " (import it, or write its full name such as java.util." + name + ")";
+            if (name.indexOf('.') >= 0 || !Character.isUpperCase(name.charAt(0))) {
+                return "";
             }
-            return "";
+            for (String pkg : HINT_PACKAGES) {
+                if (types.resolve(pkg + name) != null) {
+                    return " (import " + pkg + name + ", or write the full name)";
+                }
+            }
+            return " (import it, or write its full name with the package)";
         }
 
         void setting(SettingContext s, Map<String, Double> settings) {
             String name = s.ident().getText();
             if (!SETTINGS.contains(name)) {
-                error(s.ident(), "unknown setting '" + name + "' (expected benefit, cost, minurg, maxurg or timeout)");
+                error(s.ident(), "unknown setting '" + name + "'" + didYouMean(name, SETTINGS)
+                        + " (the settings are benefit, cost, minurg, maxurg and timeout)");
                 return;
             }
             double v;
@@ -332,6 +398,10 @@ public final class AslLoader {
                 v = Double.parseDouble(stripSuffix(s.NUMBER().getText()));
             } catch (NumberFormatException e) {
                 error(s.NUMBER().getSymbol(), "malformed number " + s.NUMBER().getText());
+                return;
+            }
+            if (Double.isInfinite(v)) {
+                error(s.NUMBER().getSymbol(), "number " + s.NUMBER().getText() + " is too large");
                 return;
             }
             if (name.equals("timeout") && (v < 0 || v != Math.rint(v))) {
@@ -347,8 +417,11 @@ public final class AslLoader {
             for (ConditionItemContext item : block.conditionItem()) {
                 if (item.condition() != null) {
                     ConditionContext c = item.condition();
-                    out.add(new ConditionClause(conditionType(c.conditionKind()),
-                            List.of(new ConditionAtom(predicate(c.predicate()), observability(c.observeFlag())))));
+                    ConditionType kind = conditionType(c.conditionKind());
+                    ConditionAtom atom = new ConditionAtom(predicate(c.predicate()), observability(c.observeFlag()));
+                    if (kind != null) {
+                        out.add(new ConditionClause(kind, List.of(atom)));
+                    }
                 } else {
                     OrBlockContext or = item.orBlock();
                     List<ConditionContext> cs = or.condition();
@@ -356,42 +429,60 @@ public final class AslLoader {
                         error(or, "an or block needs at least two conditions (it has " + cs.size() + ")");
                         continue;
                     }
-                    ConditionType kind = conditionType(cs.get(0).conditionKind());
+                    ConditionType kind = null;
                     List<ConditionAtom> atoms = new ArrayList<>();
                     for (ConditionContext c : cs) {
                         ConditionType k = conditionType(c.conditionKind());
-                        if (k != kind) {
+                        if (kind == null) {
+                            kind = k;
+                        } else if (k != null && k != kind) {
                             error(c, "an or block cannot mix " + kind.name().toLowerCase() + " and "
                                     + k.name().toLowerCase() + " conditions");
                         }
                         atoms.add(new ConditionAtom(predicate(c.predicate()), observability(c.observeFlag())));
                     }
-                    out.add(new ConditionClause(kind, atoms));
+                    if (kind != null) {
+                        out.add(new ConditionClause(kind, atoms));
+                    }
                 }
             }
         }
 
+        /** The kind of a condition, or null (reported) when the name is not one. */
         ConditionType conditionType(ConditionKindContext k) {
-            if (k.OVERALL() != null) {
-                return ConditionType.OVERALL;
+            String name = k.getText();
+            switch (name) {
+                case "pre":
+                    return ConditionType.PRE;
+                case "overall":
+                    return ConditionType.OVERALL;
+                case "obligation":
+                    return ConditionType.OBLIGATION;
+                default:
+                    error(k, "unknown condition kind '" + name + "'" + didYouMean(name, CONDITION_KINDS)
+                            + " (conditions are pre, overall and obligation; what an action brings about is"
+                            + " written in its effects)");
+                    return null;
             }
-            if (k.OBLIGATION() != null) {
-                return ConditionType.OBLIGATION;
-            }
-            return ConditionType.PRE;
         }
 
+        /** The type of an effect, or null (reported) when the name is not one. */
         EffectType effectType(EffectKindContext k) {
-            if (k.ALWAYS() != null) {
-                return EffectType.ALWAYS;
+            String name = k.getText();
+            switch (name) {
+                case "always":
+                    return EffectType.ALWAYS;
+                case "success":
+                    return EffectType.SUCCESS;
+                case "failure":
+                    return EffectType.FAILURE;
+                case "nonperf":
+                    return EffectType.NONPERF;
+                default:
+                    error(k, "unknown effect type '" + name + "'" + didYouMean(name, EFFECT_TYPES)
+                            + " (the effect types are always, success, failure and nonperf)");
+                    return null;
             }
-            if (k.FAILURE() != null) {
-                return EffectType.FAILURE;
-            }
-            if (k.NONPERF() != null) {
-                return EffectType.NONPERF;
-            }
-            return EffectType.SUCCESS;
         }
 
         Observability observability(ObserveFlagContext f) {
@@ -603,7 +694,8 @@ public final class AslLoader {
                 status = cc.ident().getText();
                 ActionStatus s = ActionStatus.byName(status);
                 if (s == null) {
-                    error(cc.ident(), "unknown action status '" + status + "' in catch (expected FAIL, FAIL_PRECONDITIONS, ...)");
+                    error(cc.ident(), "unknown action status '" + status + "' in catch" + didYouMean(status, STATUS_NAMES)
+                            + " (expected FAIL, FAIL_PRECONDITIONS, ...)");
                 } else if (!s.isFailure() && s != ActionStatus.CANCEL) {
                     error(cc.ident(), "catch(" + status + ") never runs: only failures (and CANCEL) are caught");
                 }
@@ -621,7 +713,8 @@ public final class AslLoader {
                 String s = v.getText();
                 ActionStatus status = ActionStatus.byName(s);
                 if (status == null) {
-                    error(v, "unknown action status '" + s + "' in exit (expected SUCCESS, FAIL, FAIL_PRECONDITIONS, ...)");
+                    error(v, "unknown action status '" + s + "' in exit" + didYouMean(s, STATUS_NAMES)
+                            + " (expected SUCCESS, FAIL, FAIL_PRECONDITIONS, ...)");
                 }
                 return new Expr.Literal(new Symbol(s));
             }
@@ -710,7 +803,22 @@ public final class AslLoader {
             if (actor != null && kind == CallKind.OP) {
                 error(a, "an operator call op: takes no actor prefix");
             }
-            String name = c.callName().getText();
+            String name;
+            if (c.callName().variable() != null) {
+                // goal:!state / obs:?p: the variable holds the predicate to pursue or observe
+                VariableContext nv = c.callName().variable();
+                name = varName(nv);
+                reads.add(new Object[] {name, nv.getStart()});
+                if (kind != CallKind.GOAL && kind != CallKind.OBS) {
+                    error(nv, "the name of an " + kind.keyword() + ": call cannot be a variable"
+                            + " (a predicate held in a variable is pursued with goal:" + name + ")");
+                } else if (!c.value().isEmpty()) {
+                    error(c.value(0), kind.keyword() + ":" + name + " takes no arguments: " + name
+                            + " holds the whole predicate");
+                }
+            } else {
+                name = c.callName().getText();
+            }
             List<Expr> args = new ArrayList<>();
             for (ValueContext v : c.value()) {
                 args.add(value(v));
@@ -779,15 +887,25 @@ public final class AslLoader {
                     return Long.parseLong(digits);
                 }
                 if (last == 'f') {
-                    return Float.parseFloat(digits);
+                    float f = Float.parseFloat(digits);
+                    if (Float.isInfinite(f)) {
+                        error(t, "number " + text + " is too large for a float");
+                        return 0f;
+                    }
+                    return f;
                 }
                 if (last == 'd' || digits.contains(".") || digits.contains("e") || digits.contains("E")) {
-                    return Double.parseDouble(digits);
+                    double d = Double.parseDouble(digits);
+                    if (Double.isInfinite(d)) {
+                        error(t, "number " + text + " is too large for a double");
+                        return 0.0;
+                    }
+                    return d;
                 }
                 long l = Long.parseLong(digits);
                 return l >= Integer.MIN_VALUE && l <= Integer.MAX_VALUE ? (Object) (int) l : (Object) l;
             } catch (NumberFormatException e) {
-                error(t, "malformed number " + text);
+                error(t, "number " + text + " is malformed or too large (a long holds at most 19 digits)");
                 return 0;
             }
         }
