@@ -845,11 +845,23 @@ final class Nodes {
     }
 
     /** Builds the predicate of a goal: or obs: call; unbound variables stay free. */
-    static Predicate predicateOf(String name, Expr[] args, String[] varNames, ActionContext ctx) {
+    static Predicate predicateOf(String name, int nameSlot, Expr[] args, String[] varNames, ActionContext ctx) {
         Symbol[] syms = new Symbol[args.length];
         for (int i = 0; i < args.length; i++) {
             Object v = single(args[i].eval(ctx));
             syms[i] = v == null && varNames[i] != null ? new Variable(varNames[i]) : Values.toSymbol(v);
+        }
+        if (nameSlot >= 0) {
+            // goal:!state: the variable holds the whole predicate (built at run time)
+            Object v = ctx.slots[nameSlot];
+            if (v == null) {
+                throw ActionFailure.fail("unbound", new Symbol(name));
+            }
+            Symbol p = Values.toSymbol(v);
+            if (p instanceof Term && args.length == 0) {
+                return Predicate.of((Term) p);
+            }
+            return new Predicate(p.getName(), syms);
         }
         return new Predicate(name, syms);
     }
@@ -860,9 +872,11 @@ final class Nodes {
         final Expr actor;
         final Expr[] args;
         final String[] varNames;
+        final int nameSlot;
 
-        GoalCall(String name, Expr actor, Expr[] args, String[] varNames) {
+        GoalCall(String name, int nameSlot, Expr actor, Expr[] args, String[] varNames) {
             this.name = name;
+            this.nameSlot = nameSlot;
             this.actor = actor;
             this.args = args;
             this.varNames = varNames;
@@ -870,7 +884,7 @@ final class Nodes {
 
         @Override
         Object eval(ActionContext ctx) {
-            Predicate goal = predicateOf(name, args, varNames, ctx);
+            Predicate goal = predicateOf(name, nameSlot, args, varNames, ctx);
             Symbol who = actorOf(actor, ctx);
             GoalSolver solver = ctx.interp.env.goalSolver();
             if (solver == null) {
@@ -888,9 +902,11 @@ final class Nodes {
         final Expr[] args;
         final String[] varNames;
         final Template template;
+        final int nameSlot;
 
-        ObsCall(String name, Expr actor, Expr[] args, String[] varNames, Template template) {
+        ObsCall(String name, int nameSlot, Expr actor, Expr[] args, String[] varNames, Template template) {
             this.name = name;
+            this.nameSlot = nameSlot;
             this.actor = actor;
             this.args = args;
             this.varNames = varNames;
@@ -899,7 +915,7 @@ final class Nodes {
 
         @Override
         Object eval(ActionContext ctx) {
-            Predicate p = predicateOf(name, args, varNames, ctx);
+            Predicate p = predicateOf(name, nameSlot, args, varNames, ctx);
             List<Map<Variable, Symbol>> sol = ctx.interp.observeOnly(ctx, p);
             if (sol == null) {
                 throw new ActionFailure(ActionStatus.FAIL_NOTFOUND, new Predicate("not",

@@ -234,6 +234,9 @@ final class ScriptCompiler {
             collect(((Expr.TermValue) e).term());
         } else if (e instanceof Expr.Call) {
             Expr.Call c = (Expr.Call) e;
+            if (isVariableName(c.name())) {
+                slot(c.name());
+            }
             if (c.actor() != null) {
                 collect(c.actor());
             }
@@ -399,10 +402,12 @@ final class ScriptCompiler {
                         syms[i] = new Symbol("_");
                     }
                 }
+                int nameSlot = isVariableName(c.name()) ? slots.get(c.name()) : -1;
                 if (c.kind() == CallKind.GOAL) {
-                    return new Nodes.GoalCall(c.name(), actor, args, varNames);
+                    return new Nodes.GoalCall(c.name(), nameSlot, actor, args, varNames);
                 }
-                return new Nodes.ObsCall(c.name(), actor, args, varNames, new Template(new Predicate(c.name(), syms), slots));
+                String functor = nameSlot >= 0 ? "_" : c.name();
+                return new Nodes.ObsCall(c.name(), nameSlot, actor, args, varNames, new Template(new Predicate(functor, syms), slots));
         }
     }
 
@@ -444,6 +449,10 @@ final class ScriptCompiler {
             vs[i] = vars.get(i);
         }
         return new Nodes.Text(literals.toArray(new String[0]), vs, names.toArray(new String[0]));
+    }
+
+    private static boolean isVariableName(String name) {
+        return name.startsWith("?") || name.startsWith("!");
     }
 
     private static boolean isNameStart(char c) {
