@@ -48,7 +48,8 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
         this.record = record;
         this.async = async;
         this.shield = parent != null && parent.shield > 0 ? 1 : 0;
-        this.seenEpoch = interp.epoch;
+        // a signal raised after the caller last looked must not be taken as seen here
+        this.seenEpoch = parent == null ? interp.epoch - 1 : parent.seenEpoch;
     }
 
     /** The actor of this context: {@code ?actor}. */

@@ -251,17 +251,12 @@ public final class ActionInterpreter {
         }
         try {
             bindInputs(ctx, code, args);
-            // 1. forbidden
-            if (!env.constraints.isEmpty()) {
-                List<Term> effects = new ArrayList<>(code.post.length);
-                for (Template t : code.post) {
-                    effects.add(t.bind(slots));
-                }
-                Term why = env.constraints.whyForbidden(entry, effects);
-                if (why != null) {
-                    failureEffects = false;
-                    throw new ActionFailure(ActionStatus.FAIL_FORBIDDEN, why);
-                }
+            // 1. forbidden (bad action, or effects reaching a bad state: checked again once the
+            //    conditions have bound the effects' free variables)
+            Term why = forbidden(ctx, code);
+            if (why != null) {
+                failureEffects = false;
+                throw new ActionFailure(ActionStatus.FAIL_FORBIDDEN, why);
             }
             // 2. locks, FIFO
             if (!entry.getLocks().isEmpty()) {
@@ -279,6 +274,11 @@ public final class ActionInterpreter {
             failed = Conditions.check(ctx, code.obligation, true);
             if (failed != null) {
                 throw new ActionFailure(ActionStatus.FAIL_OBLIGATIONS, failed);
+            }
+            why = forbidden(ctx, code);
+            if (why != null) {
+                failureEffects = false;
+                throw new ActionFailure(ActionStatus.FAIL_FORBIDDEN, why);
             }
             rec.setStatus(ActionStatus.APPROVED);
             if (code.cancelHooks.length + code.suspendHooks.length + code.resumeHooks.length > 0) {
@@ -378,6 +378,31 @@ public final class ActionInterpreter {
                 l.actionEnded(this, rec);
             }
         }
+    }
+
+    /**
+     * Why the constraints forbid this action with its current bindings, or null: a bad action, or
+     * a success or always effect (side effects included) that is ground and makes a bad state hold.
+     * Effects with variables still free are judged once the conditions have bound them.
+     */
+    private Term forbidden(ActionContext ctx, CompiledAction code) {
+        if (env.constraints.isEmpty()) {
+            return null;
+        }
+        List<Term> effects = new ArrayList<>(code.always.length + code.success.length);
+        for (CompiledAction.Effect e : code.always) {
+            Predicate p = e.template.bind(ctx.slots);
+            if (p.isGround()) {
+                effects.add(p);
+            }
+        }
+        for (CompiledAction.Effect e : code.success) {
+            Predicate p = e.template.bind(ctx.slots);
+            if (p.isGround()) {
+                effects.add(p);
+            }
+        }
+        return env.constraints.whyForbidden(code.entry, effects);
     }
 
     private static boolean hasObservable(CompiledAction code) {
@@ -830,39 +855,47 @@ public final class ActionInterpreter {
         return invoke(ctx, entry, args, actor);
     }
 
-    /** True when the pre-conditions of {@code entry} hold now with these input values (nothing is bound or run). */
-    public boolean preconditionsHold(ActionContext caller, ActionEntry entry, Object[] args, Symbol actor) {
+    /**
+     * Whether {@code entry} could run now with these inputs, without running it: null when it could;
+     * else the failure it would meet first, FAIL_FORBIDDEN (constraints, judged before and after the
+     * conditions bind the effects) or FAIL_PRECONDITIONS / FAIL_OBLIGATIONS (with the condition).
+     */
+    public ActionFailure checkCandidate(ActionContext caller, ActionEntry entry, Object[] args, Symbol actor) {
         CompiledAction code = env.compiled(entry);
         Object[] slots = new Object[code.slotCount()];
         slots[0] = actor;
         ActionContext probe = new ActionContext(this, caller, entry, code, slots, actor, caller.record, false);
         try {
             bindInputs(probe, code, args);
-            return Conditions.check(probe, code.pre, true) == null && Conditions.check(probe, code.obligation, true) == null;
         } catch (ActionFailure e) {
-            return false;
+            return new ActionFailure(ActionStatus.FAIL_PRECONDITIONS, e.getCondition());
         }
+        Term why = forbidden(probe, code);
+        if (why != null) {
+            return new ActionFailure(ActionStatus.FAIL_FORBIDDEN, why);
+        }
+        Term failed = Conditions.check(probe, code.pre, true);
+        if (failed != null) {
+            return new ActionFailure(ActionStatus.FAIL_PRECONDITIONS, failed);
+        }
+        failed = Conditions.check(probe, code.obligation, true);
+        if (failed != null) {
+            return new ActionFailure(ActionStatus.FAIL_OBLIGATIONS, failed);
+        }
+        why = forbidden(probe, code);
+        return why == null ? null : new ActionFailure(ActionStatus.FAIL_FORBIDDEN, why);
+    }
+
+    /** True when the pre-conditions of {@code entry} hold now with these input values (nothing is bound or run). */
+    public boolean preconditionsHold(ActionContext caller, ActionEntry entry, Object[] args, Symbol actor) {
+        ActionFailure f = checkCandidate(caller, entry, args, actor);
+        return f == null || f.getStatus() == ActionStatus.FAIL_FORBIDDEN;
     }
 
     /** Why {@code entry} with these inputs is forbidden by the constraints, or null. */
     public Term whyForbidden(ActionContext caller, ActionEntry entry, Object[] args, Symbol actor) {
-        if (env.constraints.isEmpty()) {
-            return null;
-        }
-        CompiledAction code = env.compiled(entry);
-        Object[] slots = new Object[code.slotCount()];
-        slots[0] = actor;
-        ActionContext probe = new ActionContext(this, caller, entry, code, slots, actor, caller.record, false);
-        try {
-            bindInputs(probe, code, args);
-        } catch (ActionFailure e) {
-            return null;
-        }
-        List<Term> effects = new ArrayList<>();
-        for (Template t : code.post) {
-            effects.add(t.bind(slots));
-        }
-        return env.constraints.whyForbidden(entry, effects);
+        ActionFailure f = checkCandidate(caller, entry, args, actor);
+        return f != null && f.getStatus() == ActionStatus.FAIL_FORBIDDEN ? f.getCondition() : null;
     }
 
     /** Whether {@code goal} holds now: observed when it can be, else inferred. */

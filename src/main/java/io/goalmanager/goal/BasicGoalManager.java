@@ -63,20 +63,16 @@ public final class BasicGoalManager implements AutoCloseable {
         interp.setSuspendListener(new ActionInterpreter.SuspendListener() {
             @Override
             public void suspended() {
-                if (g.markSuspended()) {
-                    changed(g);
-                }
+                transition(g, g::markSuspended);
             }
 
             @Override
             public void resumed() {
-                if (g.markResumed()) {
-                    changed(g);
-                }
+                transition(g, g::markResumed);
             }
         });
         goals.put(id, g);
-        changed(g);
+        transition(g, g::info);
         try {
             env.getExecutor().execute(() -> run(g, sig));
         } catch (RejectedExecutionException e) {
@@ -105,10 +101,13 @@ public final class BasicGoalManager implements AutoCloseable {
         // the goal id reaches log lines through ThreadContext: set by the first line a goal logs
         // (putting it for every goal would copy log4j's context map twice per goal)
         try {
-            if (!g.start()) {
-                return;
+            synchronized (g.events) {
+                GoalInfo info = g.start();
+                if (!g.wasStarted() || g.getStatus().isTerminated()) {
+                    return; // cancelled while pending
+                }
+                publish(info);
             }
-            changed(g);
             ActionInterpreter interp = g.interpreter();
             if (interp.isCancelRequested()) {
                 throw new CancelSignal();
@@ -135,16 +134,20 @@ public final class BasicGoalManager implements AutoCloseable {
     }
 
     private void finish(Goal g, GoalStatus s, ActionStatus a, Term condition) {
-        if (g.finish(s, a, condition)) {
-            changed(g);
+        transition(g, () -> g.finish(s, a, condition));
+    }
+
+    /** Makes a status change and tells the listeners of it, once, in the order of the changes. */
+    private void transition(Goal g, java.util.function.Supplier<GoalInfo> change) {
+        synchronized (g.events) {
+            publish(change.get());
         }
     }
 
-    private void changed(Goal g) {
-        if (listeners.isEmpty()) {
+    private void publish(GoalInfo info) {
+        if (info == null || listeners.isEmpty()) {
             return;
         }
-        GoalInfo info = g.info();
         for (GoalListener l : listeners) {
             try {
                 l.goalChanged(info);
@@ -189,7 +192,7 @@ public final class BasicGoalManager implements AutoCloseable {
             return false;
         }
         g.interpreter().cancel();
-        if (g.getStatus() == GoalStatus.PENDING) {
+        if (!g.wasStarted()) {
             finish(g, GoalStatus.CANCELED, ActionStatus.CANCEL, null);
         }
         return true;
@@ -202,8 +205,10 @@ public final class BasicGoalManager implements AutoCloseable {
             return false;
         }
         g.interpreter().suspend();
-        if (g.getStatus() == GoalStatus.PENDING && g.markSuspended()) {
-            changed(g);
+        synchronized (g.events) {
+            if (g.getStatus() == GoalStatus.PENDING && !g.wasStarted()) {
+                publish(g.markSuspended()); // a pending goal is suspended at once
+            }
         }
         return true;
     }
@@ -215,9 +220,7 @@ public final class BasicGoalManager implements AutoCloseable {
             return false;
         }
         g.interpreter().resume();
-        if (g.markResumed()) {
-            changed(g);
-        }
+        transition(g, g::markResumed);
         return true;
     }
 

@@ -26,6 +26,7 @@ public final class Goal {
     private volatile long started;
     private volatile long ended;
     private boolean suspendWhilePending;
+    private boolean wasStarted;
 
     Goal(long id, Predicate predicate, Symbol actor, ExecutionType type, ActionInterpreter interpreter) {
         this.id = id;
@@ -83,6 +84,9 @@ public final class Goal {
         if (status == GoalStatus.PENDING) {
             return ActionStatus.INITIALIZED;
         }
+        if (status == GoalStatus.SUSPENDED && !wasStarted) {
+            return ActionStatus.SUSPEND;
+        }
         List<ContextRecord> top = interpreter.getRoot().getChildren();
         for (int i = top.size() - 1; i >= 0; i--) {
             ContextRecord r = top.get(i);
@@ -101,51 +105,63 @@ public final class Goal {
     }
 
     // ------------------------------------------------------------------ transitions
+    // Each returns the goal's snapshot after the change, or null when nothing changed, so that
+    // listeners hear of every change exactly once (BasicGoalManager publishes under `events`).
 
-    /** PENDING -> ACTIVE (or SUSPENDED when a suspend came first); false when already terminal. */
-    synchronized boolean start() {
+    /** Serialises a goal's status changes with the publication of their events. */
+    final Object events = new Object();
+
+    /** PENDING -> ACTIVE (stays SUSPENDED when a suspend came first); null when already terminal. */
+    synchronized GoalInfo start() {
         if (status.isTerminated()) {
-            return false;
+            return null;
         }
         started = System.currentTimeMillis();
+        wasStarted = true;
+        GoalStatus before = status;
         status = suspendWhilePending ? GoalStatus.SUSPENDED : GoalStatus.ACTIVE;
-        return true;
+        return before == status ? null : info();
     }
 
-    synchronized boolean markSuspended() {
-        if (status.isTerminated()) {
-            return false;
+    /** True once a goal thread took the goal (even when it ended before doing anything). */
+    synchronized boolean wasStarted() {
+        return wasStarted;
+    }
+
+    synchronized GoalInfo markSuspended() {
+        if (status.isTerminated() || status == GoalStatus.SUSPENDED) {
+            return null;
         }
-        if (status == GoalStatus.PENDING) {
+        if (!wasStarted) {
             suspendWhilePending = true;
-            return true;
         }
         status = GoalStatus.SUSPENDED;
-        return true;
+        return info();
     }
 
-    synchronized boolean markResumed() {
+    synchronized GoalInfo markResumed() {
         if (status.isTerminated()) {
-            return false;
+            return null;
         }
         suspendWhilePending = false;
-        if (status == GoalStatus.SUSPENDED) {
-            status = GoalStatus.ACTIVE;
+        if (status != GoalStatus.SUSPENDED) {
+            return null;
         }
-        return true;
+        status = wasStarted ? GoalStatus.ACTIVE : GoalStatus.PENDING;
+        return info();
     }
 
-    /** Ends the goal; false when it had already ended (the first end wins). */
-    synchronized boolean finish(GoalStatus s, ActionStatus actionStatus, Term condition) {
+    /** Ends the goal; null when it had already ended (the first end wins). */
+    synchronized GoalInfo finish(GoalStatus s, ActionStatus actionStatus, Term condition) {
         if (status.isTerminated()) {
-            return false;
+            return null;
         }
         failCondition = condition;
         finalActionStatus = actionStatus;
         ended = System.currentTimeMillis();
         status = s;
         notifyAll();
-        return true;
+        return info();
     }
 
     /** Waits until terminal or {@code timeoutMillis} pass (0 or negative: no wait); the status then. */

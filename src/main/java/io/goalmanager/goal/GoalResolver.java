@@ -123,16 +123,16 @@ public final class GoalResolver implements GoalSolver {
             if (args == null) {
                 continue; // a required input the goal does not determine
             }
-            Term why = interp.whyForbidden(ctx, e, args, who);
-            if (why != null) {
+            ActionFailure problem = interp.checkCandidate(ctx, e, args, who);
+            if (problem != null && problem.getStatus() == ActionStatus.FAIL_FORBIDDEN) {
                 if (forbidden == null) {
-                    forbidden = why;
+                    forbidden = problem.getCondition();
                 }
                 continue;
             }
             notForbidden++;
-            if (!interp.preconditionsHold(ctx, e, args, who)) {
-                continue;
+            if (problem != null) {
+                continue; // its conditions do not hold now
             }
             permissible.add(c);
             permissibleArgs.add(args);

@@ -13,8 +13,9 @@ import java.util.function.Predicate;
 
 /**
  * Overload resolution the way Java does it, by the runtime classes of the arguments: first
- * candidates applicable by subtyping alone, then with boxing and unboxing (and primitive widening),
- * then by variable arity; among the applicable ones the most specific wins (the first on a tie).
+ * candidates applicable by subtyping and primitive widening alone, then with boxing, then by
+ * variable arity; among the applicable ones the most specific wins (the first on a tie). Numbers,
+ * booleans and characters count as primitives, like literals in Java source.
  */
 public final class Overloads {
     private static final Map<Class<?>, Class<?>> UNBOX = Map.of(
@@ -101,19 +102,24 @@ public final class Overloads {
         return true;
     }
 
+    /**
+     * Whether {@code arg} fits {@code param}. A number, boolean or character of a script is taken
+     * as a Java primitive, as a literal is in Java source: {@code op:remove(list, 0)} removes by
+     * index, like {@code list.remove(0)}; it fits a reference parameter only with boxing (loose).
+     */
     private static boolean fits(Class<?> param, Object arg, boolean loose) {
         if (arg == null) {
             return !param.isPrimitive();
         }
         Class<?> c = arg.getClass();
-        if (!param.isPrimitive()) {
-            return param.isAssignableFrom(c);
-        }
-        if (!loose) {
-            return false;
-        }
         Class<?> prim = UNBOX.get(c);
-        return prim != null && widens(prim, param);
+        if (prim != null) {
+            if (param.isPrimitive()) {
+                return widens(prim, param);
+            }
+            return loose && param.isAssignableFrom(c);
+        }
+        return !param.isPrimitive() && param.isAssignableFrom(c);
     }
 
     /** Primitive identity or widening conversion from {@code from} to {@code to}. */

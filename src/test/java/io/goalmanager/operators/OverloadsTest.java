@@ -21,10 +21,19 @@ class OverloadsTest {
     }
 
     @Test
-    void subtypingBeatsUnboxingAsInJava() {
-        // List.remove(Object) applies without unboxing, so Java picks it for an Integer argument
+    void aScriptNumberIsAnIntLiteralSoRemoveTakesTheIndex() {
+        // as list.remove(0) in Java source: remove(int) applies without boxing, remove(Object) only with it
         Method m = Overloads.choose(Overloads.methods(ArrayList.class, "remove", false), new Object[] {Integer.valueOf(1)});
+        assertThat(m.getParameterTypes()).containsExactly(int.class);
+        m = Overloads.choose(Overloads.methods(ArrayList.class, "remove", false), new Object[] {"b"});
         assertThat(m.getParameterTypes()).containsExactly(Object.class);
+    }
+
+    @Test
+    void anIntWidensBeforeItBoxes() {
+        // StringBuilder.append(int) over append(Object), as for a literal
+        Method m = Overloads.choose(Overloads.methods(StringBuilder.class, "append", false), new Object[] {7});
+        assertThat(m.getParameterTypes()).containsExactly(int.class);
     }
 
     @Test
