@@ -1,0 +1,17 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- Test logging: op:log lines are captured by ScriptRun's listener, not printed; the Goal
+     Manager's own warnings and errors still go to stderr. -->
+<Configuration status="WARN" shutdownHook="disable">
+  <Appenders>
+    <Console name="stderr" target="SYSTEM_ERR">
+      <PatternLayout pattern="%-5level %d{HH:mm:ss.SSS} [%t] %c{1} %notEmpty{[goal %X{goal}] }%msg%n"/>
+    </Console>
+  </Appenders>
+  <Loggers>
+    <Logger name="asl" level="off" additivity="false"/>
+    <Logger name="io.goalmanager.trace" level="error"/>
+    <Root level="warn">
+      <AppenderRef ref="stderr"/>
+    </Root>
+  </Loggers>
+</Configuration>
