@@ -119,6 +119,20 @@ public class TestRobot {
         }
     }
 
+    /** Like {@link #work}, but only while the actor is powered (an overall condition). */
+    @Action
+    @Condition(condition = {"powered(?actor)"}, type = ConditionType.OVERALL)
+    public void drill(long millis) {
+        work(millis);
+    }
+
+    /** Puts a thing on the table (no declared effects: the eyes see it). */
+    @Action
+    public void place(Symbol object) {
+        calls.add("place(" + object + ")");
+        onTable.add(object.getName());
+    }
+
     /** Runs for {@code millis} whatever happens: interrupts are ignored. */
     @Action
     public void stubbornWork(long millis) {

@@ -1,0 +1,380 @@
+package io.goalmanager.execution;
+
+import io.goalmanager.goal.ActionStatus;
+import io.goalmanager.goal.GoalStatus;
+import io.goalmanager.testing.ScriptRun;
+import io.goalmanager.testing.ScriptRun.Outcome;
+import io.goalmanager.testing.TestRobot;
+import org.junit.jupiter.api.Test;
+
+import java.util.List;
+import java.util.function.Consumer;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+/** The action life cycle, step by step (SPEC.md section 4). */
+class ActionLifecycleTest {
+    private final TestRobot robot = new TestRobot("mug");
+
+    private ScriptRun start(String... facts) {
+        return start(b -> { }, facts);
+    }
+
+    private ScriptRun start(Consumer<io.goalmanager.GoalManagerImpl.Builder> config, String... facts) {
+        return ScriptRun.with().resource("asl/execution/lifecycle.asl").component(robot).fact(facts)
+                .configure(config).start();
+    }
+
+    private static Outcome succeeded(ScriptRun run, String goal) {
+        Outcome o = run.goal(goal);
+        assertThat(o.status()).as(o.toString()).isEqualTo(GoalStatus.SUCCEEDED);
+        assertThat(o.actionStatus()).as(o.toString()).isEqualTo(ActionStatus.SUCCESS);
+        return o;
+    }
+
+    private static Outcome failed(ScriptRun run, String goal, ActionStatus status) {
+        Outcome o = run.goal(goal);
+        assertThat(o.status()).as(o.toString()).isEqualTo(GoalStatus.FAILED);
+        assertThat(o.actionStatus()).as(o.toString()).isEqualTo(status);
+        return o;
+    }
+
+    // ------------------------------------------------------------------ 1. forbidden
+
+    @Test
+    void aBadActionFailsWithForbiddenAtTheCallAndNothingOfItRuns() {
+        try (ScriptRun run = start(b -> b.badAction("walk"))) {
+            Outcome o = succeeded(run, "callForbidden()");
+            assertThat(o.messages()).containsExactly("forbidden forbidden(walk)");
+            assertThat(run.holds("walkFailed(self)")).as("no failure effect for a forbidden action").isFalse();
+            assertThat(run.holds("walkTried(self)")).as("no always effect for a forbidden action").isFalse();
+
+            Outcome direct = failed(run, "walk()", ActionStatus.FAIL_FORBIDDEN);
+            assertThat(direct.messages()).isEmpty();
+        }
+    }
+
+    @Test
+    void anActionWhoseEffectsWouldReachABadStateIsForbidden() {
+        try (ScriptRun run = start(b -> b.badState("at(self,lava)"))) {
+            Outcome o = succeeded(run, "visitLavaAndBeach()");
+            assertThat(o.messages()).containsExactly("lava forbidden: forbidden(at(self,lava))", "going to beach");
+            assertThat(run.holds("at(self,lava)")).isFalse();
+            assertThat(run.holds("at(self,beach)")).isTrue();
+        }
+    }
+
+    // ------------------------------------------------------------------ 2. locks
+
+    @Test
+    void aLockKeepsTwoAsyncBlocksFromRunningTheLockedActionTogether() {
+        try (ScriptRun run = start()) {
+            Outcome o = succeeded(run, "twoMovers()");
+            List<String> m = o.messages();
+            assertThat(m).hasSize(4);
+            String first = m.get(0).substring("begin ".length());
+            String second = first.equals("left") ? "right" : "left";
+            assertThat(m).containsExactly("begin " + first, "end " + first, "begin " + second, "end " + second);
+        }
+    }
+
+    @Test
+    void aLockKeepsTwoGoalsApart() {
+        try (ScriptRun run = start()) {
+            long a = run.submit("move(\"one\")");
+            long b = run.submit("move(\"two\")");
+            assertThat(run.join(a).status()).isEqualTo(GoalStatus.SUCCEEDED);
+            assertThat(run.join(b).status()).isEqualTo(GoalStatus.SUCCEEDED);
+            List<String> m = run.messages();
+            assertThat(m).hasSize(4);
+            String first = m.get(0).substring("begin ".length());
+            String second = first.equals("one") ? "two" : "one";
+            assertThat(m).containsExactly("begin " + first, "end " + first, "begin " + second, "end " + second);
+        }
+    }
+
+    @Test
+    void waitersGetTheLockInArrivalOrder() {
+        try (ScriptRun run = start()) {
+            Outcome o = succeeded(run, "fifo()");
+            assertThat(o.messages()).containsExactly("got a", "got b", "got c", "got d", "got e");
+        }
+    }
+
+    @Test
+    void aLockIsReentrantThroughNestedCalls() {
+        try (ScriptRun run = start()) {
+            Outcome o = run.join(run.submit("outerLocked()"), 5_000);
+            assertThat(o.status()).as("no deadlock: " + o).isEqualTo(GoalStatus.SUCCEEDED);
+            assertThat(o.messages()).containsExactly("outer has the lock", "inner has the lock too", "outer done");
+        }
+    }
+
+    @Test
+    void aLockIsReleasedWhenItsActionFails() {
+        try (ScriptRun run = start()) {
+            Outcome o = run.join(run.submit("lockReleasedAfterFailure()"), 5_000);
+            assertThat(o.status()).as(o.toString()).isEqualTo(GoalStatus.SUCCEEDED);
+            assertThat(o.messages()).containsExactly("failed holding the lock", "begin again", "end again");
+        }
+    }
+
+    // ------------------------------------------------------------------ 3. pre and obligation conditions
+
+    @Test
+    void preconditionsAreAConjunctionOfDisjunctions() {
+        try (ScriptRun run = start("a(x)", "b(x)")) {
+            succeeded(run, "cnf()");
+        }
+        try (ScriptRun run = start("a(x)", "c(x)")) {
+            succeeded(run, "cnf()");
+        }
+        try (ScriptRun run = start("a(x)")) {
+            Outcome o = failed(run, "cnf()", ActionStatus.FAIL_PRECONDITIONS);
+            assertThat(o.failCondition()).isEqualTo("not(or(b(x),c(x)))");
+            assertThat(o.messages()).isEmpty();
+        }
+        try (ScriptRun run = start("b(x)", "c(x)")) {
+            Outcome o = failed(run, "cnf()", ActionStatus.FAIL_PRECONDITIONS);
+            assertThat(o.failCondition()).isEqualTo("not(a(x))");
+        }
+    }
+
+    @Test
+    void obligationsAreCheckedLikePreconditionsWithTheirOwnStatus() {
+        try (ScriptRun run = start("ready(self)", "allowed(self)")) {
+            assertThat(succeeded(run, "obliged()").messages()).containsExactly("obliged ran");
+        }
+        try (ScriptRun run = start("ready(self)")) {
+            Outcome o = failed(run, "obliged()", ActionStatus.FAIL_OBLIGATIONS);
+            assertThat(o.failCondition()).isEqualTo("not(allowed(self))");
+            assertThat(o.messages()).isEmpty();
+        }
+        try (ScriptRun run = start("allowed(self)")) {
+            failed(run, "obliged()", ActionStatus.FAIL_PRECONDITIONS);
+        }
+    }
+
+    @Test
+    void aPreconditionFailureAppliesFailureEffectsOnly() {
+        try (ScriptRun run = start()) {
+            Outcome o = failed(run, "preFailsWithEffects()", ActionStatus.FAIL_PRECONDITIONS);
+            assertThat(o.failCondition()).isEqualTo("not(key(door))");
+            assertThat(run.holds("locked(out)")).isTrue();
+            assertThat(run.holds("wrong(always)")).isFalse();
+            assertThat(run.holds("wrong(success)")).isFalse();
+        }
+    }
+
+    // ------------------------------------------------------------------ 4. effects
+
+    @Test
+    void alwaysEffectsHoldFromTheStartAndStayWhenTheActionFails() {
+        try (ScriptRun run = start()) {
+            Outcome o = failed(run, "attempt()", ActionStatus.FAIL);
+            assertThat(o.messages()).containsExactly("always effect held during the body");
+            assertThat(run.holds("tried(self)")).isTrue();
+            assertThat(run.holds("failedOnce(self)")).isTrue();
+            assertThat(run.holds("done(self)")).isFalse();
+        }
+    }
+
+    @Test
+    void successEffectsOnlyOnSuccess() {
+        try (ScriptRun run = start()) {
+            succeeded(run, "succeed()");
+            assertThat(run.holds("triedOk(self)")).isTrue();
+            assertThat(run.holds("doneOk(self)")).isTrue();
+            assertThat(run.holds("wrong(failure)")).isFalse();
+        }
+    }
+
+    @Test
+    void notAndTildeEffectsRetract() {
+        try (ScriptRun run = start("holding(self,cup)", "holding(self,plate)", "holding(self,fork)")) {
+            succeeded(run, "retractBoth()");
+            assertThat(run.holds("holding(self,cup)")).isFalse();
+            assertThat(run.holds("holding(self,plate)")).isFalse();
+            assertThat(run.holds("holding(self,fork)")).isTrue();
+        }
+    }
+
+    @Test
+    void effectsApplyInDeclarationOrder() {
+        try (ScriptRun run = start()) {
+            succeeded(run, "orderMatters()");
+            assertThat(run.holds("flag(one)")).isFalse();
+            assertThat(run.holds("flag(two)")).isTrue();
+        }
+    }
+
+    @Test
+    void freeVariablesAreBoundByTheConditionsFirstSolution() {
+        try (ScriptRun run = start("at(self,a)")) {
+            Outcome o = succeeded(run, "moveTo(b)");
+            assertThat(o.messages()).containsExactly("moved from a to b");
+            assertThat(run.holds("at(self,b)")).isTrue();
+            assertThat(run.holds("at(self,a)")).isFalse();
+        }
+        try (ScriptRun run = start("cup(red)", "cup(blue)")) {
+            Outcome o = succeeded(run, "pickAnyCup()");
+            assertThat(o.messages()).containsExactly("picked red");
+            assertThat(run.holds("picked(red)")).isTrue();
+            assertThat(run.holds("picked(blue)")).isFalse();
+        }
+    }
+
+    // ------------------------------------------------------------------ 5. overall conditions
+
+    @Test
+    void overallConditionsAreCheckedBeforeEveryStep() {
+        try (ScriptRun run = start("powered(self)")) {
+            Outcome o = failed(run, "patrol()", ActionStatus.FAIL_OVERALLCONDITIONS);
+            assertThat(o.messages()).containsExactly("step 0", "step 1", "step 2");
+            assertThat(o.failCondition()).isEqualTo("not(powered(self))");
+        }
+        try (ScriptRun run = start()) {
+            Outcome o = failed(run, "overallFromStart()", ActionStatus.FAIL_OVERALLCONDITIONS);
+            assertThat(o.messages()).isEmpty();
+        }
+    }
+
+    @Test
+    void aBeliefChangeInterruptsALongPrimitiveUnderAnOverallCondition() {
+        try (ScriptRun run = start("powered(self)")) {
+            long id = run.submit("longPrimitiveUnderOverall()");
+            assertThat(robot.awaitWorkStarted(5_000)).isTrue();
+            long t0 = System.nanoTime();
+            run.gm().getStateMachine().retractFact("powered(self)");
+            Outcome o = run.join(id, 5_000);
+            long ms = (System.nanoTime() - t0) / 1_000_000;
+            assertThat(o.status()).as(o.toString()).isEqualTo(GoalStatus.FAILED);
+            assertThat(o.actionStatus()).isEqualTo(ActionStatus.FAIL_OVERALLCONDITIONS);
+            assertThat(ms).as("failed promptly after the change").isLessThan(1_000);
+            assertThat(o.messages()).isEmpty();
+            assertThat(robot.workFinished).isFalse();
+        }
+    }
+
+    @Test
+    void aBeliefChangeInterruptsASleepUnderAnOverallCondition() {
+        try (ScriptRun run = start("powered(self)")) {
+            long id = run.submit("longSleepUnderOverall()");
+            assertThat(run.awaitStatus(id, GoalStatus.ACTIVE, 5_000)).isTrue();
+            ScriptRun.sleep(100);
+            long t0 = System.nanoTime();
+            run.gm().getStateMachine().retractFact("powered(self)");
+            Outcome o = run.join(id, 5_000);
+            long ms = (System.nanoTime() - t0) / 1_000_000;
+            assertThat(o.actionStatus()).as(o.toString()).isEqualTo(ActionStatus.FAIL_OVERALLCONDITIONS);
+            assertThat(ms).isLessThan(1_000);
+        }
+    }
+
+    @Test
+    void aPrimitivesOwnOverallConditionInterruptsIt() {
+        try (ScriptRun run = start("powered(self)")) {
+            long id = run.submit("callDrill()");
+            assertThat(robot.awaitWorkStarted(5_000)).isTrue();
+            long t0 = System.nanoTime();
+            run.gm().getStateMachine().retractFact("powered(self)");
+            Outcome o = run.join(id, 5_000);
+            long ms = (System.nanoTime() - t0) / 1_000_000;
+            assertThat(o.actionStatus()).as(o.toString()).isEqualTo(ActionStatus.FAIL_OVERALLCONDITIONS);
+            assertThat(ms).isLessThan(1_000);
+            assertThat(robot.workFinished).isFalse();
+        }
+    }
+
+    @Test
+    void anUnrelatedBeliefChangeDoesNotStopTheAction() {
+        try (ScriptRun run = start("powered(self)")) {
+            long id = run.submit("callDrill()");
+            assertThat(robot.awaitWorkStarted(5_000)).isTrue();
+            run.gm().getStateMachine().assertFact("weather(sunny)");
+            assertThat(run.join(id, 300).status()).isEqualTo(GoalStatus.ACTIVE);
+            run.gm().cancelGoal(id);
+            assertThat(run.join(id, 5_000).status()).isEqualTo(GoalStatus.CANCELED);
+        }
+    }
+
+    // ------------------------------------------------------------------ 6. timeout
+
+    @Test
+    void anActionThatRunsPastItsTimeoutFails() {
+        try (ScriptRun run = start()) {
+            long t0 = System.nanoTime();
+            Outcome o = failed(run, "slowSleep()", ActionStatus.FAIL);
+            assertThat(o.failCondition()).isEqualTo("timeout(slowSleep)");
+            assertThat((System.nanoTime() - t0) / 1_000_000).isLessThan(2_000);
+            assertThat(o.messages()).isEmpty();
+
+            Outcome p = failed(run, "slowPrimitive()", ActionStatus.FAIL);
+            assertThat(p.failCondition()).isEqualTo("timeout(slowPrimitive)");
+            assertThat(robot.workFinished).isFalse();
+
+            assertThat(succeeded(run, "fastEnough()").messages()).containsExactly("fast enough");
+        }
+    }
+
+    // ------------------------------------------------------------------ 7. observable effects
+
+    @Test
+    void anEffectFlaggedObservableWithoutAnObserverFailsWithPostconditions() {
+        try (ScriptRun run = start()) {
+            Outcome o = failed(run, "flaggedNoObserver()", ActionStatus.FAIL_POSTCONDITIONS);
+            assertThat(o.messages()).containsExactly("body ran");
+            assertThat(run.holds("seen(flag)")).isFalse();
+            assertThat(run.holds("unflagged(effect)")).as("success effects are not applied").isFalse();
+        }
+    }
+
+    @Test
+    void observableEffectsAreVerifiedByAnObserver() {
+        try (ScriptRun run = start()) {
+            succeeded(run, "putBack(cup)");
+            assertThat(robot.calls).contains("place(cup)");
+            assertThat(run.holds("on(table,cup)")).isTrue();
+
+            Outcome o = failed(run, "fakePutBack(plate)", ActionStatus.FAIL_POSTCONDITIONS);
+            assertThat(o.failCondition()).isEqualTo("not(on(table,plate))");
+            assertThat(run.holds("on(table,plate)")).isFalse();
+            assertThat(run.holds("claimed(plate)")).isFalse();
+
+            // an inferred effect is not observed: simply asserted
+            int before = robot.observations.get();
+            succeeded(run, "inferOnlyEffect(fork)");
+            assertThat(run.holds("on(table,fork)")).isTrue();
+            assertThat(robot.observations.get()).isEqualTo(before);
+        }
+    }
+
+    @Test
+    void anAslObserverScriptVerifiesEffectsAndConditions() {
+        try (ScriptRun run = start()) {
+            succeeded(run, "markGood()");
+            assertThat(run.holds("mark(good)")).isTrue();
+            Outcome o = failed(run, "markBad()", ActionStatus.FAIL_POSTCONDITIONS);
+            assertThat(o.failCondition()).isEqualTo("not(mark(bad))");
+            assertThat(run.holds("mark(bad)")).isFalse();
+            assertThat(succeeded(run, "needsObservedMark()").messages()).containsExactly("saw the good mark");
+        }
+    }
+
+    // ------------------------------------------------------------------ 8. cancel: nonperf effects
+
+    @Test
+    void nonperfEffectsAreAppliedOnCancel() {
+        try (ScriptRun run = start()) {
+            long id = run.submit("cancellable()");
+            assertThat(run.awaitMessage("cancellable started", 5_000)).isTrue();
+            assertThat(run.gm().cancelGoal(id)).isTrue();
+            Outcome o = run.join(id, 5_000);
+            assertThat(o.status()).isEqualTo(GoalStatus.CANCELED);
+            assertThat(o.actionStatus()).isEqualTo(ActionStatus.CANCEL);
+            assertThat(run.holds("notPerformed(self)")).isTrue();
+            assertThat(run.holds("wrong(failure)")).isFalse();
+            assertThat(run.holds("wrong(success)")).isFalse();
+        }
+    }
+}
