@@ -1,0 +1,361 @@
+package io.goalmanager.goal;
+
+import io.goalmanager.testing.ScriptRun;
+import io.goalmanager.testing.ScriptRun.Outcome;
+import io.goalmanager.testing.TestRobot;
+import org.junit.jupiter.api.Disabled;
+import org.junit.jupiter.api.Test;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.CopyOnWriteArrayList;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+/** Cancel, suspend and resume from other threads, on pending and active goals (SPEC.md sections 3 and 5). */
+class GoalControlTest {
+    private final TestRobot robot = new TestRobot();
+
+    private ScriptRun start() {
+        return ScriptRun.with().resource("asl/goal/control.asl").component(robot).start();
+    }
+
+    private static List<String> steps(int from, int to) {
+        List<String> out = new ArrayList<>();
+        for (int i = from; i < to; i++) {
+            out.add("step " + i);
+        }
+        return out;
+    }
+
+    /** Fills the goal pool with busy goals (they never block, so no spare worker starts). */
+    private static List<Long> fillPool(ScriptRun run) {
+        List<Long> spinners = new ArrayList<>();
+        int workers = Math.max(2, Runtime.getRuntime().availableProcessors());
+        for (int i = 0; i < workers; i++) {
+            long id = run.submit("spin()");
+            spinners.add(id);
+        }
+        for (long id : spinners) {
+            assertThat(run.awaitStatus(id, GoalStatus.ACTIVE, 5_000)).isTrue();
+        }
+        return spinners;
+    }
+
+    private static void cancelAll(ScriptRun run, List<Long> ids) {
+        for (long id : ids) {
+            run.gm().cancelGoal(id);
+        }
+        for (long id : ids) {
+            assertThat(run.join(id, 5_000).status()).isEqualTo(GoalStatus.CANCELED);
+        }
+    }
+
+    // ------------------------------------------------------------------ cancel
+
+    @Test
+    void cancellingAnActiveGoalStopsItPromptlyAndRunsFinallyFirst() {
+        try (ScriptRun run = start()) {
+            List<String> messagesAtCancel = new CopyOnWriteArrayList<>();
+            run.gm().addGoalListener(g -> {
+                if (g.status() == GoalStatus.CANCELED) {
+                    messagesAtCancel.addAll(run.messages(g.id()));
+                }
+            });
+            long id = run.submit("sleepWithFinally()");
+            assertThat(run.awaitMessage("sleeping", 5_000)).isTrue();
+            long t0 = System.nanoTime();
+            assertThat(CompletableFuture.supplyAsync(() -> run.gm().cancelGoal(id)).join()).isTrue();
+            Outcome o = run.join(id, 5_000);
+            assertThat((System.nanoTime() - t0) / 1_000_000).isLessThan(1_000);
+            assertThat(o.status()).isEqualTo(GoalStatus.CANCELED);
+            assertThat(o.actionStatus()).isEqualTo(ActionStatus.CANCEL);
+            assertThat(o.messages()).containsExactly("sleeping", "finally ran");
+            assertThat(messagesAtCancel).as("finally ran before the goal was CANCELED")
+                    .containsExactly("sleeping", "finally ran");
+        }
+    }
+
+    @Test
+    void everyEnclosingFinallyRunsOnCancel() {
+        try (ScriptRun run = start()) {
+            long id = run.submit("nestedFinally()");
+            assertThat(run.awaitMessage("sleeping", 5_000)).isTrue();
+            run.gm().cancelGoal(id);
+            Outcome o = run.join(id, 5_000);
+            assertThat(o.status()).isEqualTo(GoalStatus.CANCELED);
+            assertThat(o.messages()).containsExactly("sleeping", "finally ran", "outer finally ran");
+        }
+    }
+
+    @Test
+    void cancellingAPendingGoalMeansItNeverRuns() {
+        try (ScriptRun run = start()) {
+            List<Long> spinners = fillPool(run);
+            long id = run.submit("firstStepLogs()");
+            assertThat(run.gm().getGoalStatus(id)).isEqualTo(GoalStatus.PENDING);
+            assertThat(run.gm().getActionStatus(id)).isEqualTo(ActionStatus.INITIALIZED);
+            assertThat(run.gm().cancelGoal(id)).isTrue();
+            assertThat(run.gm().getGoalStatus(id)).isEqualTo(GoalStatus.CANCELED);
+            cancelAll(run, spinners);
+            // a worker is free now: the cancelled goal must still not run
+            assertThat(run.goal("quick()").messages()).containsExactly("quick ran");
+            assertThat(run.join(id, 100).status()).isEqualTo(GoalStatus.CANCELED);
+            assertThat(run.messages(id)).isEmpty();
+        }
+    }
+
+    @Test
+    void goalsCancelledRightAfterSubmissionNeverRunTheirBody() {
+        try (ScriptRun run = start()) {
+            List<Long> ids = new ArrayList<>();
+            for (int i = 0; i < 30; i++) {
+                long id = run.submit("firstStepLogs()");
+                run.gm().cancelGoal(id);
+                ids.add(id);
+            }
+            for (long id : ids) {
+                Outcome o = run.join(id, 5_000);
+                assertThat(o.status()).isEqualTo(GoalStatus.CANCELED);
+            }
+            // a goal may have reached its first step before the cancel; it must not get further than that
+            assertThat(run.messages().stream().filter(m -> !m.equals("WRONG started"))).isEmpty();
+        }
+    }
+
+    @Test
+    void cancelInterruptsARunningPrimitive() {
+        try (ScriptRun run = start()) {
+            long id = run.submit("longWork()");
+            assertThat(robot.awaitWorkStarted(5_000)).isTrue();
+            long t0 = System.nanoTime();
+            run.gm().cancelGoal(id);
+            assertThat(run.join(id, 5_000).status()).isEqualTo(GoalStatus.CANCELED);
+            assertThat((System.nanoTime() - t0) / 1_000_000).isLessThan(1_000);
+            long deadline = System.currentTimeMillis() + 2_000;
+            while (!robot.workInterrupted && System.currentTimeMillis() < deadline) {
+                ScriptRun.sleep(10);
+            }
+            assertThat(robot.workInterrupted).isTrue();
+            assertThat(robot.workFinished).isFalse();
+        }
+    }
+
+    @Test
+    void cancelStopsAsyncBlocksToo() {
+        try (ScriptRun run = start()) {
+            long id = run.submit("asyncSleepers()");
+            assertThat(run.awaitMessage("asyncs started", 5_000)).isTrue();
+            long t0 = System.nanoTime();
+            run.gm().cancelGoal(id);
+            assertThat(run.join(id, 5_000).status()).isEqualTo(GoalStatus.CANCELED);
+            assertThat((System.nanoTime() - t0) / 1_000_000).isLessThan(1_000);
+            ScriptRun.sleep(100);
+            assertThat(run.messages()).containsExactly("asyncs started");
+        }
+    }
+
+    @Test
+    void cancellingAGoalWaitingForALockLeavesTheHolderAlone() {
+        try (ScriptRun run = start()) {
+            long holder = run.submit("holdLock(self,700)");
+            assertThat(run.awaitMessage("holding door", 5_000)).isTrue();
+            long waiter = run.submit("waitLock()");
+            assertThat(run.awaitMessage("waiting for door", 5_000)).isTrue();
+            ScriptRun.sleep(50);
+            run.gm().cancelGoal(waiter);
+            assertThat(run.join(waiter, 1_000).status()).isEqualTo(GoalStatus.CANCELED);
+            assertThat(run.gm().getGoalStatus(holder)).isEqualTo(GoalStatus.ACTIVE);
+            assertThat(run.join(holder, 5_000).status()).isEqualTo(GoalStatus.SUCCEEDED);
+            assertThat(run.messages()).containsExactly("holding door", "waiting for door", "released door");
+            // and the lock is free again
+            assertThat(run.goal("holdLock(self,10)").status()).isEqualTo(GoalStatus.SUCCEEDED);
+        }
+    }
+
+    // ------------------------------------------------------------------ suspend and resume
+
+    @Test
+    void aSuspendedGoalStopsBeforeItsNextStepAndResumesWhereItWas() {
+        try (ScriptRun run = start()) {
+            long id = run.submit("steps(self,10)");
+            assertThat(run.awaitMessage("step 2", 5_000)).isTrue();
+            assertThat(CompletableFuture.supplyAsync(() -> run.gm().suspendGoal(id)).join()).isTrue();
+            assertThat(run.awaitStatus(id, GoalStatus.SUSPENDED, 2_000)).isTrue();
+            assertThat(run.gm().getActionStatus(id)).isEqualTo(ActionStatus.SUSPEND);
+            int atSuspend = run.messages(id).size();
+            ScriptRun.sleep(300);
+            assertThat(run.messages(id)).as("no step while suspended").hasSize(atSuspend);
+            assertThat(run.gm().getGoalStatus(id)).isEqualTo(GoalStatus.SUSPENDED);
+
+            assertThat(CompletableFuture.supplyAsync(() -> run.gm().resumeGoal(id)).join()).isTrue();
+            Outcome o = run.join(id, 5_000);
+            assertThat(o.status()).isEqualTo(GoalStatus.SUCCEEDED);
+            List<String> expected = steps(0, 10);
+            expected.add("steps done");
+            assertThat(o.messages()).as("every step once, in order: resumed where it was").isEqualTo(expected);
+        }
+    }
+
+    @Test
+    void listenersSeeSuspendedThenActiveAgain() {
+        try (ScriptRun run = start()) {
+            Map<Long, List<GoalStatus>> seen = new ConcurrentHashMap<>();
+            run.gm().addGoalListener(g -> seen.computeIfAbsent(g.id(), k -> new CopyOnWriteArrayList<>()).add(g.status()));
+            long id = run.submit("steps(self,6)");
+            assertThat(run.awaitMessage("step 1", 5_000)).isTrue();
+            run.gm().suspendGoal(id);
+            assertThat(run.awaitStatus(id, GoalStatus.SUSPENDED, 2_000)).isTrue();
+            run.gm().resumeGoal(id);
+            assertThat(run.join(id, 5_000).status()).isEqualTo(GoalStatus.SUCCEEDED);
+            assertThat(seen.get(id)).containsSubsequence(GoalStatus.PENDING, GoalStatus.ACTIVE, GoalStatus.SUSPENDED,
+                    GoalStatus.ACTIVE, GoalStatus.SUCCEEDED);
+            assertThat(seen.get(id)).endsWith(GoalStatus.SUCCEEDED);
+            assertThat(seen.get(id).stream().filter(GoalStatus::isTerminated)).hasSize(1);
+        }
+    }
+
+    @Test
+    @Disabled("BUG: resumeGoal tells the listeners twice that the goal is ACTIVE (once from resumeGoal, once when the"
+            + " interpreter goes on), and resuming a goal that was never suspended also sends an ACTIVE event")
+    void listenersAreToldOfEachStatusChangeExactlyOnce() {
+        try (ScriptRun run = start()) {
+            Map<Long, List<GoalStatus>> seen = new ConcurrentHashMap<>();
+            run.gm().addGoalListener(g -> seen.computeIfAbsent(g.id(), k -> new CopyOnWriteArrayList<>()).add(g.status()));
+            long id = run.submit("steps(self,10)");
+            assertThat(run.awaitMessage("step 1", 5_000)).isTrue();
+            run.gm().resumeGoal(id); // not suspended: no change, no event
+            run.gm().suspendGoal(id);
+            assertThat(run.awaitStatus(id, GoalStatus.SUSPENDED, 2_000)).isTrue();
+            run.gm().resumeGoal(id);
+            assertThat(run.join(id, 5_000).status()).isEqualTo(GoalStatus.SUCCEEDED);
+            assertThat(seen.get(id)).containsExactly(GoalStatus.PENDING, GoalStatus.ACTIVE, GoalStatus.SUSPENDED,
+                    GoalStatus.ACTIVE, GoalStatus.SUCCEEDED);
+        }
+    }
+
+    @Test
+    void aSuspendedGoalsRunningPrimitiveFinishesFirst() {
+        try (ScriptRun run = start()) {
+            long id = run.submit("workThenLog()");
+            assertThat(robot.awaitWorkStarted(5_000)).isTrue();
+            run.gm().suspendGoal(id);
+            assertThat(run.awaitStatus(id, GoalStatus.SUSPENDED, 3_000)).isTrue();
+            long deadline = System.currentTimeMillis() + 2_000;
+            while (!robot.workFinished && System.currentTimeMillis() < deadline) {
+                ScriptRun.sleep(10);
+            }
+            assertThat(robot.workFinished).as("the primitive ran to its end").isTrue();
+            assertThat(robot.workInterrupted).isFalse();
+            ScriptRun.sleep(100);
+            assertThat(run.messages()).as("the step after the primitive waits for the resume").isEmpty();
+            run.gm().resumeGoal(id);
+            Outcome o = run.join(id, 5_000);
+            assertThat(o.status()).isEqualTo(GoalStatus.SUCCEEDED);
+            assertThat(o.messages()).containsExactly("after work");
+            assertThat(robot.calls).containsExactly("work(400)");
+        }
+    }
+
+    @Test
+    void aSuspendedGoalCanBeCancelled() {
+        try (ScriptRun run = start()) {
+            long id = run.submit("steps(self,50)");
+            assertThat(run.awaitMessage("step 1", 5_000)).isTrue();
+            run.gm().suspendGoal(id);
+            assertThat(run.awaitStatus(id, GoalStatus.SUSPENDED, 2_000)).isTrue();
+            assertThat(run.gm().cancelGoal(id)).isTrue();
+            Outcome o = run.join(id, 2_000);
+            assertThat(o.status()).isEqualTo(GoalStatus.CANCELED);
+            assertThat(o.messages()).doesNotContain("steps done");
+        }
+    }
+
+    @Test
+    void suspendingAndResumingAPendingGoal() {
+        try (ScriptRun run = start()) {
+            List<Long> spinners = fillPool(run);
+            long id = run.submit("steps(self,3)");
+            assertThat(run.gm().getGoalStatus(id)).isEqualTo(GoalStatus.PENDING);
+            assertThat(run.gm().suspendGoal(id)).isTrue();
+            cancelAll(run, spinners);
+            // a worker is free: the goal starts but must not take a step while suspended
+            ScriptRun.sleep(300);
+            assertThat(run.messages(id)).isEmpty();
+            assertThat(run.gm().getGoalStatus(id)).isEqualTo(GoalStatus.SUSPENDED);
+            assertThat(run.gm().resumeGoal(id)).isTrue();
+            Outcome o = run.join(id, 5_000);
+            assertThat(o.status()).isEqualTo(GoalStatus.SUCCEEDED);
+            assertThat(o.messages()).containsExactly("step 0", "step 1", "step 2", "steps done");
+        }
+    }
+
+    @Test
+    @Disabled("BUG: suspendGoal on a PENDING goal returns true but getGoalStatus stays PENDING (and listeners get a"
+            + " PENDING event) until a worker picks the goal up")
+    void aPendingGoalIsSuspendedAsSoonAsSuspendReturns() {
+        try (ScriptRun run = start()) {
+            List<Long> spinners = fillPool(run);
+            long id = run.submit("steps(self,3)");
+            assertThat(run.gm().suspendGoal(id)).isTrue();
+            GoalStatus s = run.gm().getGoalStatus(id);
+            cancelAll(run, spinners);
+            run.gm().cancelGoal(id);
+            assertThat(s).isEqualTo(GoalStatus.SUSPENDED);
+        }
+    }
+
+    @Test
+    void interruptHooksRunOnSuspendResumeAndCancel() {
+        try (ScriptRun run = start()) {
+            long id = run.submit("callsHooked()");
+            assertThat(run.awaitMessage("hooked step 1", 5_000)).isTrue();
+            run.gm().suspendGoal(id);
+            assertThat(run.awaitMessage("suspend hook", 2_000)).isTrue();
+            assertThat(run.gm().getGoalStatus(id)).isEqualTo(GoalStatus.SUSPENDED);
+            run.gm().resumeGoal(id);
+            assertThat(run.awaitMessage("resume hook", 2_000)).isTrue();
+            assertThat(run.awaitMessage("hooked step 4", 2_000)).isTrue();
+            run.gm().cancelGoal(id);
+            Outcome o = run.join(id, 5_000);
+            assertThat(o.status()).isEqualTo(GoalStatus.CANCELED);
+            List<String> m = o.messages();
+            assertThat(m).containsSubsequence("hooked step 1", "suspend hook", "resume hook", "hooked step 4",
+                    "cancel hook");
+            assertThat(m.stream().filter(x -> x.endsWith("hook"))).containsExactly("suspend hook", "resume hook",
+                    "cancel hook");
+            assertThat(m.get(m.size() - 1)).isEqualTo("cancel hook");
+        }
+    }
+
+    // ------------------------------------------------------------------ terminal statuses
+
+    @Test
+    void terminalStatusesNeverChange() {
+        try (ScriptRun run = start()) {
+            Outcome ok = run.goal("quick()");
+            assertThat(ok.status()).isEqualTo(GoalStatus.SUCCEEDED);
+            assertThat(run.gm().cancelGoal(ok.id())).isFalse();
+            assertThat(run.gm().suspendGoal(ok.id())).isFalse();
+            assertThat(run.gm().resumeGoal(ok.id())).isFalse();
+            assertThat(run.gm().getGoalStatus(ok.id())).isEqualTo(GoalStatus.SUCCEEDED);
+            assertThat(run.gm().getActionStatus(ok.id())).isEqualTo(ActionStatus.SUCCESS);
+
+            Outcome bad = run.goal("noSuchThing(self)");
+            assertThat(bad.status()).isEqualTo(GoalStatus.FAILED);
+            assertThat(run.gm().cancelGoal(bad.id())).isFalse();
+            assertThat(run.gm().getGoalStatus(bad.id())).isEqualTo(GoalStatus.FAILED);
+
+            long c = run.submit("sleepWithFinally()");
+            assertThat(run.awaitMessage("sleeping", 5_000)).isTrue();
+            assertThat(run.gm().cancelGoal(c)).isTrue();
+            assertThat(run.join(c).status()).isEqualTo(GoalStatus.CANCELED);
+            assertThat(run.gm().cancelGoal(c)).isFalse();
+            assertThat(run.gm().resumeGoal(c)).isFalse();
+            assertThat(run.gm().getGoalStatus(c)).isEqualTo(GoalStatus.CANCELED);
+        }
+    }
+}

@@ -1,0 +1,109 @@
+// Cancel, suspend and resume of goals (SPEC.md section 5).
+
+() = steps(int ?n) {
+  for (!i = 0; !i lt ?n; !i ++) {
+    op:log("info", "step !i");
+    op:sleep(40);
+  }
+  op:log("info", "steps done");
+}
+
+() = sleepWithFinally() {
+  try {
+    op:log("info", "sleeping");
+    op:sleep(10000);
+    op:log("info", "WRONG woke up");
+  } catch() {
+    op:log("info", "WRONG catch() took the cancel");
+  } finally {
+    op:log("info", "finally ran");
+  }
+  op:log("info", "WRONG after try");
+}
+
+() = nestedFinally() {
+  try {
+    act:sleepWithFinally();
+  } finally {
+    op:log("info", "outer finally ran");
+  }
+}
+
+() = firstStepLogs() {
+  op:log("info", "WRONG started");
+  op:sleep(5000);
+}
+
+() = spin() {
+  while (true) {
+    !x = op:+(1, 1);
+  }
+}
+
+() = quick() {
+  op:log("info", "quick ran");
+}
+
+() = workThenLog() {
+  act:work(400);
+  op:log("info", "after work");
+}
+
+() = longWork() {
+  act:work(10000);
+}
+
+() = hooked() {
+  onInterrupt : {
+    cancel : act:onCancel();
+    suspend : act:onSuspend();
+    resume : act:onResume();
+  }
+  for (!i = 0; !i lt 10; !i ++) {
+    op:log("info", "hooked step !i");
+    op:sleep(40);
+  }
+}
+
+() = callsHooked() {
+  act:hooked();
+}
+
+() = onCancel() {
+  op:log("info", "cancel hook");
+}
+
+() = onSuspend() {
+  op:log("info", "suspend hook");
+}
+
+() = onResume() {
+  op:log("info", "resume hook");
+}
+
+() = asyncSleepers() {
+  !a = async {
+    op:sleep(10000);
+    op:log("info", "WRONG async a finished");
+  }
+  !b = async {
+    op:sleep(10000);
+    op:log("info", "WRONG async b finished");
+  }
+  op:log("info", "asyncs started");
+  join(!a);
+  join(!b);
+}
+
+() = holdLock(int ?ms) {
+  locks : door;
+  op:log("info", "holding door");
+  op:sleep(?ms);
+  op:log("info", "released door");
+}
+
+() = waitLock() {
+  op:log("info", "waiting for door");
+  act:holdLock(10);
+  op:log("info", "WRONG got door");
+}
