@@ -331,6 +331,31 @@ class GoalControlTest {
         }
     }
 
+    @Test
+    @Disabled("BUG: a listener can be told twice that a goal is CANCELED when resumeGoal races with cancelGoal:"
+            + " resumeGoal publishes the goal's current status after the cancel already published it")
+    void aRacingResumeDoesNotRepeatTheTerminalEvent() throws Exception {
+        try (ScriptRun run = start()) {
+            Map<Long, List<GoalStatus>> seen = new ConcurrentHashMap<>();
+            run.gm().addGoalListener(g -> seen.computeIfAbsent(g.id(), k -> new CopyOnWriteArrayList<>()).add(g.status()));
+            for (int i = 0; i < 300; i++) {
+                long id = run.submit("steps(self,1)");
+                Thread resumer = new Thread(() -> {
+                    while (run.gm().resumeGoal(id)) {
+                        Thread.onSpinWait();
+                    }
+                });
+                resumer.start();
+                run.gm().cancelGoal(id);
+                resumer.join(5_000);
+                run.join(id, 5_000);
+            }
+            for (Map.Entry<Long, List<GoalStatus>> e : seen.entrySet()) {
+                assertThat(e.getValue().stream().filter(GoalStatus::isTerminated)).as("goal " + e.getKey()).hasSize(1);
+            }
+        }
+    }
+
     // ------------------------------------------------------------------ terminal statuses
 
     @Test
