@@ -282,3 +282,34 @@
     }
   }
 }
+
+() = forCallUpdate() {
+  for (!i = 0; !i lt 10; !i = op:+(!i, 4)) {
+    op:log("info", "i=!i");
+  }
+}
+
+() = forVariableBound(int ?n) {
+  for (!i = 0; !i lt ?n; !i ++) {
+    op:log("info", "i=!i");
+  }
+}
+
+() = forBodyChangesVariable() {
+  for (!i = 0; !i lt 10; !i ++) {
+    op:log("info", "i=!i");
+    !i = op:++(!i);
+  }
+}
+
+() = whileTrueWithReturn() {
+  !n = 0;
+  while (true) {
+    !n = op:++(!n);
+    if (op:ge(!n, 3)) {
+      op:log("info", "returning at !n");
+      return;
+    }
+  }
+  op:log("info", "WRONG after loop");
+}

@@ -123,3 +123,29 @@ import java.lang.Integer;
   int !sq = act:square(3);
   op:log("info", "declared !s !sq");
 }
+
+() = peek() {
+  op:log("info", "callee sees !secret");
+  !secret = "callee's own";
+  op:log("info", "callee has !secret");
+}
+
+() = ownScope() {
+  !secret = "caller's";
+  act:peek();
+  op:log("info", "caller has !secret");
+}
+
+() = suffixes() {
+  !l = op:invokeMethod(1l, "getClass");
+  !f = op:invokeMethod(0.5f, "getClass");
+  !d = op:invokeMethod(2.0d, "getClass");
+  !i = op:invokeMethod(7, "getClass");
+  !x = op:invokeMethod(2.5, "getClass");
+  op:log("info", "!l !f !d !i !x");
+}
+
+() = badLocalConversion() {
+  int !n;
+  !n = "not a number";
+}

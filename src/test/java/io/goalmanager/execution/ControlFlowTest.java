@@ -153,4 +153,22 @@ class ControlFlowTest {
     void doWhileWithAFailingConditionStopsAfterOneRound() {
         assertThat(run("doWhileFailingCondition()")).containsExactly("body once", "failing ran", "do done");
     }
+
+    @Test
+    void forWithACallAsUpdateAndAVariableBound() {
+        // op:+ gives a double: the loop variable stays an int
+        assertThat(run("forCallUpdate()")).containsExactly("i=0", "i=4", "i=8");
+        assertThat(run("forVariableBound(3)")).containsExactly("i=0", "i=1", "i=2");
+        assertThat(run("forVariableBound(0)")).isEmpty();
+    }
+
+    @Test
+    void theBodyOfAForMayChangeItsVariable() {
+        assertThat(run("forBodyChangesVariable()")).containsExactly("i=0", "i=2", "i=4", "i=6", "i=8");
+    }
+
+    @Test
+    void anEndlessWhileEndsWithReturn() {
+        assertThat(run("whileTrueWithReturn()")).containsExactly("returning at 3");
+    }
 }

@@ -102,4 +102,25 @@ class ValuesTest {
     void localsDeclaredAndInitialisedByACall() {
         assertThat(run("declaredFromCall()")).containsExactly("declared xyz 9");
     }
+
+    @Test
+    void aScriptSeesOnlyItsOwnLocals() {
+        assertThat(run("ownScope()")).containsExactly("callee sees !secret", "callee has callee's own",
+                "caller has caller's");
+    }
+
+    @Test
+    void numberLiteralsWithTypeSuffixes() {
+        assertThat(run("suffixes()")).containsExactly("class java.lang.Long class java.lang.Float "
+                + "class java.lang.Double class java.lang.Integer class java.lang.Double");
+    }
+
+    @Test
+    void assigningAValueThatDoesNotConvertToTheDeclaredTypeFails() {
+        try (ScriptRun run = ScriptRun.with().resource("asl/execution/values.asl").component(robot).start()) {
+            Outcome o = run.goal("badLocalConversion()");
+            assertThat(o.status()).isEqualTo(GoalStatus.FAILED);
+            assertThat(o.actionStatus()).isEqualTo(ActionStatus.FAIL);
+        }
+    }
 }
