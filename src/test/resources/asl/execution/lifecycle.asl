@@ -342,3 +342,82 @@
   op:log("info", "cancellable started");
   op:sleep(10000);
 }
+
+// ---------------------------------------------------------------- more
+() = visit(Symbol ?place) {
+  conditions : {
+    pre : reachable(?place);
+  }
+  op:log("info", "visiting ?place");
+}
+
+() = pickIntact(Symbol ?obj) {
+  conditions : {
+    pre : ~broken(?obj);
+    pre : not(hidden(?obj));
+  }
+  op:log("info", "picked ?obj");
+}
+
+() = slowWithCleanup() {
+  timeout = 200;
+  try {
+    op:sleep(3000);
+  } finally {
+    op:log("info", "cleanup after timeout");
+  }
+}
+
+() = failsWithRunningChild() {
+  async {
+    op:sleep(300);
+    op:log("info", "child finished");
+  }
+  exit(FAIL_PRECONDITIONS);
+}
+
+() = waitsForChildOfFailure() {
+  try {
+    act:failsWithRunningChild();
+  } catch(FAIL_PRECONDITIONS) {
+    op:log("info", "caught");
+  }
+}
+
+() = overallWithAsync() {
+  conditions : {
+    overall : powered(?actor);
+  }
+  !a = async {
+    op:log("info", "child sleeping");
+    op:sleep(10000);
+    op:log("info", "WRONG child woke");
+  }
+  join(!a);
+}
+
+() = obligationFails() {
+  conditions : {
+    obligation : permitted(?actor);
+  }
+  effects : {
+    failure : refused(?actor);
+  }
+}
+
+() = collectRed() {
+  Symbol !c;
+  conditions : {
+    pre : cup(!c);
+  }
+  effects : {
+    success : picked(!c);
+  }
+  op:log("info", "collected !c");
+}
+
+() = pourIn(Symbol ?what) {
+  effects : {
+    always : poured(?what);
+  }
+}

@@ -5,6 +5,7 @@ import io.goalmanager.goal.GoalStatus;
 import io.goalmanager.testing.ScriptRun;
 import io.goalmanager.testing.ScriptRun.Outcome;
 import io.goalmanager.testing.TestRobot;
+import org.junit.jupiter.api.Disabled;
 import org.junit.jupiter.api.Test;
 
 import java.util.List;
@@ -375,6 +376,101 @@ class ActionLifecycleTest {
             assertThat(run.holds("notPerformed(self)")).isTrue();
             assertThat(run.holds("wrong(failure)")).isFalse();
             assertThat(run.holds("wrong(success)")).isFalse();
+        }
+    }
+
+    // ------------------------------------------------------------------ more
+
+    @Test
+    void preconditionsAreAnsweredWithPrologRules() {
+        try (ScriptRun run = ScriptRun.with().resource("asl/execution/lifecycle.asl")
+                .prolog("connected(hallway,kitchen).\nconnected(kitchen,pantry).\n"
+                        + "reachable(X) :- connected(hallway,X).\n"
+                        + "reachable(X) :- connected(hallway,Y), connected(Y,X).\n").start()) {
+            assertThat(succeeded(run, "visit(pantry)").messages()).containsExactly("visiting pantry");
+            Outcome o = failed(run, "visit(moon)", ActionStatus.FAIL_PRECONDITIONS);
+            assertThat(o.failCondition()).isEqualTo("not(reachable(moon))");
+        }
+    }
+
+    @Test
+    void negatedPreconditionsHoldByNegationAsFailure() {
+        try (ScriptRun run = start("broken(vase)", "hidden(key)")) {
+            assertThat(succeeded(run, "pickIntact(cup)").messages()).containsExactly("picked cup");
+            Outcome vase = failed(run, "pickIntact(vase)", ActionStatus.FAIL_PRECONDITIONS);
+            assertThat(vase.failCondition()).isEqualTo("broken(vase)");
+            failed(run, "pickIntact(key)", ActionStatus.FAIL_PRECONDITIONS);
+        }
+    }
+
+    @Test
+    void finallyRunsWhenTheActionTimesOut() {
+        try (ScriptRun run = start()) {
+            Outcome o = failed(run, "slowWithCleanup()", ActionStatus.FAIL);
+            assertThat(o.failCondition()).isEqualTo("timeout(slowWithCleanup)");
+            assertThat(o.messages()).containsExactly("cleanup after timeout");
+        }
+    }
+
+    @Test
+    void aFailingActionStillWaitsForItsAsyncBlocks() {
+        try (ScriptRun run = start()) {
+            Outcome o = succeeded(run, "waitsForChildOfFailure()");
+            assertThat(o.messages()).containsExactly("child finished", "caught");
+        }
+    }
+
+    @Test
+    void aViolatedOverallConditionStopsTheActionsAsyncBlocksToo() {
+        try (ScriptRun run = start("powered(self)")) {
+            long id = run.submit("overallWithAsync()");
+            assertThat(run.awaitMessage("child sleeping", 5_000)).isTrue();
+            long t0 = System.nanoTime();
+            run.gm().getStateMachine().retractFact("powered(self)");
+            Outcome o = run.join(id, 5_000);
+            assertThat(o.actionStatus()).as(o.toString()).isEqualTo(ActionStatus.FAIL_OVERALLCONDITIONS);
+            assertThat((System.nanoTime() - t0) / 1_000_000).isLessThan(1_000);
+            assertThat(o.messages()).containsExactly("child sleeping");
+        }
+    }
+
+    @Test
+    void anObligationFailureAppliesFailureEffects() {
+        try (ScriptRun run = start()) {
+            failed(run, "obligationFails()", ActionStatus.FAIL_OBLIGATIONS);
+            assertThat(run.holds("refused(self)")).isTrue();
+        }
+    }
+
+    @Test
+    @Disabled("BUG: the bad-state check binds effects before the preconditions ran, so a free variable (bound later by"
+            + " a precondition) unifies with any -badstate: picking the red cup is forbidden because picked(poison) is")
+    void aBadStateIsCheckedAgainstTheEffectsAsTheyWillBeBound() {
+        try (ScriptRun run = start(b -> b.badState("picked(poison)"), "cup(red)")) {
+            Outcome o = succeeded(run, "collectRed()");
+            assertThat(o.messages()).containsExactly("collected red");
+            assertThat(run.holds("picked(red)")).isTrue();
+        }
+    }
+
+    @Test
+    void aBadStateReachedByAnAlwaysEffectIsForbidden() {
+        try (ScriptRun run = start(b -> b.badState("poured(acid)"))) {
+            failed(run, "pourIn(acid)", ActionStatus.FAIL_FORBIDDEN);
+            assertThat(run.holds("poured(acid)")).isFalse();
+            succeeded(run, "pourIn(water)");
+        }
+    }
+
+    @Test
+    @Disabled("BUG: -badstate ignores side effects: a primitive whose @Effect sideEffect reaches the bad state runs"
+            + " and the Goal Manager ends up in it")
+    void aBadStateReachedByASideEffectIsForbidden() {
+        io.goalmanager.testing.Sensors sensors = new io.goalmanager.testing.Sensors();
+        try (ScriptRun run = ScriptRun.with().component(sensors).configure(b -> b.badState("wet(floor)")).start()) {
+            failed(run, "mop(floor)", ActionStatus.FAIL_FORBIDDEN);
+            assertThat(sensors.calls).isEmpty();
+            assertThat(run.holds("wet(floor)")).isFalse();
         }
     }
 }
