@@ -57,3 +57,39 @@
 () = waveSelf() {
   act:wave();
 }
+
+() = observeInScript() {
+  if (obs:on(table, mug)) {
+    op:log("info", "mug seen");
+  }
+  if (obs:on(table, cup)) {
+    op:log("info", "WRONG cup seen");
+  } else {
+    op:log("info", "no cup");
+  }
+  Symbol !what;
+  obs:on(table, !what);
+  op:log("info", "first thing seen: !what");
+}
+
+() = observeUnobservable() {
+  try {
+    obs:flying(pig);
+  } catch(FAIL_NOTFOUND, !e) {
+    op:log("info", "nobody observes flying: !e");
+  }
+}
+
+() = inspectThing() {
+  effects : {
+    success : inspected(thing);
+  }
+  op:log("info", "body done");
+}
+
+() = handleFragile() {
+  conditions : {
+    pre : fragile(glass);
+  }
+  op:log("info", "WRONG handled");
+}

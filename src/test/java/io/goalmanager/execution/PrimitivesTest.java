@@ -250,4 +250,41 @@ class PrimitivesTest {
             failed(run, "pickTwice()", ActionStatus.FAIL_NOTFOUND);
         }
     }
+
+    @Test
+    void obsCallsInScriptsAskTheObserversAndBindFreeVariables() {
+        try (ScriptRun run = start()) {
+            Outcome o = succeeded(run, "observeInScript()");
+            assertThat(o.messages()).containsExactly("mug seen", "no cup", "first thing seen: mug");
+            Outcome n = succeeded(run, "observeUnobservable()");
+            assertThat(n.messages()).hasSize(1);
+            assertThat(n.messages().get(0)).startsWith("nobody observes flying: not(found(");
+        }
+    }
+
+    @Test
+    void theActionStatusIsVerifyingEffectsWhileAnObserverChecksThem() throws Exception {
+        io.goalmanager.testing.SlowEyes eyes = new io.goalmanager.testing.SlowEyes();
+        try (ScriptRun run = ScriptRun.with().resource("asl/execution/primitives.asl").component(eyes).start()) {
+            long id = run.submit("inspectThing()");
+            assertThat(eyes.looking.await(5, java.util.concurrent.TimeUnit.SECONDS)).isTrue();
+            assertThat(run.gm().getActionStatus(id)).isEqualTo(ActionStatus.VERIFYING_EFFECTS);
+            assertThat(run.gm().getGoalStatus(id)).isEqualTo(GoalStatus.ACTIVE);
+            eyes.release.countDown();
+            Outcome o = run.join(id);
+            assertThat(o.status()).as(o.toString()).isEqualTo(GoalStatus.SUCCEEDED);
+            assertThat(o.messages()).containsExactly("body done");
+            assertThat(run.holds("inspected(thing)")).isTrue();
+        }
+    }
+
+    @Test
+    void anObserverThatThrowsMakesTheConditionFailWithoutHarm() {
+        io.goalmanager.testing.SlowEyes eyes = new io.goalmanager.testing.SlowEyes();
+        try (ScriptRun run = ScriptRun.with().resource("asl/execution/primitives.asl").component(eyes).start()) {
+            Outcome o = failed(run, "handleFragile()", ActionStatus.FAIL_PRECONDITIONS);
+            assertThat(o.messages()).isEmpty();
+            assertThat(succeeded(run, "quick()").messages()).containsExactly("quick");
+        }
+    }
 }
