@@ -107,3 +107,14 @@
   act:holdLock(10);
   op:log("info", "WRONG got door");
 }
+
+() = longFinally() {
+  try {
+    op:log("info", "working");
+    op:sleep(10000);
+  } finally {
+    op:log("info", "finally begins");
+    op:sleep(300);
+    op:log("info", "finally ends");
+  }
+}

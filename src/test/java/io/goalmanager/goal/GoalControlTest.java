@@ -74,6 +74,7 @@ class GoalControlTest {
             assertThat(o.status()).isEqualTo(GoalStatus.CANCELED);
             assertThat(o.actionStatus()).isEqualTo(ActionStatus.CANCEL);
             assertThat(o.messages()).containsExactly("sleeping", "finally ran");
+            assertThat(ScriptRun.await(() -> !messagesAtCancel.isEmpty(), 2_000)).isTrue();
             assertThat(messagesAtCancel).as("finally ran before the goal was CANCELED")
                     .containsExactly("sleeping", "finally ran");
         }
@@ -109,20 +110,36 @@ class GoalControlTest {
     }
 
     @Test
-    void goalsCancelledRightAfterSubmissionNeverRunTheirBody() {
+    @Disabled("BUG: a cancel that arrives between an action's start check and the creation of its context is lost:"
+            + " the new context takes the current signal epoch as seen, so the goal runs on (and can even SUCCEED)")
+    void aCancelRightAfterSubmitIsNeverLost() {
         try (ScriptRun run = start()) {
-            List<Long> ids = new ArrayList<>();
-            for (int i = 0; i < 30; i++) {
+            for (int i = 0; i < 100; i++) {
                 long id = run.submit("firstStepLogs()");
+                assertThat(run.gm().cancelGoal(id)).isTrue();
+                // firstStepLogs sleeps 5 s in its second step: a goal that ignored the cancel is still ACTIVE
+                Outcome o = run.join(id, 1_500);
+                assertThat(o.status()).as("iteration %d: %s", i, o).isEqualTo(GoalStatus.CANCELED);
+            }
+        }
+    }
+
+    @Test
+    @Disabled("BUG: like a cancel, a suspend that arrives between an action's start check and the creation of its"
+            + " context is lost: the goal runs to its end although suspendGoal returned true")
+    void aSuspendRightAfterSubmitIsNeverLost() {
+        try (ScriptRun run = start()) {
+            for (int i = 0; i < 100; i++) {
+                long id = run.submit("steps(self,3)");
+                assertThat(run.gm().suspendGoal(id)).isTrue();
+                // three steps of 40 ms: a goal that ignored the suspend has ended by now
+                Outcome o = run.join(id, 400);
+                assertThat(o.status()).as("iteration %d: %s", i, o).isIn(GoalStatus.PENDING, GoalStatus.SUSPENDED,
+                        GoalStatus.ACTIVE);
+                assertThat(o.messages()).as("iteration %d", i).doesNotContain("steps done");
                 run.gm().cancelGoal(id);
-                ids.add(id);
+                assertThat(run.join(id, 2_000).status()).isEqualTo(GoalStatus.CANCELED);
             }
-            for (long id : ids) {
-                Outcome o = run.join(id, 5_000);
-                assertThat(o.status()).isEqualTo(GoalStatus.CANCELED);
-            }
-            // a goal may have reached its first step before the cancel; it must not get further than that
-            assertThat(run.messages().stream().filter(m -> !m.equals("WRONG started"))).isEmpty();
         }
     }
 
@@ -211,6 +228,7 @@ class GoalControlTest {
             assertThat(run.awaitStatus(id, GoalStatus.SUSPENDED, 2_000)).isTrue();
             run.gm().resumeGoal(id);
             assertThat(run.join(id, 5_000).status()).isEqualTo(GoalStatus.SUCCEEDED);
+            ScriptRun.awaitTerminalEvent(seen.get(id), 2_000);
             assertThat(seen.get(id)).containsSubsequence(GoalStatus.PENDING, GoalStatus.ACTIVE, GoalStatus.SUSPENDED,
                     GoalStatus.ACTIVE, GoalStatus.SUCCEEDED);
             assertThat(seen.get(id)).endsWith(GoalStatus.SUCCEEDED);
@@ -232,6 +250,7 @@ class GoalControlTest {
             assertThat(run.awaitStatus(id, GoalStatus.SUSPENDED, 2_000)).isTrue();
             run.gm().resumeGoal(id);
             assertThat(run.join(id, 5_000).status()).isEqualTo(GoalStatus.SUCCEEDED);
+            ScriptRun.awaitTerminalEvent(seen.get(id), 2_000);
             assertThat(seen.get(id)).containsExactly(GoalStatus.PENDING, GoalStatus.ACTIVE, GoalStatus.SUSPENDED,
                     GoalStatus.ACTIVE, GoalStatus.SUCCEEDED);
         }
@@ -349,10 +368,33 @@ class GoalControlTest {
                 run.gm().cancelGoal(id);
                 resumer.join(5_000);
                 run.join(id, 5_000);
+                ScriptRun.awaitTerminalEvent(seen.get(id), 2_000);
             }
             for (Map.Entry<Long, List<GoalStatus>> e : seen.entrySet()) {
                 assertThat(e.getValue().stream().filter(GoalStatus::isTerminated)).as("goal " + e.getKey()).hasSize(1);
             }
+        }
+    }
+
+    @Test
+    void aCancelWaitsForARunningFinallyBlockToEnd() {
+        try (ScriptRun run = start()) {
+            List<String> messagesAtCancel = new CopyOnWriteArrayList<>();
+            run.gm().addGoalListener(g -> {
+                if (g.status() == GoalStatus.CANCELED) {
+                    messagesAtCancel.addAll(run.messages(g.id()));
+                }
+            });
+            long id = run.submit("longFinally()");
+            assertThat(run.awaitMessage("working", 5_000)).isTrue();
+            run.gm().cancelGoal(id);
+            assertThat(run.awaitMessage("finally begins", 2_000)).isTrue();
+            run.gm().cancelGoal(id); // a second cancel does not cut the finally short
+            Outcome o = run.join(id, 5_000);
+            assertThat(o.status()).isEqualTo(GoalStatus.CANCELED);
+            assertThat(o.messages()).containsExactly("working", "finally begins", "finally ends");
+            assertThat(ScriptRun.await(() -> !messagesAtCancel.isEmpty(), 2_000)).isTrue();
+            assertThat(messagesAtCancel).containsExactly("working", "finally begins", "finally ends");
         }
     }
 

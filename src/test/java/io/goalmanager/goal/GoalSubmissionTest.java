@@ -305,6 +305,8 @@ class GoalSubmissionTest {
             long bad = run.submit("flying(self)");
             run.join(ok);
             run.join(bad);
+            ScriptRun.awaitTerminalEvent(seen.get(ok), 2_000);
+            ScriptRun.awaitTerminalEvent(seen.get(bad), 2_000);
             assertThat(seen.get(ok)).containsExactly(GoalStatus.PENDING, GoalStatus.ACTIVE, GoalStatus.SUCCEEDED);
             assertThat(seen.get(bad)).containsExactly(GoalStatus.PENDING, GoalStatus.ACTIVE, GoalStatus.FAILED);
         }
@@ -358,6 +360,49 @@ class GoalSubmissionTest {
             ContextRecord async = kids.get(2);
             assertThat(async.getStatus()).isEqualTo(ActionStatus.SUCCESS);
             assertThat(async.getChildren()).extracting(ContextRecord::getText).containsExactly("inner(self,2)");
+        }
+    }
+
+    @Test
+    void aFailingListenerDoesNotDisturbTheGoals() {
+        try (ScriptRun run = start()) {
+            List<GoalStatus> seen = new CopyOnWriteArrayList<>();
+            run.gm().addGoalListener(g -> {
+                throw new IllegalStateException("listener bug");
+            });
+            run.gm().addGoalListener(g -> seen.add(g.status()));
+            assertThat(succeeded(run, "walkForward()").messages()).containsExactly("self walks forward");
+            ScriptRun.awaitTerminalEvent(seen, 2_000);
+            assertThat(seen).containsExactly(GoalStatus.PENDING, GoalStatus.ACTIVE, GoalStatus.SUCCEEDED);
+        }
+    }
+
+    @Test
+    void aStateGoalUsesTheActorsOwnPrimitives() {
+        List<String> record = new CopyOnWriteArrayList<>();
+        try (ScriptRun run = ScriptRun.with().component(new io.goalmanager.testing.Arm("arm1", record), "agent:robot1")
+                .start()) {
+            succeeded(run, "waved(robot1)");
+            assertThat(record).containsExactly("arm1:wave(robot1)");
+            assertThat(run.holds("waved(robot1)")).isTrue();
+            Outcome o = succeeded(run, "goal(robot1,waved(robot1))");
+            assertThat(run.info(o.id()).actor()).isEqualTo("robot1");
+        }
+    }
+
+    @Test
+    void anotherAgentsPrimitiveIsNoCandidate() {
+        List<String> record = new CopyOnWriteArrayList<>();
+        try (ScriptRun run = ScriptRun.with().component(new io.goalmanager.testing.Arm("arm1", record), "agent:robot1")
+                .start()) {
+            Outcome o = run.goal("waved(robot2)");
+            assertThat(o.status()).isEqualTo(GoalStatus.FAILED);
+            assertThat(record).isEmpty();
+            assertThat(run.holds("waved(robot2)")).isFalse();
+            // SPEC.md is ambiguous here: robot1's primitive unifies with the goal (a "candidate", so
+            // FAIL_PRECONDITIONS), but it is not available to robot2 at all (so FAIL_NOTFOUND)
+            assertThat(o.actionStatus()).as(o.toString()).isIn(ActionStatus.FAIL_NOTFOUND,
+                    ActionStatus.FAIL_PRECONDITIONS);
         }
     }
 }

@@ -173,6 +173,9 @@ class StressTest {
                 }
             }
 
+            // joinOnGoal may return a moment before the listeners heard of the end
+            ScriptRun.await(() -> events.values().stream()
+                    .allMatch(l -> l.stream().anyMatch(GoalStatus::isTerminated)), 5_000);
             List<GoalInfo> infos = run.gm().getGoals();
             assertThat(infos).hasSize(GOALS);
             Map<String, Integer> byStatus = new java.util.TreeMap<>();

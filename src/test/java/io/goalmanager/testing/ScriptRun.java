@@ -158,6 +158,29 @@ public final class ScriptRun implements AutoCloseable {
         return gm.getGoalStatus(id) == status;
     }
 
+    /**
+     * Waits until a listener's record of one goal holds a terminal status: {@code joinOnGoal} may
+     * return a moment before the listeners have been told.
+     */
+    public static void awaitTerminalEvent(List<GoalStatus> events, long timeoutMs) {
+        long deadline = System.currentTimeMillis() + timeoutMs;
+        while (events.stream().noneMatch(GoalStatus::isTerminated) && System.currentTimeMillis() < deadline) {
+            sleep(2);
+        }
+    }
+
+    /** Waits until {@code condition} holds; false when {@code timeoutMs} passed first. */
+    public static boolean await(java.util.function.BooleanSupplier condition, long timeoutMs) {
+        long deadline = System.currentTimeMillis() + timeoutMs;
+        while (!condition.getAsBoolean()) {
+            if (System.currentTimeMillis() >= deadline) {
+                return false;
+            }
+            sleep(2);
+        }
+        return true;
+    }
+
     public boolean holds(String query) {
         return gm.getStateMachine().holds(query);
     }
