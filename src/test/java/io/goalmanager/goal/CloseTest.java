@@ -122,4 +122,37 @@ class CloseTest {
         assertThat(run.messages()).containsExactly("quick");
         assertThat(liveThreads("gm-" + agent + "-", 2_000)).isEmpty();
     }
+
+    @Test
+    void everyThreadTheGoalManagerStartsCarriesItsName() {
+        String agent = "namer" + System.nanoTime();
+        java.util.Set<Thread> before = new java.util.HashSet<>(Thread.getAllStackTraces().keySet());
+        TestRobot robot = new TestRobot();
+        List<String> foreign = new ArrayList<>();
+        try (ScriptRun run = ScriptRun.with().script(SCRIPT + """
+                () = timed() {
+                  timeout = 100;
+                  op:sleep(2000);
+                }
+                """).component(robot).configure(b -> b.agentName(agent)).start()) {
+            long w = run.submit("worker()");
+            long a = run.submit("asyncs()");
+            assertThat(run.awaitMessage("asyncs started", 5_000)).isTrue();
+            assertThat(robot.awaitWorkStarted(5_000)).isTrue();
+            run.goal("timed()");
+            for (int i = 0; i < 20; i++) {
+                run.submit("quick()");
+            }
+            run.goal("quick()");
+            for (Thread t : Thread.getAllStackTraces().keySet()) {
+                if (!before.contains(t) && t.isAlive() && !t.getName().startsWith("gm-" + agent + "-")
+                        && !t.getName().startsWith("ForkJoinPool.commonPool")) {
+                    foreign.add(t.getName());
+                }
+            }
+            run.gm().cancelGoal(w);
+            run.gm().cancelGoal(a);
+        }
+        assertThat(foreign).as("threads started while the goal manager ran, without its name").isEmpty();
+    }
 }
