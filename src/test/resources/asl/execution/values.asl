@@ -149,3 +149,31 @@ import java.lang.Integer;
   int !n;
   !n = "not a number";
 }
+
+(int ?r) = early() {
+  ?r = 5;
+  exit(SUCCESS);
+  ?r = 6;
+}
+
+(int ?r) = earlyReturn() {
+  ?r = 7;
+  return;
+}
+
+(int ?r) = failsAfterSetting() {
+  ?r = 8;
+  exit(FAIL);
+}
+
+() = earlyEnds() {
+  !a = act:early();
+  !b = act:earlyReturn();
+  !c = 1;
+  try {
+    !c = act:failsAfterSetting();
+  } catch() {
+    op:log("info", "failed call leaves !c");
+  }
+  op:log("info", "early !a !b");
+}

@@ -152,3 +152,24 @@
     exit(FAIL_PRECONDITIONS, zero(n));
   }
 }
+
+// nullary predicates
+() = switchLights() {
+  effects : {
+    success : lightsOn;
+  }
+  op:log("info", "switching");
+}
+
+() = needLights() {
+  conditions : {
+    pre : lightsOn;
+  }
+  op:log("info", "lights are on");
+}
+
+() = darken() {
+  effects : {
+    success : not(lightsOn);
+  }
+}

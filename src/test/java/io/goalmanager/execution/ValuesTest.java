@@ -123,4 +123,9 @@ class ValuesTest {
             assertThat(o.actionStatus()).isEqualTo(ActionStatus.FAIL);
         }
     }
+
+    @Test
+    void exitSuccessAndReturnKeepTheReturnValuesSetSoFar() {
+        assertThat(run("earlyEnds()")).containsExactly("failed call leaves 1", "early 5 7");
+    }
 }

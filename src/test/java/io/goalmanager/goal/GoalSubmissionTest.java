@@ -5,6 +5,7 @@ import io.goalmanager.execution.ContextRecord;
 import io.goalmanager.selector.ActionSelector;
 import io.goalmanager.testing.ScriptRun;
 import io.goalmanager.testing.ScriptRun.Outcome;
+import org.junit.jupiter.api.Disabled;
 import org.junit.jupiter.api.Test;
 
 import java.util.ArrayList;
@@ -403,6 +404,31 @@ class GoalSubmissionTest {
             // FAIL_PRECONDITIONS), but it is not available to robot2 at all (so FAIL_NOTFOUND)
             assertThat(o.actionStatus()).as(o.toString()).isIn(ActionStatus.FAIL_NOTFOUND,
                     ActionStatus.FAIL_PRECONDITIONS);
+        }
+    }
+
+    @Test
+    void nullaryPredicatesAsGoalsConditionsAndEffects() {
+        try (ScriptRun run = start()) {
+            failed(run, "needLights()", ActionStatus.FAIL_PRECONDITIONS);
+            assertThat(succeeded(run, "lightsOn()").messages()).containsExactly("switching");
+            assertThat(run.holds("lightsOn")).isTrue();
+            assertThat(succeeded(run, "needLights()").messages()).containsExactly("lights are on");
+            assertThat(succeeded(run, "lightsOn").messages()).as("already holds").isEmpty();
+            succeeded(run, "darken()");
+            assertThat(run.holds("lightsOn")).isFalse();
+            assertThat(succeeded(run, "goal(self,lightsOn())").messages()).containsExactly("switching");
+            succeeded(run, "obs(self,lightsOn())");
+        }
+    }
+
+    @Test
+    @Disabled("BUG: goal(actor,state) and obs(actor,state) with a bare-name state (goal(self,lightsOn)) are not"
+            + " recognised: the goal fails FAIL_NOTFOUND looking for an action for goal(self,lightsOn) itself")
+    void goalAndObsFormsWithANullaryState() {
+        try (ScriptRun run = start()) {
+            assertThat(succeeded(run, "goal(self,lightsOn)").messages()).containsExactly("switching");
+            succeeded(run, "obs(self,lightsOn)");
         }
     }
 }
