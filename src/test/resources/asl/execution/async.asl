@@ -195,9 +195,13 @@
   !c = async {
     op:sleep(500);
   }
+  !d = async {
+    op:sleep(500);
+  }
   join(!a);
   join(!b);
   join(!c);
+  join(!d);
 }
 
 () = joinUnknown() {

@@ -60,21 +60,21 @@
 
 () = fifo() {
   !a = async {
-    act:holdLock("a", 400);
+    act:holdLock("a", 800);
   }
-  op:sleep(60);
+  op:sleep(120);
   !b = async {
     act:holdLock("b", 10);
   }
-  op:sleep(60);
+  op:sleep(120);
   !c = async {
     act:holdLock("c", 10);
   }
-  op:sleep(60);
+  op:sleep(120);
   !d = async {
     act:holdLock("d", 10);
   }
-  op:sleep(60);
+  op:sleep(120);
   !e = async {
     act:holdLock("e", 10);
   }

@@ -93,3 +93,10 @@
   }
   op:log("info", "WRONG handled");
 }
+
+() = ensureGone(Symbol ?o) {
+  conditions : {
+    pre : ~on(table, ?o);
+  }
+  op:log("info", "?o is not on the table");
+}

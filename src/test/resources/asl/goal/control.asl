@@ -118,3 +118,87 @@
     op:log("info", "finally ends");
   }
 }
+
+() = asyncSteps() {
+  !a = async {
+    for (!i = 0; !i lt 8; !i ++) {
+      op:log("info", "a!i");
+      op:sleep(30);
+    }
+  }
+  !b = async {
+    for (!i = 0; !i lt 8; !i ++) {
+      op:log("info", "b!i");
+      op:sleep(30);
+    }
+  }
+  join(!a);
+  join(!b);
+  op:log("info", "both done");
+}
+
+// gated versions: the test opens the gate once it has done what it wanted to do at that point
+() = gatedSteps(int ?n) {
+  for (!i = 0; !i lt ?n; !i ++) {
+    op:log("info", "step !i");
+    if (op:==(!i, 2)) {
+      act:pass("g");
+    }
+  }
+  op:log("info", "steps done");
+}
+
+() = gatedHooked() {
+  onInterrupt : {
+    cancel : act:onCancel();
+    suspend : act:onSuspend();
+    resume : act:onResume();
+  }
+  for (!i = 0; !i lt 10; !i ++) {
+    op:log("info", "hooked step !i");
+    if (op:==(!i, 1)) {
+      act:pass("g1");
+    }
+    if (op:==(!i, 4)) {
+      act:pass("g4");
+    }
+  }
+}
+
+() = callsGatedHooked() {
+  act:gatedHooked();
+}
+
+() = gatedAsyncSteps() {
+  !a = async {
+    for (!i = 0; !i lt 6; !i ++) {
+      op:log("info", "a!i");
+      if (op:==(!i, 2)) {
+        act:pass("a");
+      }
+    }
+  }
+  !b = async {
+    for (!i = 0; !i lt 6; !i ++) {
+      op:log("info", "b!i");
+      if (op:==(!i, 2)) {
+        act:pass("b");
+      }
+    }
+  }
+  join(!a);
+  join(!b);
+  op:log("info", "both done");
+}
+
+() = gatedLock() {
+  locks : door;
+  op:log("info", "holding door");
+  act:pass("door");
+  op:log("info", "released door");
+}
+
+() = gatedWorkThenLog() {
+  act:pass("work");
+  op:log("info", "after work");
+}

@@ -173,3 +173,10 @@
     success : not(lightsOn);
   }
 }
+
+() = gated() {
+  op:log("info", "gated started");
+  act:pass("g");
+  op:sleep(300);
+  op:log("info", "gated done");
+}

@@ -121,8 +121,8 @@ class AsyncTest {
         try (ScriptRun run = start()) {
             Outcome o = succeeded(run, "parallel()");
             GoalInfo info = run.info(o.id());
-            // three blocks of 500 ms each: concurrently well under their 1,500 ms sum
-            assertThat(info.ended() - info.started()).isBetween(450L, 1200L);
+            // four blocks of 500 ms each: concurrently well under their 2,000 ms sum
+            assertThat(info.ended() - info.started()).isBetween(450L, 1_500L);
         }
     }
 

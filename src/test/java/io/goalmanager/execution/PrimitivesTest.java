@@ -287,4 +287,14 @@ class PrimitivesTest {
             assertThat(succeeded(run, "quick()").messages()).containsExactly("quick");
         }
     }
+
+    @Test
+    void aNegatedConditionIsObservedAndInverted() {
+        try (ScriptRun run = start("on(table,cup)")) {
+            // the eyes see the mug; the belief's cup is not seen: observation wins over the belief
+            failed(run, "ensureGone(mug)", ActionStatus.FAIL_PRECONDITIONS);
+            assertThat(succeeded(run, "ensureGone(cup)").messages()).containsExactly("cup is not on the table");
+            assertThat(robot.observations.get()).isGreaterThanOrEqualTo(2);
+        }
+    }
 }

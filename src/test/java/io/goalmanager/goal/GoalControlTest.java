@@ -1,5 +1,6 @@
 package io.goalmanager.goal;
 
+import io.goalmanager.testing.Gate;
 import io.goalmanager.testing.ScriptRun;
 import io.goalmanager.testing.ScriptRun.Outcome;
 import io.goalmanager.testing.TestRobot;
@@ -18,9 +19,10 @@ import static org.assertj.core.api.Assertions.assertThat;
 /** Cancel, suspend and resume from other threads, on pending and active goals (SPEC.md sections 3 and 5). */
 class GoalControlTest {
     private final TestRobot robot = new TestRobot();
+    private final Gate gate = new Gate();
 
     private ScriptRun start() {
-        return ScriptRun.with().resource("asl/goal/control.asl").component(robot).start();
+        return ScriptRun.with().resource("asl/goal/control.asl").component(robot).component(gate).start();
     }
 
     private static List<String> steps(int from, int to) {
@@ -178,14 +180,15 @@ class GoalControlTest {
     @Test
     void cancellingAGoalWaitingForALockLeavesTheHolderAlone() {
         try (ScriptRun run = start()) {
-            long holder = run.submit("holdLock(self,700)");
-            assertThat(run.awaitMessage("holding door", 5_000)).isTrue();
+            long holder = run.submit("gatedLock()");
+            assertThat(gate.awaitReached("door", 5_000)).isTrue();
             long waiter = run.submit("waitLock()");
             assertThat(run.awaitMessage("waiting for door", 5_000)).isTrue();
             ScriptRun.sleep(50);
             run.gm().cancelGoal(waiter);
             assertThat(run.join(waiter, 1_000).status()).isEqualTo(GoalStatus.CANCELED);
             assertThat(run.gm().getGoalStatus(holder)).isEqualTo(GoalStatus.ACTIVE);
+            gate.open("door");
             assertThat(run.join(holder, 5_000).status()).isEqualTo(GoalStatus.SUCCEEDED);
             assertThat(run.messages()).containsExactly("holding door", "waiting for door", "released door");
             // and the lock is free again
@@ -198,14 +201,14 @@ class GoalControlTest {
     @Test
     void aSuspendedGoalStopsBeforeItsNextStepAndResumesWhereItWas() {
         try (ScriptRun run = start()) {
-            long id = run.submit("steps(self,10)");
-            assertThat(run.awaitMessage("step 2", 5_000)).isTrue();
+            long id = run.submit("gatedSteps(self,10)");
+            assertThat(gate.awaitReached("g", 5_000)).isTrue();
             assertThat(CompletableFuture.supplyAsync(() -> run.gm().suspendGoal(id)).join()).isTrue();
+            gate.open("g");
             assertThat(run.awaitStatus(id, GoalStatus.SUSPENDED, 2_000)).isTrue();
             assertThat(run.gm().getActionStatus(id)).isEqualTo(ActionStatus.SUSPEND);
-            int atSuspend = run.messages(id).size();
             ScriptRun.sleep(300);
-            assertThat(run.messages(id)).as("no step while suspended").hasSize(atSuspend);
+            assertThat(run.messages(id)).as("no step while suspended").containsExactly("step 0", "step 1", "step 2");
             assertThat(run.gm().getGoalStatus(id)).isEqualTo(GoalStatus.SUSPENDED);
 
             assertThat(CompletableFuture.supplyAsync(() -> run.gm().resumeGoal(id)).join()).isTrue();
@@ -222,9 +225,10 @@ class GoalControlTest {
         try (ScriptRun run = start()) {
             Map<Long, List<GoalStatus>> seen = new ConcurrentHashMap<>();
             run.gm().addGoalListener(g -> seen.computeIfAbsent(g.id(), k -> new CopyOnWriteArrayList<>()).add(g.status()));
-            long id = run.submit("steps(self,6)");
-            assertThat(run.awaitMessage("step 1", 5_000)).isTrue();
+            long id = run.submit("gatedSteps(self,6)");
+            assertThat(gate.awaitReached("g", 5_000)).isTrue();
             run.gm().suspendGoal(id);
+            gate.open("g");
             assertThat(run.awaitStatus(id, GoalStatus.SUSPENDED, 2_000)).isTrue();
             run.gm().resumeGoal(id);
             assertThat(run.join(id, 5_000).status()).isEqualTo(GoalStatus.SUCCEEDED);
@@ -243,10 +247,11 @@ class GoalControlTest {
         try (ScriptRun run = start()) {
             Map<Long, List<GoalStatus>> seen = new ConcurrentHashMap<>();
             run.gm().addGoalListener(g -> seen.computeIfAbsent(g.id(), k -> new CopyOnWriteArrayList<>()).add(g.status()));
-            long id = run.submit("steps(self,10)");
-            assertThat(run.awaitMessage("step 1", 5_000)).isTrue();
+            long id = run.submit("gatedSteps(self,6)");
+            assertThat(gate.awaitReached("g", 5_000)).isTrue();
             run.gm().resumeGoal(id); // not suspended: no change, no event
             run.gm().suspendGoal(id);
+            gate.open("g");
             assertThat(run.awaitStatus(id, GoalStatus.SUSPENDED, 2_000)).isTrue();
             run.gm().resumeGoal(id);
             assertThat(run.join(id, 5_000).status()).isEqualTo(GoalStatus.SUCCEEDED);
@@ -257,39 +262,61 @@ class GoalControlTest {
     }
 
     @Test
+    void suspendPausesTheGoalsAsyncBlocksToo() {
+        try (ScriptRun run = start()) {
+            long id = run.submit("gatedAsyncSteps()");
+            assertThat(gate.awaitReached("a", 5_000)).isTrue();
+            assertThat(gate.awaitReached("b", 5_000)).isTrue();
+            run.gm().suspendGoal(id);
+            gate.open("a");
+            gate.open("b");
+            assertThat(run.awaitStatus(id, GoalStatus.SUSPENDED, 2_000)).isTrue();
+            ScriptRun.sleep(300);
+            assertThat(run.messages(id)).as("no async step while suspended")
+                    .containsExactlyInAnyOrder("a0", "a1", "a2", "b0", "b1", "b2");
+            run.gm().resumeGoal(id);
+            Outcome o = run.join(id, 5_000);
+            assertThat(o.status()).isEqualTo(GoalStatus.SUCCEEDED);
+            List<String> m = o.messages();
+            assertThat(m).hasSize(13);
+            assertThat(m.stream().filter(x -> x.matches("a[0-9]"))).containsExactly("a0", "a1", "a2", "a3", "a4", "a5");
+            assertThat(m.stream().filter(x -> x.matches("b[0-9]"))).containsExactly("b0", "b1", "b2", "b3", "b4", "b5");
+            assertThat(m.get(12)).isEqualTo("both done");
+        }
+    }
+
+    @Test
     void aSuspendedGoalsRunningPrimitiveFinishesFirst() {
         try (ScriptRun run = start()) {
-            long id = run.submit("workThenLog()");
-            assertThat(robot.awaitWorkStarted(5_000)).isTrue();
+            long id = run.submit("gatedWorkThenLog()");
+            assertThat(gate.awaitReached("work", 5_000)).isTrue();
             run.gm().suspendGoal(id);
+            ScriptRun.sleep(100);
+            assertThat(run.gm().getGoalStatus(id)).as("a running primitive is not cut short")
+                    .isEqualTo(GoalStatus.ACTIVE);
+            gate.open("work");
             assertThat(run.awaitStatus(id, GoalStatus.SUSPENDED, 3_000)).isTrue();
-            long deadline = System.currentTimeMillis() + 2_000;
-            while (!robot.workFinished && System.currentTimeMillis() < deadline) {
-                ScriptRun.sleep(10);
-            }
-            assertThat(robot.workFinished).as("the primitive ran to its end").isTrue();
-            assertThat(robot.workInterrupted).isFalse();
             ScriptRun.sleep(100);
             assertThat(run.messages()).as("the step after the primitive waits for the resume").isEmpty();
             run.gm().resumeGoal(id);
             Outcome o = run.join(id, 5_000);
             assertThat(o.status()).isEqualTo(GoalStatus.SUCCEEDED);
             assertThat(o.messages()).containsExactly("after work");
-            assertThat(robot.calls).containsExactly("work(400)");
         }
     }
 
     @Test
     void aSuspendedGoalCanBeCancelled() {
         try (ScriptRun run = start()) {
-            long id = run.submit("steps(self,50)");
-            assertThat(run.awaitMessage("step 1", 5_000)).isTrue();
+            long id = run.submit("gatedSteps(self,10)");
+            assertThat(gate.awaitReached("g", 5_000)).isTrue();
             run.gm().suspendGoal(id);
+            gate.open("g");
             assertThat(run.awaitStatus(id, GoalStatus.SUSPENDED, 2_000)).isTrue();
             assertThat(run.gm().cancelGoal(id)).isTrue();
             Outcome o = run.join(id, 2_000);
             assertThat(o.status()).isEqualTo(GoalStatus.CANCELED);
-            assertThat(o.messages()).doesNotContain("steps done");
+            assertThat(o.messages()).containsExactly("step 0", "step 1", "step 2");
         }
     }
 
@@ -330,23 +357,20 @@ class GoalControlTest {
     @Test
     void interruptHooksRunOnSuspendResumeAndCancel() {
         try (ScriptRun run = start()) {
-            long id = run.submit("callsHooked()");
-            assertThat(run.awaitMessage("hooked step 1", 5_000)).isTrue();
+            long id = run.submit("callsGatedHooked()");
+            assertThat(gate.awaitReached("g1", 5_000)).isTrue();
             run.gm().suspendGoal(id);
+            gate.open("g1");
             assertThat(run.awaitMessage("suspend hook", 2_000)).isTrue();
-            assertThat(run.gm().getGoalStatus(id)).isEqualTo(GoalStatus.SUSPENDED);
+            assertThat(run.awaitStatus(id, GoalStatus.SUSPENDED, 2_000)).isTrue();
             run.gm().resumeGoal(id);
             assertThat(run.awaitMessage("resume hook", 2_000)).isTrue();
-            assertThat(run.awaitMessage("hooked step 4", 2_000)).isTrue();
+            assertThat(gate.awaitReached("g4", 5_000)).isTrue();
             run.gm().cancelGoal(id);
             Outcome o = run.join(id, 5_000);
             assertThat(o.status()).isEqualTo(GoalStatus.CANCELED);
-            List<String> m = o.messages();
-            assertThat(m).containsSubsequence("hooked step 1", "suspend hook", "resume hook", "hooked step 4",
-                    "cancel hook");
-            assertThat(m.stream().filter(x -> x.endsWith("hook"))).containsExactly("suspend hook", "resume hook",
-                    "cancel hook");
-            assertThat(m.get(m.size() - 1)).isEqualTo("cancel hook");
+            assertThat(o.messages()).containsExactly("hooked step 0", "hooked step 1", "suspend hook", "resume hook",
+                    "hooked step 2", "hooked step 3", "hooked step 4", "cancel hook");
         }
     }
 

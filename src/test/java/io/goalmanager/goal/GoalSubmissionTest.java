@@ -3,6 +3,7 @@ package io.goalmanager.goal;
 import io.goalmanager.db.ActionDatabase;
 import io.goalmanager.execution.ContextRecord;
 import io.goalmanager.selector.ActionSelector;
+import io.goalmanager.testing.Gate;
 import io.goalmanager.testing.ScriptRun;
 import io.goalmanager.testing.ScriptRun.Outcome;
 import org.junit.jupiter.api.Disabled;
@@ -268,19 +269,22 @@ class GoalSubmissionTest {
     void goalInfoFieldsAndTimes() {
         try (ScriptRun run = start()) {
             long before = System.currentTimeMillis();
-            long id = run.submit("slow(self,300)");
-            assertThat(run.awaitMessage("slow started", 5_000)).isTrue();
+            Gate gate = new Gate();
+            run.gm().registerComponent(gate);
+            long id = run.submit("gated(self)");
+            assertThat(gate.awaitReached("g", 5_000)).isTrue();
             GoalInfo active = run.info(id);
             assertThat(active.status()).isEqualTo(GoalStatus.ACTIVE);
             assertThat(active.actionStatus()).isEqualTo(ActionStatus.PROGRESS);
             assertThat(active.started()).isGreaterThanOrEqualTo(active.submitted());
             assertThat(active.ended()).isZero();
             assertThat(active.failCondition()).isNull();
+            gate.open("g");
             run.join(id);
             long after = System.currentTimeMillis();
             GoalInfo done = run.info(id);
             assertThat(done.id()).isEqualTo(id);
-            assertThat(done.goal()).isEqualTo("slow(self,300)");
+            assertThat(done.goal()).isEqualTo("gated(self)");
             assertThat(done.actor()).isEqualTo("self");
             assertThat(done.type()).isEqualTo(ExecutionType.ACT);
             assertThat(done.status()).isEqualTo(GoalStatus.SUCCEEDED);
