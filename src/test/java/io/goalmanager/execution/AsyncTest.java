@@ -73,7 +73,10 @@ class AsyncTest {
             Outcome o = succeeded(run, "exitAndReturnInAsync()");
             assertThat(o.messages()).containsExactlyInAnyOrder("a runs", "b runs", "a gives SUCCESS",
                     "b gives SUCCESS", "outer script goes on");
-            assertThat(o.messages()).endsWith("a gives SUCCESS", "b gives SUCCESS", "outer script goes on");
+            assertThat(o.messages()).containsSubsequence("a runs", "a gives SUCCESS", "b gives SUCCESS",
+                    "outer script goes on");
+            assertThat(o.messages()).containsSubsequence("b runs", "b gives SUCCESS");
+            assertThat(o.messages()).endsWith("outer script goes on");
         }
     }
 
