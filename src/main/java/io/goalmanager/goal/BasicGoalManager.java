@@ -83,15 +83,15 @@ public final class BasicGoalManager implements AutoCloseable {
 
     /** The action call a goal stands for, or null for a state goal. */
     private GoalResolver.Signature signatureOrNull(Predicate goal) {
-        if ((goal.getName().equals("goal") || goal.getName().equals("obs")) && goal.size() == 2) {
+        if (GoalResolver.stateOf(goal) != null) {
             return null;
         }
         return resolver.signatureOf(goal, new Symbol(env.getAgentName()));
     }
 
+    /** The actor a {@code goal(actor,state)} names, else the agent name. */
     private Symbol actorOf(Predicate goal) {
-        if ((goal.getName().equals("goal") || goal.getName().equals("obs")) && goal.size() == 2
-                && !goal.get(0).isVariable() && !(goal.get(0) instanceof Term)) {
+        if (GoalResolver.stateOf(goal) != null && !goal.get(0).isVariable() && !(goal.get(0) instanceof Term)) {
             return goal.get(0);
         }
         return new Symbol(env.getAgentName());

@@ -73,10 +73,9 @@ public final class GoalResolver implements GoalSolver {
     public void achieve(ActionContext ctx, Predicate goal, Symbol actor) {
         ActionInterpreter interp = ctx.getInterpreter();
         // goal(actor, state) and obs(actor, state)
-        if ((goal.getName().equals("goal") || goal.getName().equals("obs")) && goal.size() == 2
-                && goal.get(1) instanceof Term) {
+        Predicate state = stateOf(goal);
+        if (state != null) {
             Symbol who = goal.get(0).isVariable() ? actor : goal.get(0);
-            Predicate state = Predicate.of((Term) goal.get(1));
             if (goal.getName().equals("obs")) {
                 if (!interp.goalHolds(ctx, state)) {
                     throw new ActionFailure(ActionStatus.FAIL_POSTCONDITIONS, new Predicate("not", state));
@@ -113,12 +112,14 @@ public final class GoalResolver implements GoalSolver {
         List<Symbol> permissibleActors = new ArrayList<>();
         Term forbidden = null;
         int notForbidden = 0;
+        int eligible = 0;
         for (ActionDatabase.Candidate c : candidates) {
             ActionEntry e = c.entry();
             Symbol who = actorOf(c.bindings(), actor);
             if (e.getAgent() != null && !e.getAgent().equals(who.getName())) {
-                continue;
+                continue; // another agent's primitive: not a candidate for this actor
             }
+            eligible++;
             Object[] args = argsOf(e, c.bindings());
             if (args == null) {
                 continue; // a required input the goal does not determine
@@ -139,6 +140,10 @@ public final class GoalResolver implements GoalSolver {
             permissibleActors.add(who);
         }
         if (permissible.isEmpty()) {
+            if (eligible == 0) {
+                throw new ActionFailure(ActionStatus.FAIL_NOTFOUND, new Predicate("not",
+                        new Predicate("found", new Predicate("actionFor", goal))));
+            }
             if (notForbidden == 0 && forbidden != null) {
                 throw new ActionFailure(ActionStatus.FAIL_FORBIDDEN, forbidden);
             }
@@ -155,6 +160,24 @@ public final class GoalResolver implements GoalSolver {
         if (!interp.goalHolds(ctx, goal)) {
             throw new ActionFailure(ActionStatus.FAIL_POSTCONDITIONS, new Predicate("not", goal));
         }
+    }
+
+    /**
+     * The state of a {@code goal(actor,state)} or {@code obs(actor,state)} goal, or null for other
+     * goals; a bare name ({@code goal(self,lightsOn)}) is the nullary predicate {@code lightsOn()}.
+     */
+    static Predicate stateOf(Predicate goal) {
+        if (!(goal.getName().equals("goal") || goal.getName().equals("obs")) || goal.size() != 2) {
+            return null;
+        }
+        Symbol s = goal.get(1);
+        if (s instanceof Term) {
+            return Predicate.of((Term) s);
+        }
+        if (s.isVariable() || s.isNumber()) {
+            return null;
+        }
+        return new Predicate(s.getName());
     }
 
     private static Symbol actorOf(Map<Variable, Symbol> b, Symbol actor) {

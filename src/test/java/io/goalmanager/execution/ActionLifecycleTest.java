@@ -443,8 +443,6 @@ class ActionLifecycleTest {
     }
 
     @Test
-    @Disabled("BUG: the bad-state check binds effects before the preconditions ran, so a free variable (bound later by"
-            + " a precondition) unifies with any -badstate: picking the red cup is forbidden because picked(poison) is")
     void aBadStateIsCheckedAgainstTheEffectsAsTheyWillBeBound() {
         try (ScriptRun run = start(b -> b.badState("picked(poison)"), "cup(red)")) {
             Outcome o = succeeded(run, "collectRed()");
@@ -463,8 +461,6 @@ class ActionLifecycleTest {
     }
 
     @Test
-    @Disabled("BUG: -badstate ignores side effects: a primitive whose @Effect sideEffect reaches the bad state runs"
-            + " and the Goal Manager ends up in it")
     void aBadStateReachedByASideEffectIsForbidden() {
         io.goalmanager.testing.Sensors sensors = new io.goalmanager.testing.Sensors();
         try (ScriptRun run = ScriptRun.with().component(sensors).configure(b -> b.badState("wet(floor)")).start()) {

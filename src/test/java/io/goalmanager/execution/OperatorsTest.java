@@ -115,8 +115,6 @@ class OperatorsTest {
     }
 
     @Test
-    @Disabled("BUG: op:remove(list, 0) removes the element equal to 0, not the element at index 0: the documented "
-            + "remove(List, int index) overload can never be chosen")
     void removeWithAnIntegerArgumentRemovesByIndex() {
         // seed 2.3: remove(java.util.List<T> list, int index) returns T element, next to remove(List<T>, T) returns
         // boolean; an ASL number is an int literal, as in Java's list.remove(0)

@@ -112,8 +112,6 @@ class GoalControlTest {
     }
 
     @Test
-    @Disabled("BUG: a cancel that arrives between an action's start check and the creation of its context is lost:"
-            + " the new context takes the current signal epoch as seen, so the goal runs on (and can even SUCCEED)")
     void aCancelRightAfterSubmitIsNeverLost() {
         try (ScriptRun run = start()) {
             for (int i = 0; i < 100; i++) {
@@ -127,8 +125,6 @@ class GoalControlTest {
     }
 
     @Test
-    @Disabled("BUG: like a cancel, a suspend that arrives between an action's start check and the creation of its"
-            + " context is lost: the goal runs to its end although suspendGoal returned true")
     void aSuspendRightAfterSubmitIsNeverLost() {
         try (ScriptRun run = start()) {
             for (int i = 0; i < 100; i++) {
@@ -241,8 +237,6 @@ class GoalControlTest {
     }
 
     @Test
-    @Disabled("BUG: resumeGoal tells the listeners twice that the goal is ACTIVE (once from resumeGoal, once when the"
-            + " interpreter goes on), and resuming a goal that was never suspended also sends an ACTIVE event")
     void listenersAreToldOfEachStatusChangeExactlyOnce() {
         try (ScriptRun run = start()) {
             Map<Long, List<GoalStatus>> seen = new ConcurrentHashMap<>();
@@ -340,8 +334,6 @@ class GoalControlTest {
     }
 
     @Test
-    @Disabled("BUG: suspendGoal on a PENDING goal returns true but getGoalStatus stays PENDING (and listeners get a"
-            + " PENDING event) until a worker picks the goal up")
     void aPendingGoalIsSuspendedAsSoonAsSuspendReturns() {
         try (ScriptRun run = start()) {
             List<Long> spinners = fillPool(run);
@@ -375,8 +367,6 @@ class GoalControlTest {
     }
 
     @Test
-    @Disabled("BUG: a listener can be told twice that a goal is CANCELED when resumeGoal races with cancelGoal:"
-            + " resumeGoal publishes the goal's current status after the cancel already published it")
     void aRacingResumeDoesNotRepeatTheTerminalEvent() throws Exception {
         try (ScriptRun run = start()) {
             Map<Long, List<GoalStatus>> seen = new ConcurrentHashMap<>();

@@ -427,8 +427,6 @@ class GoalSubmissionTest {
     }
 
     @Test
-    @Disabled("BUG: goal(actor,state) and obs(actor,state) with a bare-name state (goal(self,lightsOn)) are not"
-            + " recognised: the goal fails FAIL_NOTFOUND looking for an action for goal(self,lightsOn) itself")
     void goalAndObsFormsWithANullaryState() {
         try (ScriptRun run = start()) {
             assertThat(succeeded(run, "goal(self,lightsOn)").messages()).containsExactly("switching");

@@ -57,8 +57,6 @@ class StressTest {
     }
 
     @Test
-    @Disabled("BUG: under concurrent cancel/suspend/resume a listener can be told twice that a goal is CANCELED:"
-            + " resumeGoal/suspendGoal publish the goal's current status after a racing finish already did")
     void listenersSeeExactlyOneTerminalEventPerGoal() {
         assertTimeoutPreemptively(Duration.ofSeconds(60), () -> stress(true));
     }
