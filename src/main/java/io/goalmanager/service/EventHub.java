@@ -1,0 +1,214 @@
+package io.goalmanager.service;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import io.goalmanager.execution.ActionInterpreter;
+import io.goalmanager.execution.ContextRecord;
+import io.goalmanager.execution.ExecutionListener;
+import io.goalmanager.goal.GoalInfo;
+import io.goalmanager.state.ChangeCause;
+import io.goalmanager.state.StateChange;
+import io.goalmanager.state.StateListener;
+import org.apache.logging.log4j.LogManager;
+import org.apache.logging.log4j.Logger;
+
+import java.nio.charset.StandardCharsets;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Set;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.ScheduledFuture;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicLong;
+
+/**
+ * {@code GET /events}: a server-sent event stream of goal status changes, action starts and ends, and
+ * belief changes. Publishing runs on the threads that make the changes (goal threads), so it only
+ * formats the event and puts it in each subscriber's bounded queue; worker threads write the queues
+ * out. A subscriber that falls a whole queue behind is disconnected, so a slow client never holds
+ * back goals or other subscribers.
+ */
+final class EventHub implements ExecutionListener, StateListener {
+    /** The event types, as in the {@code event:} line and the {@code "type"} field. */
+    static final List<String> TYPES = List.of("goal", "actionStarted", "actionEnded", "belief");
+
+    private static final Logger LOG = LogManager.getLogger(EventHub.class);
+    private static final byte[] HEARTBEAT = ": keep-alive\n\n".getBytes(StandardCharsets.US_ASCII);
+
+    private final ServiceContext ctx;
+    private final JsonViews views;
+    private final CopyOnWriteArrayList<Subscriber> subscribers = new CopyOnWriteArrayList<>();
+    private final AtomicLong ids = new AtomicLong();
+    private final ScheduledFuture<?> heartbeat;
+    private volatile boolean closed;
+
+    EventHub(ServiceContext ctx, JsonViews views) {
+        this.ctx = ctx;
+        this.views = views;
+        long every = ctx.config().heartbeatMillis();
+        this.heartbeat = ctx.timer().scheduleWithFixedDelay(this::heartbeat, every, every, TimeUnit.MILLISECONDS);
+    }
+
+    /** Number of connected subscribers. */
+    int subscriberCount() {
+        return subscribers.size();
+    }
+
+    // ------------------------------------------------------------------ publishing (any thread, quick)
+
+    void goalChanged(GoalInfo g) {
+        if (!subscribers.isEmpty()) {
+            ObjectNode n = ctx.json().createObjectNode();
+            n.set("goal", views.goal(g)); // nested: the goal object has a "type" (ACT or SIMULATE) of its own
+            publish("goal", n);
+        }
+    }
+
+    @Override
+    public void actionStarted(ActionInterpreter interpreter, ContextRecord action) {
+        if (!subscribers.isEmpty()) {
+            publish("actionStarted", action(interpreter, action));
+        }
+    }
+
+    @Override
+    public void actionEnded(ActionInterpreter interpreter, ContextRecord action) {
+        if (!subscribers.isEmpty()) {
+            publish("actionEnded", action(interpreter, action));
+        }
+    }
+
+    @Override
+    public void stateChanged(StateChange c) {
+        if (subscribers.isEmpty()) {
+            return;
+        }
+        ObjectNode n = ctx.json().createObjectNode();
+        n.put("change", c.getKind() == StateChange.Kind.ASSERT ? "assert" : "retract");
+        n.put("fact", c.getFact().toString());
+        n.put("sequence", c.getSequence());
+        ChangeCause cause = c.getCause();
+        if (cause.getGoalId() > 0) {
+            n.put("goalId", cause.getGoalId());
+        } else {
+            n.putNull("goalId");
+        }
+        n.put("source", cause.getSource());
+        n.put("time", c.getTimeMillis());
+        publish("belief", n);
+    }
+
+    private ObjectNode action(ActionInterpreter interpreter, ContextRecord r) {
+        ObjectNode n = ctx.json().createObjectNode();
+        n.put("goalId", interpreter.getGoalId());
+        n.put("action", r.getText());
+        n.put("kind", r.getKind().name());
+        n.put("status", r.getStatus().name());
+        n.put("failCondition", r.getFailCondition() == null ? null : r.getFailCondition().toString());
+        n.put("simulated", interpreter.isSimulation());
+        n.put("time", r.getEnded() > 0 ? r.getEnded() : r.getStarted());
+        return n;
+    }
+
+    private void publish(String type, ObjectNode body) {
+        byte[] frame = frame(type, body);
+        for (Subscriber s : subscribers) {
+            if (s.wants(type)) {
+                s.offer(frame);
+            }
+        }
+    }
+
+    /** One SSE event: {@code id}, {@code event} and one {@code data} line of JSON with a "type" field first. */
+    private byte[] frame(String type, ObjectNode body) {
+        ObjectNode n = ctx.json().createObjectNode().put("type", type);
+        n.setAll(body);
+        String data;
+        try {
+            data = ctx.json().writeValueAsString(n); // one line: JSON strings escape newlines
+        } catch (JsonProcessingException e) {
+            throw new IllegalStateException(e);
+        }
+        return ("id: " + ids.incrementAndGet() + "\nevent: " + type + "\ndata: " + data + "\n\n")
+                .getBytes(StandardCharsets.UTF_8);
+    }
+
+    private void heartbeat() {
+        for (Subscriber s : subscribers) {
+            s.offer(HEARTBEAT); // also finds clients that went away: the write fails
+        }
+    }
+
+    // ------------------------------------------------------------------ subscribing
+
+    /** Answers {@code GET /events[?types=goal,belief]} with a stream that stays open. */
+    void subscribe(Request r) {
+        if (closed) {
+            throw new ApiError(503, "the service is stopping");
+        }
+        Set<String> types = parseTypes(r.param("types"));
+        if (subscribers.size() >= ctx.config().maxEventSubscribers()) {
+            throw new ApiError(503, "too many event subscribers (at most " + ctx.config().maxEventSubscribers() + ")");
+        }
+        if (!r.startStream()) {
+            return;
+        }
+        Subscriber s = new Subscriber(this, ctx, r, types);
+        subscribers.add(s);
+        ObjectNode hello = ctx.json().createObjectNode().put("agent", ctx.gm().getAgentName());
+        com.fasterxml.jackson.databind.node.ArrayNode sent = hello.putArray("types");
+        (types == null ? TYPES : types).forEach(sent::add);
+        s.enqueue(frame("hello", hello));
+        s.start();
+    }
+
+    private static Set<String> parseTypes(String param) {
+        if (param == null || param.isBlank()) {
+            return null;
+        }
+        Set<String> out = new LinkedHashSet<>();
+        for (String t : param.split(",")) {
+            String tt = t.trim();
+            if (tt.isEmpty()) {
+                continue;
+            }
+            if (!TYPES.contains(tt)) {
+                throw ApiError.badRequest("unknown event type '" + tt + "' in types (known: " + String.join(", ", TYPES) + ")");
+            }
+            out.add(tt);
+        }
+        return out.isEmpty() ? null : out;
+    }
+
+    void remove(Subscriber s) {
+        subscribers.remove(s);
+    }
+
+    /** Ends every stream with a last {@code shutdown} event. */
+    void close() {
+        closed = true;
+        heartbeat.cancel(false);
+        ObjectNode n = ctx.json().createObjectNode().put("message", "the service is stopping");
+        byte[] last = frame("shutdown", n);
+        for (Subscriber s : subscribers) {
+            s.finish(last);
+        }
+    }
+
+    /** Closes streams that {@link #close()} could not end in time (their clients do not read). */
+    void abort() {
+        for (Subscriber s : subscribers) {
+            s.close();
+        }
+    }
+
+    byte[] overflowFrame(int capacity) {
+        ObjectNode n = ctx.json().createObjectNode()
+                .put("message", "more than " + capacity + " events were waiting for this client: disconnected");
+        return frame("overflow", n);
+    }
+
+    static Logger log() {
+        return LOG;
+    }
+}

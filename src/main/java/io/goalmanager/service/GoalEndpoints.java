@@ -1,0 +1,179 @@
+package io.goalmanager.service;
+
+import com.fasterxml.jackson.databind.node.ArrayNode;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import io.goalmanager.GoalManagerImpl;
+import io.goalmanager.fol.Fol;
+import io.goalmanager.fol.FolParseException;
+import io.goalmanager.fol.Predicate;
+import io.goalmanager.fol.Term;
+import io.goalmanager.goal.ExecutionType;
+import io.goalmanager.goal.Goal;
+import io.goalmanager.goal.GoalInfo;
+import io.goalmanager.goal.GoalStatus;
+
+import java.io.IOException;
+import java.util.ArrayList;
+import java.util.EnumSet;
+import java.util.List;
+import java.util.Locale;
+import java.util.Set;
+
+/** {@code /goals}: submit, list, read (with long poll), cancel, suspend, resume, and the context tree. */
+final class GoalEndpoints {
+    private static final Set<String> SUBMIT_FIELDS = Set.of("goal", "type");
+
+    private final ServiceContext ctx;
+    private final JsonViews views;
+    private final GoalWaiters waiters;
+
+    GoalEndpoints(ServiceContext ctx, JsonViews views, GoalWaiters waiters) {
+        this.ctx = ctx;
+        this.views = views;
+        this.waiters = waiters;
+    }
+
+    private GoalManagerImpl gm() {
+        return ctx.gm();
+    }
+
+    /** {@code POST /goals {"goal": "at(self,kitchen)", "type": "ACT"}} → 201 {@code {"id", "status"}}. */
+    void submit(Request r, List<String> args) throws IOException {
+        ObjectNode body = r.jsonObject();
+        JsonFields.only(body, SUBMIT_FIELDS);
+        String text = JsonFields.requiredString(body, "goal");
+        String typeText = JsonFields.optionalString(body, "type");
+        ExecutionType type = ExecutionType.ACT;
+        if (typeText != null) {
+            try {
+                type = ExecutionType.valueOf(typeText.trim().toUpperCase(Locale.ROOT));
+            } catch (IllegalArgumentException e) {
+                throw ApiError.badRequest("field \"type\" must be ACT or SIMULATE, got \"" + typeText + "\"");
+            }
+        }
+        Predicate goal;
+        try {
+            goal = Fol.parsePredicate(text);
+        } catch (FolParseException e) {
+            throw ApiError.badRequest("field \"goal\": " + e.getMessage());
+        }
+        long id;
+        try {
+            id = gm().submitGoal(goal, type);
+        } catch (IllegalStateException e) {
+            throw new ApiError(503, "the goal manager is stopping: " + e.getMessage());
+        }
+        r.goal(id);
+        ObjectNode out = ctx.json().createObjectNode();
+        out.put("id", id);
+        out.put("status", gm().getGoalStatus(id).name());
+        r.exchange().getResponseHeaders().set("Location", "/goals/" + id);
+        r.json(201, out);
+    }
+
+    /** {@code GET /goals[?status=ACTIVE,PENDING]}: every goal in submission order. */
+    void list(Request r, List<String> args) {
+        Set<GoalStatus> wanted = statuses(r.param("status"));
+        List<GoalInfo> all = gm().getGoals();
+        ArrayNode a = ctx.json().createArrayNode();
+        for (GoalInfo g : all) {
+            if (wanted == null || wanted.contains(g.status())) {
+                a.add(views.goal(g));
+            }
+        }
+        r.json(200, a);
+    }
+
+    private static Set<GoalStatus> statuses(String param) {
+        if (param == null || param.isBlank()) {
+            return null;
+        }
+        Set<GoalStatus> out = EnumSet.noneOf(GoalStatus.class);
+        for (String s : param.split(",")) {
+            try {
+                out.add(GoalStatus.valueOf(s.trim().toUpperCase(Locale.ROOT)));
+            } catch (IllegalArgumentException e) {
+                throw ApiError.badRequest("unknown goal status '" + s.trim() + "' in status=");
+            }
+        }
+        return out;
+    }
+
+    /** {@code GET /goals/{id}[?wait=MS]}: the goal; with wait, once it is terminal or MS passed. */
+    void get(Request r, List<String> args) {
+        Goal g = goal(r, args.get(0));
+        long wait = Math.min(r.longParam("wait", 0), ctx.config().maxWaitMillis());
+        answerWhenDone(r, g, wait);
+    }
+
+    private void answerWhenDone(Request r, Goal g, long wait) {
+        if (wait <= 0 || g.getStatus().isTerminated()) {
+            r.json(200, detail(g));
+            return;
+        }
+        // parked without a thread; answered by the goal's end or the timer
+        waiters.await(g.getId(), wait, () -> g.getStatus().isTerminated(), () -> r.json(200, detail(g)));
+    }
+
+    /** The goal object, plus the facts of the simulated state once a SIMULATE goal has ended. */
+    private ObjectNode detail(Goal g) {
+        GoalInfo info = g.info();
+        ObjectNode n = views.goal(info);
+        if (g.getType() == ExecutionType.SIMULATE && info.status().isTerminated()) {
+            List<String> facts = new ArrayList<>();
+            for (Term t : g.getState().getBelief().facts()) {
+                facts.add(t.toString());
+            }
+            facts.sort(null);
+            ArrayNode a = n.putArray("simulatedFacts");
+            facts.forEach(a::add);
+        }
+        return n;
+    }
+
+    /** {@code POST /goals/{id}/cancel|suspend|resume}: 200 with the goal, 409 when it has already ended. */
+    void control(Request r, List<String> args, String what) {
+        Goal g = goal(r, args.get(0));
+        long id = g.getId();
+        GoalStatus before = g.getStatus();
+        if (before.isTerminated()) {
+            throw ApiError.conflict("goal " + id + " has already ended: " + before);
+        }
+        boolean ok = switch (what) {
+            case "cancel" -> gm().cancelGoal(id);
+            case "suspend" -> gm().suspendGoal(id);
+            case "resume" -> gm().resumeGoal(id);
+            default -> throw new IllegalArgumentException(what);
+        };
+        if (!ok) {
+            throw ApiError.conflict("goal " + id + " has already ended: " + g.getStatus());
+        }
+        long wait = "cancel".equals(what) ? Math.min(r.longParam("wait", 0), ctx.config().maxWaitMillis()) : 0;
+        answerWhenDone(r, g, wait);
+    }
+
+    /** {@code GET /goals/{id}/context}: the tree of actions the goal ran, with their statuses. */
+    void context(Request r, List<String> args) {
+        Goal g = goal(r, args.get(0));
+        long depth = Math.min(r.longParam("depth", JsonViews.MAX_CONTEXT_DEPTH), JsonViews.MAX_CONTEXT_DEPTH);
+        ObjectNode n = views.context(g.getContextTree(), (int) depth);
+        n.put("goalId", g.getId());
+        n.put("goalStatus", g.getStatus().name());
+        r.json(200, n);
+    }
+
+    private Goal goal(Request r, String idText) {
+        long id;
+        try {
+            id = Long.parseLong(idText);
+        } catch (NumberFormatException e) {
+            throw ApiError.notFound("no goal '" + idText + "': goal ids are whole numbers");
+        }
+        Goal g = gm().getGoal(id);
+        if (g == null) {
+            throw ApiError.notFound("no goal " + id);
+        }
+        r.goal(id);
+        return g;
+    }
+}

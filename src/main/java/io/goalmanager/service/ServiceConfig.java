@@ -1,0 +1,248 @@
+package io.goalmanager.service;
+
+import java.util.Objects;
+
+/**
+ * Settings of the {@link AgentService}: where it listens, who may call it, and the limits that keep
+ * one misbehaving client from hurting the others. Immutable; make one with {@link #builder()}.
+ */
+public final class ServiceConfig {
+    /** Largest request body accepted (SPEC.md section 7): 1 MiB. */
+    public static final int DEFAULT_MAX_BODY_BYTES = 1 << 20;
+
+    private final String host;
+    private final int port;
+    private final String token;
+    private final boolean allowScripts;
+    private final int workerThreads;
+    private final int backlog;
+    private final int maxBodyBytes;
+    private final long requestTimeoutMillis;
+    private final long writeTimeoutMillis;
+    private final long maxWaitMillis;
+    private final int eventQueueCapacity;
+    private final int maxEventSubscribers;
+    private final long heartbeatMillis;
+    private final long stopGraceMillis;
+    private final boolean accessLog;
+
+    private ServiceConfig(Builder b) {
+        this.host = b.host;
+        this.port = b.port;
+        this.token = b.token;
+        this.allowScripts = b.allowScripts;
+        this.workerThreads = b.workerThreads;
+        this.backlog = b.backlog;
+        this.maxBodyBytes = b.maxBodyBytes;
+        this.requestTimeoutMillis = b.requestTimeoutMillis;
+        this.writeTimeoutMillis = b.writeTimeoutMillis;
+        this.maxWaitMillis = b.maxWaitMillis;
+        this.eventQueueCapacity = b.eventQueueCapacity;
+        this.maxEventSubscribers = b.maxEventSubscribers;
+        this.heartbeatMillis = b.heartbeatMillis;
+        this.stopGraceMillis = b.stopGraceMillis;
+        this.accessLog = b.accessLog;
+    }
+
+    /** A builder with the defaults: 127.0.0.1, an ephemeral port, no token, no script loading. */
+    public static Builder builder() {
+        return new Builder();
+    }
+
+    /** Address to bind (default {@code 127.0.0.1}: only local clients). */
+    public String host() {
+        return host;
+    }
+
+    /** Port to bind; 0 picks a free one ({@link AgentService#getPort()} tells which). */
+    public int port() {
+        return port;
+    }
+
+    /** The bearer token every request must carry, or null for none. */
+    public String token() {
+        return token;
+    }
+
+    /** Whether {@code POST /scripts} may load scripts (off by default: it runs code sent over the network). */
+    public boolean allowScripts() {
+        return allowScripts;
+    }
+
+    /** Threads serving requests (default 16). */
+    public int workerThreads() {
+        return workerThreads;
+    }
+
+    /** Connections the operating system queues before the server accepts them. */
+    public int backlog() {
+        return backlog;
+    }
+
+    /** Largest request body in bytes (default 1 MiB); larger ones get 413. */
+    public int maxBodyBytes() {
+        return maxBodyBytes;
+    }
+
+    /** Time a client has to send its request line, headers and body once it started (default 10 s). */
+    public long requestTimeoutMillis() {
+        return requestTimeoutMillis;
+    }
+
+    /** Time one write of a response may block on a client that does not read (default 10 s). */
+    public long writeTimeoutMillis() {
+        return writeTimeoutMillis;
+    }
+
+    /** Upper bound of {@code ?wait=MS} (default 5 minutes); longer waits are shortened to it. */
+    public long maxWaitMillis() {
+        return maxWaitMillis;
+    }
+
+    /** Events queued for one {@code /events} subscriber before it is disconnected as too slow (default 10,000). */
+    public int eventQueueCapacity() {
+        return eventQueueCapacity;
+    }
+
+    /** Concurrent {@code /events} subscribers (default 64); more get 503. */
+    public int maxEventSubscribers() {
+        return maxEventSubscribers;
+    }
+
+    /** Interval of the keep-alive comment on event streams (default 15 s). */
+    public long heartbeatMillis() {
+        return heartbeatMillis;
+    }
+
+    /** Time {@link AgentService#close()} gives responses in flight to finish (default 1 s). */
+    public long stopGraceMillis() {
+        return stopGraceMillis;
+    }
+
+    /** Whether every request is logged (logger {@code io.goalmanager.service.access}, stderr by default). */
+    public boolean accessLog() {
+        return accessLog;
+    }
+
+    /** Builds a {@link ServiceConfig}; every setter checks its value. */
+    public static final class Builder {
+        private String host = "127.0.0.1";
+        private int port;
+        private String token;
+        private boolean allowScripts;
+        private int workerThreads = 16;
+        private int backlog = 512;
+        private int maxBodyBytes = DEFAULT_MAX_BODY_BYTES;
+        private long requestTimeoutMillis = 10_000;
+        private long writeTimeoutMillis = 10_000;
+        private long maxWaitMillis = 300_000;
+        private int eventQueueCapacity = 10_000;
+        private int maxEventSubscribers = 64;
+        private long heartbeatMillis = 15_000;
+        private long stopGraceMillis = 1_000;
+        private boolean accessLog = true;
+
+        private Builder() {
+        }
+
+        public Builder host(String host) {
+            this.host = Objects.requireNonNull(host, "host");
+            return this;
+        }
+
+        public Builder port(int port) {
+            if (port < 0 || port > 65535) {
+                throw new IllegalArgumentException("port " + port + " is not between 0 and 65535");
+            }
+            this.port = port;
+            return this;
+        }
+
+        /** Null or empty: no token needed. */
+        public Builder token(String token) {
+            this.token = token == null || token.isEmpty() ? null : token;
+            return this;
+        }
+
+        public Builder allowScripts(boolean allow) {
+            this.allowScripts = allow;
+            return this;
+        }
+
+        public Builder workerThreads(int n) {
+            this.workerThreads = positive(n, "workerThreads");
+            return this;
+        }
+
+        public Builder backlog(int n) {
+            this.backlog = positive(n, "backlog");
+            return this;
+        }
+
+        public Builder maxBodyBytes(int n) {
+            this.maxBodyBytes = positive(n, "maxBodyBytes");
+            return this;
+        }
+
+        public Builder requestTimeoutMillis(long ms) {
+            this.requestTimeoutMillis = positive(ms, "requestTimeoutMillis");
+            return this;
+        }
+
+        public Builder writeTimeoutMillis(long ms) {
+            this.writeTimeoutMillis = positive(ms, "writeTimeoutMillis");
+            return this;
+        }
+
+        public Builder maxWaitMillis(long ms) {
+            this.maxWaitMillis = positive(ms, "maxWaitMillis");
+            return this;
+        }
+
+        public Builder eventQueueCapacity(int n) {
+            this.eventQueueCapacity = positive(n, "eventQueueCapacity");
+            return this;
+        }
+
+        public Builder maxEventSubscribers(int n) {
+            this.maxEventSubscribers = positive(n, "maxEventSubscribers");
+            return this;
+        }
+
+        public Builder heartbeatMillis(long ms) {
+            this.heartbeatMillis = positive(ms, "heartbeatMillis");
+            return this;
+        }
+
+        public Builder stopGraceMillis(long ms) {
+            if (ms < 0) {
+                throw new IllegalArgumentException("stopGraceMillis must not be negative");
+            }
+            this.stopGraceMillis = ms;
+            return this;
+        }
+
+        public Builder accessLog(boolean on) {
+            this.accessLog = on;
+            return this;
+        }
+
+        public ServiceConfig build() {
+            return new ServiceConfig(this);
+        }
+
+        private static int positive(int n, String what) {
+            if (n <= 0) {
+                throw new IllegalArgumentException(what + " must be positive, got " + n);
+            }
+            return n;
+        }
+
+        private static long positive(long n, String what) {
+            if (n <= 0) {
+                throw new IllegalArgumentException(what + " must be positive, got " + n);
+            }
+            return n;
+        }
+    }
+}
