@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Default logging of the Goal Manager: level name first, then the goal id when the line belongs
-     to a goal. Override with -Dlog4j2.configurationFile=FILE. -->
+<!-- Default logging of the Goal Manager: level name first, then the goal id (ThreadContext key "goal")
+     when the line belongs to a goal. Override with -Dlog4j2.configurationFile=FILE.
+     stdout carries only op:log lines (logger "asl"); everything else goes to stderr. -->
 <Configuration status="WARN" shutdownHook="disable">
   <Appenders>
     <Console name="stdout" target="SYSTEM_OUT">
@@ -14,6 +15,14 @@
     <!-- op:log lines: one line per call on stdout, level name then the message. -->
     <Logger name="asl" level="trace" additivity="false">
       <AppenderRef ref="stdout"/>
+    </Logger>
+    <!-- -belief: every change of the belief. -->
+    <Logger name="belief" level="info" additivity="false">
+      <AppenderRef ref="stderr"/>
+    </Logger>
+    <!-- HTTP API (-port): one line per request; server errors come through the root logger. -->
+    <Logger name="io.goalmanager.service.access" level="info" additivity="false">
+      <AppenderRef ref="stderr"/>
     </Logger>
     <Root level="warn">
       <AppenderRef ref="stderr"/>

@@ -14,6 +14,7 @@ import io.goalmanager.fol.FolParseException;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.goal.GoalInfo;
 import io.goalmanager.goal.GoalStatus;
+import io.goalmanager.service.AgentService;
 
 import java.io.IOException;
 import java.io.PrintStream;
@@ -24,7 +25,6 @@ import java.util.ArrayList;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
-import java.util.concurrent.CountDownLatch;
 import java.util.stream.Stream;
 
 /** {@code bin/goal-manager}: the command line of SPEC.md section 6. */
@@ -68,6 +68,7 @@ public final class Main {
                 return 2;
             }
         }
+        warnIgnored(o, err);
         GoalManagerImpl gm;
         try {
             gm = o.toBuilder().build();
@@ -79,7 +80,7 @@ public final class Main {
                 err.println(p);
             }
             return 2;
-        } catch (UncheckedIOException | BeliefException | IllegalArgumentException e) {
+        } catch (UncheckedIOException | BeliefException | IllegalArgumentException | UnsupportedOperationException e) {
             err.println("goal-manager: " + e.getMessage());
             return 2;
         }
@@ -89,19 +90,52 @@ public final class Main {
             }
         }
         if (o.belief) {
-            gm.getStateMachine().addListener(c -> org.apache.logging.log4j.LogManager.getLogger("belief").info("{}", c));
+            // -belief: every change of the belief is logged (logger "belief", stderr by default)
+            org.apache.logging.log4j.Logger beliefLog = org.apache.logging.log4j.LogManager.getLogger("belief");
+            gm.getStateMachine().addListener(c -> beliefLog.info("{}", c));
         }
+        int code = 2;
+        AgentService server = null;
+        SignalShutdown signals = new SignalShutdown(err);
         try {
+            server = ServiceLauncher.start(gm, o, err);
             List<Long> ids = new ArrayList<>();
             for (Predicate g : goals) {
                 ids.add(gm.submitGoal(g));
             }
             if (o.once) {
-                return report(gm, ids, out);
+                // a signal cancels the goals; the report then ends with their final status
+                signals.onSignal(() -> gm.getBasicGoalManager().cancelAll(0));
+                code = report(gm, ids, out);
+            } else {
+                code = serve(gm, o, server, signals, err);
             }
-            return serve(gm, o, err);
+            return code;
+        } catch (IOException e) {
+            err.println("goal-manager: " + e.getMessage());
+            return code;
         } finally {
+            if (server != null) {
+                server.close();
+            }
             gm.close();
+            out.flush();
+            err.flush();
+            signals.done(code);
+            signals.close();
+        }
+    }
+
+    /** Flags that mean nothing in one process, or without -port: said once, not silently dropped. */
+    private static void warnIgnored(Options o, PrintStream err) {
+        if (o.beliefComponent != null) {
+            err.println("goal-manager: -beliefcomponent " + o.beliefComponent + ": the belief is embedded in this"
+                    + " process and always used by the main state machine; the name is ignored");
+        }
+        if (o.port == null) {
+            for (String f : o.serviceFlagsGiven()) {
+                err.println("goal-manager: " + f + " has no effect without -port");
+            }
         }
     }
 
@@ -126,35 +160,29 @@ public final class Main {
         return allSucceeded ? 0 : 1;
     }
 
-    /** Without -once: runs until stopped (SIGTERM/SIGINT), serving HTTP with -port. */
-    static int serve(GoalManagerImpl gm, Options o, PrintStream err) {
-        CountDownLatch stop = new CountDownLatch(1);
-        Thread hook = new Thread(stop::countDown, "gm-shutdown");
-        Runtime.getRuntime().addShutdownHook(hook);
-        AutoCloseable server = null;
+    /**
+     * Without -once: runs until SIGTERM/SIGINT (or the editor closes), serving HTTP with -port. Then
+     * stops in order: no new requests, every unfinished goal cancelled (their finally blocks and
+     * onInterrupt hooks run) with a bounded wait, the outcome logged; exit code 0.
+     */
+    static int serve(GoalManagerImpl gm, Options o, AgentService server, SignalShutdown signals, PrintStream err) {
         try {
-            server = ServiceLauncher.start(gm, o, err);
             if (o.editor) {
-                ServiceLauncher.openEditor(gm, o, stop);
+                ServiceLauncher.openEditor(gm, o, signals.stopLatch());
             }
-            stop.await();
-            return 0;
+            signals.await();
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
-            return 0;
-        } catch (IOException e) {
-            err.println("goal-manager: " + e.getMessage());
-            return 2;
-        } finally {
-            if (server != null) {
-                try {
-                    server.close();
-                } catch (Exception e) {
-                    err.println("goal-manager: stopping the server: " + e.getMessage());
-                }
-            }
         }
+        if (server != null) {
+            server.stopAccepting();
+        }
+        GoalShutdown.cancelAll(gm, GOAL_STOP_MILLIS, err, signals.signalled() ? "signal received" : "stop requested");
+        return 0;
     }
+
+    /** Bounded wait for goals to end when stopping. */
+    static final long GOAL_STOP_MILLIS = 5_000;
 
     /** -check: every problem of every -dbfile script; exit 2 on an error. */
     static int check(Options o, PrintStream out) {

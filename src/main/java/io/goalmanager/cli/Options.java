@@ -37,15 +37,16 @@ public final class Options {
     List<String> badStates = new ArrayList<>();
 
     @Option(names = {"-belief", "--belief"},
-            description = "Register for belief notifications: every change of the belief is logged (and is on the event stream).")
+            description = "Register for belief notifications: log every change of the belief (logger 'belief', stderr).")
     boolean belief;
 
     @Option(names = {"-beliefargs", "--beliefargs"}, paramLabel = "ARGS",
-            description = "Arguments for the belief: '-k FILE.pl' loads a Prolog file (repeatable inside), '-history N' keeps N changes.")
+            description = "Arguments for the embedded belief, one string: '-k FILE.pl' (or '-init FILE.pl') loads"
+                    + " a Prolog file, repeatable inside the string, like -beliefinit.")
     String beliefArgs;
 
     @Option(names = {"-beliefcomponent", "--beliefcomponent"}, paramLabel = "NAME",
-            description = "Name of the belief of the main state machine (kept for compatibility: the belief is embedded).")
+            description = "Accepted for compatibility and ignored with a warning: the belief is embedded in this process.")
     String beliefComponent;
 
     @Option(names = {"-dbfile", "--dbfile"}, paramLabel = "PATH",
@@ -78,7 +79,8 @@ public final class Options {
     @Option(names = {"-check", "--check"}, description = "Check the -dbfile scripts, print every problem, run nothing.")
     boolean check;
 
-    @Option(names = {"-port", "--port"}, paramLabel = "N", description = "Serve the HTTP API on this port.")
+    @Option(names = {"-port", "--port"}, paramLabel = "N",
+            description = "Serve the HTTP API on this port (0: any free port, printed on stderr).")
     Integer port;
 
     @Option(names = {"-host", "--host"}, paramLabel = "ADDR", defaultValue = "127.0.0.1",
@@ -86,10 +88,12 @@ public final class Options {
     String host;
 
     @Option(names = {"-token", "--token"}, paramLabel = "SECRET",
-            description = "Require 'Authorization: Bearer SECRET' on every HTTP request.")
+            description = "Require 'Authorization: Bearer SECRET' on every HTTP request"
+                    + " (default: the environment variable GOAL_MANAGER_TOKEN, if set).")
     String token;
 
-    @Option(names = {"-allowscripts", "--allowscripts"}, description = "Allow POST /scripts to load scripts over HTTP.")
+    @Option(names = {"-allowscripts", "--allowscripts"},
+            description = "Allow POST /scripts to load action scripts over HTTP (otherwise it answers 403).")
     boolean allowScripts;
 
     @Option(names = {"-maxdepth", "--maxdepth"}, paramLabel = "N", defaultValue = "1000",
@@ -102,12 +106,20 @@ public final class Options {
     @Option(names = {"-version", "--version"}, versionHelp = true, description = "Show the version and exit.")
     boolean version;
 
+    /** The HTTP flags given on the command line (they need -port). */
+    private final List<String> serviceFlags = new ArrayList<>();
+
     /** Parses arguments; throws {@link UsageException} with a precise message on bad usage. */
     public static Options parse(String... args) {
         Options o = new Options();
         CommandLine cl = commandLine(o);
         try {
-            cl.parseArgs(args);
+            CommandLine.ParseResult r = cl.parseArgs(args);
+            for (String f : List.of("-host", "-token", "-allowscripts")) {
+                if (r.hasMatchedOption(f)) {
+                    o.serviceFlags.add(f);
+                }
+            }
         } catch (CommandLine.UnmatchedArgumentException e) {
             List<String> unmatched = e.getUnmatched();
             String first = unmatched.isEmpty() ? "?" : unmatched.get(0);
@@ -142,6 +154,11 @@ public final class Options {
 
     public List<String> goals() {
         return goals;
+    }
+
+    /** {@code -host}, {@code -token}, {@code -allowscripts} when given (they do nothing without {@code -port}). */
+    public List<String> serviceFlagsGiven() {
+        return serviceFlags;
     }
 
     /** A builder with everything these options set up (goals are not submitted). */
@@ -185,7 +202,11 @@ public final class Options {
         return b;
     }
 
-    /** Files named with {@code -k FILE} (or {@code -init FILE}) inside {@code -beliefargs}. */
+    /**
+     * Files named with {@code -k FILE} (or {@code -init FILE}) inside {@code -beliefargs}: the seed's
+     * "arguments for the belief", which in one process can only mean what to load into it. Anything
+     * else is a usage error rather than silently dropped.
+     */
     List<Path> beliefArgFiles() {
         List<Path> out = new ArrayList<>();
         if (beliefArgs == null || beliefArgs.isBlank()) {
@@ -193,13 +214,14 @@ public final class Options {
         }
         String[] parts = beliefArgs.trim().split("\\s+");
         for (int i = 0; i < parts.length; i++) {
-            if ((parts[i].equals("-k") || parts[i].equals("-init")) && i + 1 < parts.length) {
+            if (parts[i].equals("-k") || parts[i].equals("-init")) {
+                if (i + 1 >= parts.length) {
+                    throw new UsageException("-beliefargs: " + parts[i] + " needs a file name (-k FILE.pl)");
+                }
                 out.add(Path.of(parts[++i]));
-            } else if (parts[i].equals("-history") && i + 1 < parts.length) {
-                i++;
             } else {
                 throw new UsageException("-beliefargs: unknown belief argument " + parts[i]
-                        + " (expected -k FILE.pl or -history N)");
+                        + " (the embedded belief takes -k FILE.pl or -init FILE.pl)");
             }
         }
         return out;

@@ -1,6 +1,8 @@
 package io.goalmanager.cli;
 
 import io.goalmanager.GoalManagerImpl;
+import io.goalmanager.service.AgentService;
+import io.goalmanager.service.ServiceConfig;
 
 import java.io.IOException;
 import java.io.PrintStream;
@@ -8,16 +10,39 @@ import java.util.concurrent.CountDownLatch;
 
 /** Starts the long-running parts: the HTTP API and the editor. */
 final class ServiceLauncher {
+    /** Environment variable holding the bearer token when {@code -token} is not given (keeps it out of process lists). */
+    static final String TOKEN_ENV = "GOAL_MANAGER_TOKEN";
+
     private ServiceLauncher() {
     }
 
-    /** The HTTP server when {@code -port} is given, else null. */
-    static AutoCloseable start(GoalManagerImpl gm, Options o, PrintStream err) throws IOException {
+    /** The HTTP server when {@code -port} is given, else null. Says on stderr where it listens. */
+    static AgentService start(GoalManagerImpl gm, Options o, PrintStream err) throws IOException {
         if (o.port == null) {
             return null;
         }
-        err.println("goal-manager: the HTTP API is not available in this build");
-        return null;
+        String token = o.token != null ? o.token : System.getenv(TOKEN_ENV);
+        ServiceConfig config;
+        try {
+            config = ServiceConfig.builder().host(o.host).port(o.port).token(token).allowScripts(o.allowScripts).build();
+        } catch (IllegalArgumentException e) {
+            throw new IOException("-port " + o.port + ": " + e.getMessage(), e);
+        }
+        AgentService s;
+        try {
+            s = AgentService.start(gm, config);
+        } catch (IOException e) {
+            throw new IOException("cannot serve on " + o.host + ":" + o.port + ": " + e.getMessage(), e);
+        }
+        err.println("goal-manager: serving the HTTP API on " + s.getUrl()
+                + (config.token() == null ? "" : " (bearer token required)")
+                + (config.allowScripts() ? " (POST /scripts enabled)" : ""));
+        if (config.token() == null && !s.getAddress().getAddress().isLoopbackAddress()) {
+            err.println("goal-manager: warning: " + s.getUrl() + " is reachable from other hosts and needs no token:"
+                    + " anyone who can connect can run goals (give -token)");
+        }
+        err.flush();
+        return s;
     }
 
     static void openEditor(GoalManagerImpl gm, Options o, CountDownLatch stop) {
