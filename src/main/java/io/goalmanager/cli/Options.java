@@ -127,7 +127,8 @@ public final class Options {
             String hint = suggestions.isEmpty() ? "" : ", did you mean " + suggestions.get(0) + "?";
             throw new UsageException((first.startsWith("-") ? "unknown flag " : "unexpected argument ") + first + hint);
         } catch (CommandLine.ParameterException e) {
-            throw new UsageException(e.getMessage());
+            // picocli names an option by its longest name (--port); the seed's flags have one dash
+            throw new UsageException(e.getMessage().replaceAll("'--([a-z]+)'", "-$1"));
         }
         return o;
     }
@@ -136,6 +137,8 @@ public final class Options {
         CommandLine cl = new CommandLine(o);
         cl.setCaseInsensitiveEnumValuesAllowed(true);
         cl.setUnmatchedOptionsArePositionalParams(false);
+        // -beliefargs "-history 5" or -beliefargs "-h": the value is the belief's, even when it looks like a flag
+        cl.setAllowOptionsAsOptionParameters(true);
         return cl;
     }
 

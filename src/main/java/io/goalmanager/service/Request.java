@@ -184,9 +184,13 @@ final class Request {
     }
 
     private static ApiError tooLarge(int max) {
-        // Connection: close, because the rest of the body is never read
         return new ApiError(413, "request body larger than " + max + " bytes", Map.of("Connection", "close"));
     }
+
+    /** Bytes of an oversized body read and thrown away after the 413, so that the client can read the answer. */
+    static final long DISCARD_LIMIT = 16L << 20;
+    /** Time allowed for that. */
+    static final long DISCARD_MILLIS = 2_000;
 
     /** The body as UTF-8 text. */
     String text() throws IOException {
@@ -279,6 +283,10 @@ final class Request {
             if (!empty) {
                 try (OutputStream out = ex.getResponseBody()) {
                     out.write(body);
+                    if (status == 413) {
+                        out.flush();
+                        discardRest();
+                    }
                 }
             }
             ok = true;
@@ -304,6 +312,28 @@ final class Request {
     void finish() {
         if (finished.compareAndSet(false, true)) {
             ctx.inFlight().end();
+        }
+    }
+
+    /**
+     * Reads and drops what is left of an oversized body (bounded, never stored). Closing a socket with
+     * unread input makes TCP reset the connection, and the client would lose the 413 it was sent: the
+     * "lingering close" of other HTTP servers.
+     */
+    private void discardRest() {
+        ctx.pool().deadline(DISCARD_MILLIS);
+        byte[] scratch = new byte[8192];
+        long total = 0;
+        try {
+            InputStream in = ex.getRequestBody();
+            int n;
+            while (total < DISCARD_LIMIT && (n = in.read(scratch)) >= 0) {
+                total += n;
+            }
+        } catch (IOException e) {
+            // the client gave up or stalled: the connection closes either way
+        } finally {
+            ctx.pool().deadline(ctx.config().writeTimeoutMillis());
         }
     }
 

@@ -27,6 +27,8 @@ final class Subscriber {
     private volatile boolean closing;
     private volatile boolean closed;
     private OutputStream out;
+    /** The drain task while it writes, so that an overflow can cut a write blocked on this client. */
+    private volatile WorkerPool.IoHandle writer;
     private long events;
     private long bytes;
 
@@ -82,10 +84,15 @@ final class Subscriber {
 
     private void overflow() {
         closing = true;
+        hub.remove(this);
         queue.clear();
         queue.offer(hub.overflowFrame(ctx.config().eventQueueCapacity()));
         EventHub.log().warn("event subscriber {} is too slow: more than {} events waiting, disconnected",
                 request.exchange().getRemoteAddress(), ctx.config().eventQueueCapacity());
+        WorkerPool.IoHandle w = writer;
+        if (w != null) {
+            w.interruptIo(); // a write blocked on this client would hold a worker until the write timeout
+        }
         schedule();
     }
 
@@ -112,6 +119,7 @@ final class Subscriber {
     }
 
     private void drain() {
+        writer = ctx.pool().currentIo();
         try {
             int n = 0;
             byte[] f;
@@ -130,9 +138,11 @@ final class Subscriber {
                 return;
             }
         } catch (IOException e) {
+            writer = null;
             close(); // the client went away, or did not read within the write timeout
             return;
         }
+        writer = null;
         scheduled.set(false);
         schedule(); // events that came meanwhile (or the rest of a long batch), as a new task
     }

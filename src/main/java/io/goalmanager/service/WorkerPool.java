@@ -88,6 +88,17 @@ final class WorkerPool implements Executor, AutoCloseable {
         }
     }
 
+    /** A handle on the calling thread's task, to cut its blocking I/O short from another thread; null off the pool. */
+    IoHandle currentIo() {
+        return current.get();
+    }
+
+    /** Lets another thread end a task's blocking I/O at once (a subscriber that fell too far behind). */
+    interface IoHandle {
+        /** Interrupts the task's thread if it is still in blocking I/O (under a deadline). */
+        void interruptIo();
+    }
+
     /** Tasks currently running (for tests and shutdown logging). */
     int active() {
         return pool.getActiveCount();
@@ -121,7 +132,7 @@ final class WorkerPool implements Executor, AutoCloseable {
     }
 
     /** A task and its I/O deadline; interrupts happen under its lock so they never reach the next task. */
-    private final class Task implements Runnable {
+    private final class Task implements Runnable, IoHandle {
         private final Runnable body;
         private long deadline; // System.nanoTime(); 0 = none
         private Thread thread;
@@ -140,6 +151,14 @@ final class WorkerPool implements Executor, AutoCloseable {
             if (!done && thread != null && deadline != 0 && now - deadline >= 0) {
                 deadline = 0;
                 thread.interrupt(); // closes the interruptible socket channel the thread is blocked on
+            }
+        }
+
+        @Override
+        public synchronized void interruptIo() {
+            if (!done && thread != null && deadline != 0) {
+                deadline = 0;
+                thread.interrupt();
             }
         }
 
