@@ -22,6 +22,8 @@ import java.util.Set;
 /** {@code /goals}: submit, list, read (with long poll), cancel, suspend, resume, and the context tree. */
 final class GoalEndpoints {
     private static final Set<String> SUBMIT_FIELDS = Set.of("goal", "type");
+    /** A long poll first waits this long on its worker thread before it is parked. */
+    static final long SPIN_MILLIS = 1;
 
     private final ServiceContext ctx;
     private final JsonViews views;
@@ -37,8 +39,13 @@ final class GoalEndpoints {
         return ctx.gm();
     }
 
-    /** {@code POST /goals {"goal": "at(self,kitchen)", "type": "ACT"}} → 201 {@code {"id", "status"}}. */
+    /**
+     * {@code POST /goals {"goal": "at(self,kitchen)", "type": "ACT"}} → 201 {@code {"id", "status"}}.
+     * With {@code ?wait=MS} the answer comes once the goal is terminal or MS passed, and is the whole
+     * goal object: submit and long poll in one round trip.
+     */
     void submit(Request r, List<String> args) throws IOException {
+        long wait = Math.min(r.longParam("wait", 0), ctx.config().maxWaitMillis());
         ObjectNode body = r.jsonObject();
         JsonFields.only(body, SUBMIT_FIELDS);
         String text = JsonFields.requiredString(body, "goal");
@@ -64,10 +71,14 @@ final class GoalEndpoints {
             throw new ApiError(503, "the goal manager is stopping: " + e.getMessage());
         }
         r.goal(id);
+        r.exchange().getResponseHeaders().set("Location", "/goals/" + id);
+        if (wait > 0) {
+            answerWhenDone(r, gm().getGoal(id), wait, 201);
+            return;
+        }
         ObjectNode out = ctx.json().createObjectNode();
         out.put("id", id);
         out.put("status", gm().getGoalStatus(id).name());
-        r.exchange().getResponseHeaders().set("Location", "/goals/" + id);
         r.json(201, out);
     }
 
@@ -103,16 +114,20 @@ final class GoalEndpoints {
     void get(Request r, List<String> args) {
         Goal g = goal(r, args.get(0));
         long wait = Math.min(r.longParam("wait", 0), ctx.config().maxWaitMillis());
-        answerWhenDone(r, g, wait);
+        answerWhenDone(r, g, wait, 200);
     }
 
-    private void answerWhenDone(Request r, Goal g, long wait) {
-        if (wait <= 0 || g.getStatus().isTerminated()) {
-            r.json(200, detail(g));
+    private void answerWhenDone(Request r, Goal g, long wait, int status) {
+        if (wait > 0 && !g.getStatus().isTerminated()) {
+            // most goals end within a millisecond: waiting that long here is cheaper than parking
+            gm().joinOnGoal(g.getId(), Math.min(wait, SPIN_MILLIS));
+        }
+        if (wait <= SPIN_MILLIS || g.getStatus().isTerminated()) {
+            r.json(status, detail(g));
             return;
         }
         // parked without a thread; answered by the goal's end or the timer
-        waiters.await(g.getId(), wait, () -> g.getStatus().isTerminated(), () -> r.json(200, detail(g)));
+        waiters.await(g.getId(), wait, () -> g.getStatus().isTerminated(), () -> r.json(status, detail(g)));
     }
 
     /** The goal object, plus the facts of the simulated state once a SIMULATE goal has ended. */
@@ -149,7 +164,7 @@ final class GoalEndpoints {
             throw ApiError.conflict("goal " + id + " has already ended: " + g.getStatus());
         }
         long wait = "cancel".equals(what) ? Math.min(r.longParam("wait", 0), ctx.config().maxWaitMillis()) : 0;
-        answerWhenDone(r, g, wait);
+        answerWhenDone(r, g, wait, 200);
     }
 
     /** {@code GET /goals/{id}/context}: the tree of actions the goal ran, with their statuses. */

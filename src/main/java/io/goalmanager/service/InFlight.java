@@ -1,32 +1,32 @@
 package io.goalmanager.service;
 
+import java.util.concurrent.atomic.AtomicInteger;
+
 /** Counts requests not yet answered, so that stopping can wait for them (bounded). */
 final class InFlight {
-    private int count;
+    // an atomic, not a monitor: every request passes here twice, waiting happens only when stopping
+    private final AtomicInteger count = new AtomicInteger();
 
-    synchronized void begin() {
-        count++;
+    void begin() {
+        count.incrementAndGet();
     }
 
-    synchronized void end() {
-        if (--count <= 0) {
-            notifyAll();
-        }
+    void end() {
+        count.decrementAndGet();
     }
 
-    synchronized int count() {
-        return count;
+    int count() {
+        return count.get();
     }
 
     /** Waits until no request is in flight or {@code millis} pass; true when none is left. */
-    synchronized boolean awaitIdle(long millis) throws InterruptedException {
+    boolean awaitIdle(long millis) throws InterruptedException {
         long deadline = System.currentTimeMillis() + millis;
-        while (count > 0) {
-            long left = deadline - System.currentTimeMillis();
-            if (left <= 0) {
+        while (count.get() > 0) {
+            if (System.currentTimeMillis() >= deadline) {
                 return false;
             }
-            wait(left);
+            Thread.sleep(5);
         }
         return true;
     }

@@ -84,6 +84,19 @@ class GoalApiTest {
     }
 
     @Test
+    void submitWithWaitAnswersWithTheEndedGoalInOneRoundTrip() {
+        HttpResponse<String> r = f.post("/goals?wait=10000", "{\"goal\": \"sleepy(100)\"}");
+        assertThat(r.statusCode()).isEqualTo(201);
+        JsonNode g = json(r);
+        assertThat(g.get("status").asText()).isEqualTo("SUCCEEDED");
+        assertThat(g.get("goal").asText()).isEqualTo("sleepy(100)");
+        assertThat(r.headers().firstValue("Location")).contains("/goals/" + g.get("id").asLong());
+        HttpResponse<String> still = f.post("/goals?wait=100", "{\"goal\": \"sleepy(5000)\"}");
+        assertThat(json(still).get("status").asText()).isIn("PENDING", "ACTIVE");
+        f.post("/goals/" + json(still).get("id").asLong() + "/cancel", "");
+    }
+
+    @Test
     void listGivesEveryGoalInSubmissionOrderAndFiltersByStatus() {
         long a = f.submit("quick()");
         long b = f.submit("broken()");
