@@ -29,7 +29,7 @@ final class GoalShutdown {
                 open.add(g.id());
             }
         }
-        err.println("goal-manager: stopping (" + why + "): no new requests; cancelling " + open.size()
+        err.println("goal-manager: stopping (" + why + "): cancelling " + open.size()
                 + (open.size() == 1 ? " unfinished goal" : " unfinished goals"));
         err.flush();
         long start = System.currentTimeMillis();

@@ -105,7 +105,7 @@ public final class Main {
             }
             if (o.once) {
                 // a signal cancels the goals; the report then ends with their final status
-                signals.onSignal(() -> gm.getBasicGoalManager().cancelAll(0));
+                signals.onSignal(() -> GoalShutdown.cancelAll(gm, GOAL_STOP_MILLIS, err, "signal received"));
                 code = report(gm, ids, out);
             } else {
                 code = serve(gm, o, server, signals, err);
@@ -177,7 +177,8 @@ public final class Main {
         if (server != null) {
             server.stopAccepting();
         }
-        GoalShutdown.cancelAll(gm, GOAL_STOP_MILLIS, err, signals.signalled() ? "signal received" : "stop requested");
+        String why = signals.signalled() ? "signal received" : "stop requested";
+        GoalShutdown.cancelAll(gm, GOAL_STOP_MILLIS, err, server == null ? why : why + "; the HTTP API takes no new requests");
         return 0;
     }
 

@@ -58,31 +58,33 @@ final class EventHub implements ExecutionListener, StateListener {
 
     void goalChanged(GoalInfo g) {
         if (!subscribers.isEmpty()) {
-            ObjectNode n = ctx.json().createObjectNode();
-            n.set("goal", views.goal(g)); // nested: the goal object has a "type" (ACT or SIMULATE) of its own
-            publish("goal", n);
+            // nested: the goal object has a "type" (ACT or SIMULATE) of its own
+            publish("goal", () -> ctx.json().createObjectNode().set("goal", views.goal(g)));
         }
     }
 
     @Override
     public void actionStarted(ActionInterpreter interpreter, ContextRecord action) {
         if (!subscribers.isEmpty()) {
-            publish("actionStarted", action(interpreter, action));
+            publish("actionStarted", () -> action(interpreter, action));
         }
     }
 
     @Override
     public void actionEnded(ActionInterpreter interpreter, ContextRecord action) {
         if (!subscribers.isEmpty()) {
-            publish("actionEnded", action(interpreter, action));
+            publish("actionEnded", () -> action(interpreter, action));
         }
     }
 
     @Override
     public void stateChanged(StateChange c) {
-        if (subscribers.isEmpty()) {
-            return;
+        if (!subscribers.isEmpty()) {
+            publish("belief", () -> belief(c));
         }
+    }
+
+    private ObjectNode belief(StateChange c) {
         ObjectNode n = ctx.json().createObjectNode();
         n.put("change", c.getKind() == StateChange.Kind.ASSERT ? "assert" : "retract");
         n.put("fact", c.getFact().toString());
@@ -95,7 +97,7 @@ final class EventHub implements ExecutionListener, StateListener {
         }
         n.put("source", cause.getSource());
         n.put("time", c.getTimeMillis());
-        publish("belief", n);
+        return n;
     }
 
     private ObjectNode action(ActionInterpreter interpreter, ContextRecord r) {
@@ -110,12 +112,17 @@ final class EventHub implements ExecutionListener, StateListener {
         return n;
     }
 
-    private void publish(String type, ObjectNode body) {
-        byte[] frame = frame(type, body);
-        for (Subscriber s : subscribers) {
-            if (s.wants(type)) {
-                s.offer(frame);
+    private void publish(String type, java.util.function.Supplier<ObjectNode> body) {
+        try {
+            byte[] frame = frame(type, body.get());
+            for (Subscriber s : subscribers) {
+                if (s.wants(type)) {
+                    s.offer(frame);
+                }
             }
+        } catch (RuntimeException e) {
+            // runs on a goal thread: a fault here must never fail the goal
+            LOG.warn("cannot publish a {} event", type, e);
         }
     }
 

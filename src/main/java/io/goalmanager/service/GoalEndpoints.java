@@ -82,15 +82,19 @@ final class GoalEndpoints {
         r.json(201, out);
     }
 
-    /** {@code GET /goals[?status=ACTIVE,PENDING]}: every goal in submission order. */
+    /** {@code GET /goals[?status=ACTIVE,PENDING][&limit=N]}: every goal (or the last N) in submission order. */
     void list(Request r, List<String> args) {
         Set<GoalStatus> wanted = statuses(r.param("status"));
-        List<GoalInfo> all = gm().getGoals();
-        ArrayNode a = ctx.json().createArrayNode();
-        for (GoalInfo g : all) {
+        long limit = r.longParam("limit", Long.MAX_VALUE);
+        List<GoalInfo> picked = new ArrayList<>();
+        for (GoalInfo g : gm().getGoals()) {
             if (wanted == null || wanted.contains(g.status())) {
-                a.add(views.goal(g));
+                picked.add(g);
             }
+        }
+        ArrayNode a = ctx.json().createArrayNode();
+        for (GoalInfo g : picked.subList((int) Math.max(0, picked.size() - Math.min(limit, picked.size())), picked.size())) {
+            a.add(views.goal(g));
         }
         r.json(200, a);
     }

@@ -112,7 +112,7 @@ final class Request {
         return query.get(name);
     }
 
-    /** A non-negative whole-number query parameter, {@code dflt} when absent; 400 when malformed. */
+    /** A non-negative whole-number query parameter ({@code wait} in ms, {@code limit}), {@code dflt} when absent; 400 when malformed. */
     long longParam(String name, long dflt) {
         String v = query.get(name);
         if (v == null) {
@@ -125,13 +125,14 @@ final class Request {
             }
             return n;
         } catch (NumberFormatException e) {
-            throw ApiError.badRequest("query parameter " + name + " must be a whole number of milliseconds, got '" + v + "'");
+            throw ApiError.badRequest("query parameter " + name + " must be a whole number, got '" + v + "'");
         }
     }
 
-    /** Tags the access log line with the goal this request concerns. */
+    /** Tags the access log line, and any line logged while handling this request, with its goal. */
     void goal(long id) {
         this.goalId = String.valueOf(id);
+        ThreadContext.put("goal", goalId); // removed by ApiHandler when the handler returns
     }
 
     /** True when the request carries a body (a Content-Length above 0, or chunked). */

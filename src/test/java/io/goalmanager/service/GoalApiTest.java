@@ -107,6 +107,9 @@ class GoalApiTest {
         List<Long> ids = new ArrayList<>();
         json(r).forEach(n -> ids.add(n.get("id").asLong()));
         assertThat(ids).contains(a, b).isSorted();
+        JsonNode last = json(f.get("/goals?limit=1"));
+        assertThat(last.size()).isEqualTo(1);
+        assertThat(last.get(0).get("id").asLong()).isEqualTo(ids.get(ids.size() - 1));
         JsonNode failed = json(f.get("/goals?status=FAILED"));
         List<Long> failedIds = new ArrayList<>();
         failed.forEach(n -> {
@@ -217,6 +220,7 @@ class GoalApiTest {
         assertError(f.post("/goals", "{\"goal\": \"a()\", \"goal\": \"b()\"}"), "Duplicate field");
         assertError(f.post("/goals", "{\"goal\": \"quick()\"} {}"), "malformed JSON");
         assertError(f.get("/goals/1?wait=soon"), "wait must be a whole number");
+        assertError(f.get("/goals?limit=x"), "limit must be a whole number");
         assertError(f.get("/goals/1?wait=-5"), "must not be negative");
     }
 
