@@ -13,6 +13,8 @@ import org.apache.logging.log4j.Logger;
 import java.io.IOException;
 import java.net.InetAddress;
 import java.net.InetSocketAddress;
+import java.util.HashSet;
+import java.util.Set;
 import java.util.concurrent.ScheduledThreadPoolExecutor;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
@@ -28,7 +30,7 @@ import java.util.concurrent.atomic.AtomicInteger;
  * }
  * }</pre>
  *
- * <p>Each service owns its threads (named {@code gm-http-PORT-...}), listeners and limits; two services
+ * <p>Each service owns its threads (named {@code gm-AGENT-http-PORT-...}), listeners and limits; two services
  * in one JVM share nothing. {@link #close()} answers parked requests, ends event streams, stops the
  * server and every thread it started; it leaves the Goal Manager running (its owner closes it).
  */
@@ -55,7 +57,7 @@ public final class AgentService implements AutoCloseable {
         this.config = config;
         this.server = server;
         this.port = server.getAddress().getPort();
-        String name = "gm-http-" + port;
+        String name = threadPrefix(gm, port);
         AtomicInteger timers = new AtomicInteger();
         this.timer = new ScheduledThreadPoolExecutor(1, r -> {
             Thread t = new Thread(r, name + "-timer-" + timers.incrementAndGet());
@@ -93,6 +95,7 @@ public final class AgentService implements AutoCloseable {
             System.setProperty("sun.net.httpserver.nodelay", "true");
         }
         InetSocketAddress addr = new InetSocketAddress(InetAddress.getByName(config.host()), config.port());
+        Set<Thread> before = new HashSet<>(Thread.getAllStackTraces().keySet());
         HttpServer server = HttpServer.create(addr, config.backlog());
         AgentService s;
         try {
@@ -102,7 +105,34 @@ public final class AgentService implements AutoCloseable {
             throw e;
         }
         s.begin();
+        s.nameServerThreads(before);
         return s;
+    }
+
+    /** {@code gm-AGENT-http-PORT}: the prefix of every thread of this service. */
+    static String threadPrefix(GoalManagerImpl gm, int port) {
+        return "gm-" + gm.getAgentName() + "-http-" + port;
+    }
+
+    /**
+     * The JDK server starts its dispatcher and timer threads with fixed names ({@code HTTP-Dispatcher},
+     * {@code idle-timeout-task}); they get this service's prefix so that a thread dump tells whose they
+     * are. Only threads that appeared while this server started are renamed.
+     */
+    private void nameServerThreads(Set<Thread> before) {
+        String prefix = threadPrefix(gm, port);
+        for (Thread t : Thread.getAllStackTraces().keySet()) {
+            if (before.contains(t)) {
+                continue;
+            }
+            switch (t.getName()) {
+                case "HTTP-Dispatcher" -> t.setName(prefix + "-dispatcher");
+                case "idle-timeout-task" -> t.setName(prefix + "-idle-timer");
+                case "req-rsp-timeout-task" -> t.setName(prefix + "-timeout-timer");
+                default -> {
+                }
+            }
+        }
     }
 
     private void begin() {
@@ -142,6 +172,11 @@ public final class AgentService implements AutoCloseable {
     /** Requests not yet answered (parked long polls and open event streams included). */
     public int getRequestsInFlight() {
         return inFlight.count();
+    }
+
+    /** Long polls parked until their goal ends (for tests). */
+    int getParkedRequests() {
+        return waiters.size();
     }
 
     /** Open {@code /events} streams. */

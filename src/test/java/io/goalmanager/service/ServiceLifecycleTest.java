@@ -31,12 +31,18 @@ class ServiceLifecycleTest {
 
     @Test
     void everyThreadIsNamedAndStopsOnClose() throws Exception {
+        Set<Thread> before = Set.copyOf(Thread.getAllStackTraces().keySet());
         ServiceFixture f = ServiceFixture.start();
-        String prefix = "gm-http-" + f.service.getPort() + "-";
+        String prefix = "gm-self-http-" + f.service.getPort() + "-";
         try {
             f.awaitGoal(f.submit("quick()"));
             assertThat(f.get("/goals").statusCode()).isEqualTo(200);
-            assertThat(threadsNamed(prefix)).isNotEmpty().anyMatch(n -> n.contains("-worker-")).anyMatch(n -> n.contains("-timer-"));
+            assertThat(threadsNamed(prefix)).anyMatch(n -> n.contains("-worker-")).anyMatch(n -> n.contains("-timer-"))
+                    .contains(prefix + "dispatcher", prefix + "idle-timer");
+            // the goal manager's threads are "gm-self-..." too; the HTTP client's are the test's own
+            assertThat(Thread.getAllStackTraces().keySet().stream().filter(t -> !before.contains(t) && t.isAlive())
+                    .map(Thread::getName).filter(n -> !n.startsWith("gm-self-") && !n.startsWith("HttpClient-")))
+                    .as("threads without the service's name").isEmpty();
         } finally {
             f.close();
         }
@@ -69,7 +75,7 @@ class ServiceLifecycleTest {
             long id = f.submit("sleepy(20000)");
             CompletableFuture<HttpResponse<String>> poll = CompletableFuture.supplyAsync(() -> f.get("/goals/" + id + "?wait=60000"));
             long deadline = System.currentTimeMillis() + 5_000;
-            while (f.service.getRequestsInFlight() == 0 && System.currentTimeMillis() < deadline) {
+            while (f.service.getParkedRequests() == 0 && System.currentTimeMillis() < deadline) {
                 Thread.sleep(10);
             }
             long t0 = System.nanoTime();
