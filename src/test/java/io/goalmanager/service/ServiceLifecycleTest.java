@@ -12,6 +12,7 @@ import org.junit.jupiter.api.Test;
 import java.io.StringWriter;
 
 import java.net.http.HttpResponse;
+import java.util.List;
 import java.util.Set;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.TimeUnit;
@@ -117,7 +118,7 @@ class ServiceLifecycleTest {
     }
 
     @Test
-    void accessLogLinesCarryTheGoal() {
+    void accessLogLinesCarryTheGoal() throws InterruptedException {
         // the logger and its level come from the jar's log4j2.xml; a writer appender catches its lines here
         LoggerContext lc = (LoggerContext) LogManager.getContext(false);
         StringWriter lines = new StringWriter();
@@ -133,14 +134,15 @@ class ServiceLifecycleTest {
             long id = f.submit("quick()");
             f.awaitGoal(id);
             f.get("/nowhere");
-            long deadline = System.currentTimeMillis() + 2_000;
-            while (!lines.toString().contains("/nowhere") && System.currentTimeMillis() < deadline) {
-                Thread.onSpinWait();
+            // a line is written once its answer is out, so the client may be faster than the log
+            List<String> expected = List.of("INFO  [goal " + id + "] 127.0.0.1 \"POST /goals\" 201 ",
+                    "INFO  [goal " + id + "] 127.0.0.1 \"GET /goals/" + id + "?wait=10000\" 200 ",
+                    "INFO  127.0.0.1 \"GET /nowhere\" 404 ");
+            long deadline = System.currentTimeMillis() + 5_000;
+            while (!expected.stream().allMatch(lines.toString()::contains) && System.currentTimeMillis() < deadline) {
+                Thread.sleep(5);
             }
-            assertThat(lines.toString())
-                    .contains("INFO  [goal " + id + "] 127.0.0.1 \"POST /goals\" 201 ")
-                    .contains("INFO  [goal " + id + "] 127.0.0.1 \"GET /goals/" + id + "?wait=10000\" 200 ")
-                    .contains("INFO  127.0.0.1 \"GET /nowhere\" 404 ");
+            assertThat(lines.toString()).contains(expected);
         } finally {
             access.removeAppender("service-test");
             lc.updateLoggers();
