@@ -33,6 +33,10 @@ import java.util.concurrent.atomic.AtomicLong;
  * bin/bench service [--clients 16] [--seconds 10] [--warmup 5] [--client socket|jdk]
  * </pre>
  *
+ * <p>Two reference figures follow (skip them with {@code --no-reference}): the same goals submitted
+ * in-process without HTTP, and the JDK's HTTP server with an empty handler under the same clients,
+ * the ceiling of any service on it on this machine at this moment.
+ *
  * <p>{@code --client socket} (the default) is a minimal keep-alive HTTP/1.1 client, {@code jdk} the
  * JDK's {@code java.net.http.HttpClient}. Clients run in the same process as the server and share its
  * cores, so a heavier client lowers the figures. The access log is off (one line per request would
@@ -65,14 +69,17 @@ public final class ServiceBench {
         double seconds = 10;
         double warmup = 5;
         String kind = "socket";
+        boolean reference = true;
         for (int i = 0; i < args.length; i++) {
             switch (args[i]) {
+                case "--no-reference" -> reference = false;
                 case "--clients" -> clients = Integer.parseInt(args[++i]);
                 case "--seconds" -> seconds = Double.parseDouble(args[++i]);
                 case "--warmup" -> warmup = Double.parseDouble(args[++i]);
                 case "--client" -> kind = args[++i];
                 default -> {
-                    System.err.println("usage: bin/bench service [--clients N] [--seconds S] [--warmup S] [--client socket|jdk]");
+                    System.err.println("usage: bin/bench service [--clients N] [--seconds S] [--warmup S] [--client socket|jdk]"
+                            + " [--no-reference]");
                     System.exit(2);
                 }
             }
@@ -96,6 +103,12 @@ public final class ServiceBench {
                 // the same with POST /goals?wait=: one round trip per goal
                 report("service.submit_wait", run(service, kind, clients, seconds, true), false);
             }
+            if (reference) {
+                References.goalsInProcess(gm, clients, Math.min(seconds, 5));
+            }
+        }
+        if (reference) {
+            References.bareHttp(clients, Math.min(seconds, 5));
         }
     }
 

@@ -1,0 +1,103 @@
+package io.goalmanager.bench;
+
+import com.sun.net.httpserver.HttpServer;
+import io.goalmanager.GoalManagerImpl;
+
+import java.io.IOException;
+import java.io.OutputStream;
+import java.net.InetAddress;
+import java.net.InetSocketAddress;
+import java.nio.charset.StandardCharsets;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.atomic.AtomicBoolean;
+import java.util.concurrent.atomic.AtomicLong;
+
+/**
+ * Reference figures for {@link ServiceBench}, measured on the same machine at the same time: what the
+ * goal layer does without HTTP, and what the JDK's HTTP server does with an empty handler. They say
+ * which part limits the service.
+ */
+final class References {
+    private References() {
+    }
+
+    /** The same one-step goals, submitted and joined in-process by {@code clients} threads. */
+    static void goalsInProcess(GoalManagerImpl gm, int clients, double seconds) throws InterruptedException {
+        AtomicBoolean stop = new AtomicBoolean();
+        AtomicLong done = new AtomicLong();
+        List<Thread> threads = new ArrayList<>();
+        for (int c = 0; c < clients; c++) {
+            Thread t = new Thread(() -> {
+                while (!stop.get()) {
+                    gm.joinOnGoal(gm.submitGoal("step()"), 10_000);
+                    done.incrementAndGet();
+                }
+            }, "bench-inprocess-" + c);
+            threads.add(t);
+            t.start();
+        }
+        long t0 = System.nanoTime();
+        Thread.sleep((long) (seconds * 1000));
+        stop.set(true);
+        double elapsed = (System.nanoTime() - t0) / 1e9;
+        for (Thread t : threads) {
+            t.join(10_000);
+        }
+        System.out.printf(Locale.ROOT, "service.reference.goals_in_process: %.0f goals/s (no HTTP)%n", done.get() / elapsed);
+    }
+
+    /** Requests per second of the JDK server with a handler that answers a fixed goal object. */
+    static void bareHttp(int clients, double seconds) throws IOException, InterruptedException {
+        byte[] body = "{\"id\":1,\"status\":\"SUCCEEDED\"}".getBytes(StandardCharsets.UTF_8);
+        HttpServer server = HttpServer.create(new InetSocketAddress(InetAddress.getLoopbackAddress(), 0), 512);
+        ExecutorService pool = Executors.newFixedThreadPool(16);
+        server.createContext("/", ex -> {
+            ex.getRequestBody().readAllBytes();
+            ex.getResponseHeaders().set("Content-Type", "application/json; charset=utf-8");
+            ex.sendResponseHeaders(200, body.length);
+            try (OutputStream o = ex.getResponseBody()) {
+                o.write(body);
+            }
+        });
+        server.setExecutor(pool);
+        server.start();
+        AtomicBoolean stop = new AtomicBoolean();
+        AtomicLong done = new AtomicLong();
+        List<Thread> threads = new ArrayList<>();
+        int port = server.getAddress().getPort();
+        try {
+            for (int c = 0; c < clients; c++) {
+                BenchHttp http = new BenchHttp("127.0.0.1", port);
+                Thread t = new Thread(() -> {
+                    try (http) {
+                        while (!stop.get()) {
+                            http.get("/goals/1");
+                            done.incrementAndGet();
+                        }
+                    } catch (IOException e) {
+                        System.err.println("bench reference client: " + e);
+                    }
+                }, "bench-bare-" + c);
+                threads.add(t);
+                t.start();
+            }
+            long t0 = System.nanoTime();
+            Thread.sleep((long) (seconds * 1000));
+            stop.set(true);
+            double elapsed = (System.nanoTime() - t0) / 1e9;
+            for (Thread t : threads) {
+                t.join(10_000);
+            }
+            double rps = done.get() / elapsed;
+            System.out.printf(Locale.ROOT, "service.reference.bare_jdk_http: %.0f requests/s (empty handler; %.0f goals/s at two requests a goal)%n",
+                    rps, rps / 2);
+        } finally {
+            server.stop(0);
+            pool.shutdownNow();
+        }
+    }
+}
