@@ -29,6 +29,11 @@ final class GoalShutdown {
                 open.add(g.id());
             }
         }
+        if (open.isEmpty()) {
+            err.println("goal-manager: stopping (" + why + "): no unfinished goals");
+            err.flush();
+            return open;
+        }
         err.println("goal-manager: stopping (" + why + "): cancelling " + open.size()
                 + (open.size() == 1 ? " unfinished goal" : " unfinished goals"));
         err.flush();
@@ -49,7 +54,8 @@ final class GoalShutdown {
                 .map(e -> e.getValue() + " " + e.getKey().name().toLowerCase(java.util.Locale.ROOT))
                 .collect(Collectors.joining(", "));
         if (stuck.isEmpty()) {
-            err.println("goal-manager: all " + open.size() + " unfinished goals ended in " + took + " ms"
+            err.println("goal-manager: " + (open.size() == 1 ? "the unfinished goal" : "all " + open.size() + " unfinished goals")
+                    + " ended in " + took + " ms"
                     + (counts.isEmpty() ? "" : " (" + counts + ")"));
         } else {
             err.println("goal-manager: " + stuck.size() + " of " + open.size() + " goals did not end within "

@@ -279,7 +279,8 @@ final class Request {
         ctx.pool().deadline(ctx.config().writeTimeoutMillis());
         boolean ok = false;
         try {
-            boolean empty = body.length == 0 || status == 204 || status == 304;
+            // HEAD: the status and headers only (the JDK server refuses a body length for HEAD)
+            boolean empty = body.length == 0 || status == 204 || status == 304 || method.equals("HEAD");
             ex.sendResponseHeaders(status, empty ? -1 : body.length);
             if (!empty) {
                 try (OutputStream out = ex.getResponseBody()) {
