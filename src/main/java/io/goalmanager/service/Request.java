@@ -94,10 +94,6 @@ final class Request {
         return ex;
     }
 
-    ServiceContext context() {
-        return ctx;
-    }
-
     String method() {
         return method;
     }

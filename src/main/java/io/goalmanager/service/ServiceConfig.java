@@ -145,11 +145,13 @@ public final class ServiceConfig {
         private Builder() {
         }
 
+        /** Address to bind: {@code 127.0.0.1} (default), {@code 0.0.0.0} for every interface, or a host name. */
         public Builder host(String host) {
             this.host = Objects.requireNonNull(host, "host");
             return this;
         }
 
+        /** Port to bind, 0 for a free one (default). */
         public Builder port(int port) {
             if (port < 0 || port > 65535) {
                 throw new IllegalArgumentException("port " + port + " is not between 0 and 65535");
@@ -164,56 +166,67 @@ public final class ServiceConfig {
             return this;
         }
 
+        /** Whether {@code POST /scripts} loads scripts (default false: 403). */
         public Builder allowScripts(boolean allow) {
             this.allowScripts = allow;
             return this;
         }
 
+        /** Threads serving requests (default 16). */
         public Builder workerThreads(int n) {
             this.workerThreads = positive(n, "workerThreads");
             return this;
         }
 
+        /** Pending connections the operating system queues (default 512). */
         public Builder backlog(int n) {
             this.backlog = positive(n, "backlog");
             return this;
         }
 
+        /** Largest request body (default 1 MiB). */
         public Builder maxBodyBytes(int n) {
             this.maxBodyBytes = positive(n, "maxBodyBytes");
             return this;
         }
 
+        /** Time to receive a request once its first byte came (default 10 s). */
         public Builder requestTimeoutMillis(long ms) {
             this.requestTimeoutMillis = positive(ms, "requestTimeoutMillis");
             return this;
         }
 
+        /** Time one write of an answer may block (default 10 s). */
         public Builder writeTimeoutMillis(long ms) {
             this.writeTimeoutMillis = positive(ms, "writeTimeoutMillis");
             return this;
         }
 
+        /** Longest {@code ?wait=} (default 5 minutes). */
         public Builder maxWaitMillis(long ms) {
             this.maxWaitMillis = positive(ms, "maxWaitMillis");
             return this;
         }
 
+        /** Events queued per subscriber before it is disconnected (default 10,000). */
         public Builder eventQueueCapacity(int n) {
             this.eventQueueCapacity = positive(n, "eventQueueCapacity");
             return this;
         }
 
+        /** Concurrent event streams (default 64). */
         public Builder maxEventSubscribers(int n) {
             this.maxEventSubscribers = positive(n, "maxEventSubscribers");
             return this;
         }
 
+        /** Interval of keep-alive comments on event streams (default 15 s). */
         public Builder heartbeatMillis(long ms) {
             this.heartbeatMillis = positive(ms, "heartbeatMillis");
             return this;
         }
 
+        /** Time {@code close()} gives answers in flight (default 1 s). */
         public Builder stopGraceMillis(long ms) {
             if (ms < 0) {
                 throw new IllegalArgumentException("stopGraceMillis must not be negative");
@@ -222,11 +235,13 @@ public final class ServiceConfig {
             return this;
         }
 
+        /** Whether every request is logged (default true). */
         public Builder accessLog(boolean on) {
             this.accessLog = on;
             return this;
         }
 
+        /** The settings. */
         public ServiceConfig build() {
             return new ServiceConfig(this);
         }

@@ -99,11 +99,6 @@ final class WorkerPool implements Executor, AutoCloseable {
         void interruptIo();
     }
 
-    /** Tasks currently running (for tests and shutdown logging). */
-    int active() {
-        return pool.getActiveCount();
-    }
-
     private void expire() {
         long now = System.nanoTime();
         for (Task t : running) {
