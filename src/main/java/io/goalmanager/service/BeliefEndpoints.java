@@ -3,8 +3,6 @@ package io.goalmanager.service;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import io.goalmanager.belief.BeliefException;
-import io.goalmanager.fol.Fol;
-import io.goalmanager.fol.FolParseException;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Term;
 import io.goalmanager.state.ChangeCause;
@@ -94,10 +92,6 @@ final class BeliefEndpoints {
     }
 
     private static Predicate parse(String text, String what) {
-        try {
-            return Fol.parsePredicate(text);
-        } catch (FolParseException e) {
-            throw ApiError.badRequest(what + ": " + e.getMessage());
-        }
+        return Predicates.parse(text, what);
     }
 }

@@ -3,8 +3,6 @@ package io.goalmanager.service;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import io.goalmanager.GoalManagerImpl;
-import io.goalmanager.fol.Fol;
-import io.goalmanager.fol.FolParseException;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Term;
 import io.goalmanager.goal.ExecutionType;
@@ -58,12 +56,7 @@ final class GoalEndpoints {
                 throw ApiError.badRequest("field \"type\" must be ACT or SIMULATE, got \"" + typeText + "\"");
             }
         }
-        Predicate goal;
-        try {
-            goal = Fol.parsePredicate(text);
-        } catch (FolParseException e) {
-            throw ApiError.badRequest("field \"goal\": " + e.getMessage());
-        }
+        Predicate goal = Predicates.parse(text, "field \"goal\"");
         long id;
         try {
             id = gm().submitGoal(goal, type);

@@ -219,6 +219,9 @@ class GoalApiTest {
         assertError(f.post("/goals", "[\"quick()\"]"), "must be a JSON object, got an array");
         assertError(f.post("/goals", "{\"goal\": \"a()\", \"goal\": \"b()\"}"), "Duplicate field");
         assertError(f.post("/goals", "{\"goal\": \"quick()\"} {}"), "malformed JSON");
+        String deep = "p(".repeat(100_000) + "a" + ")".repeat(100_000);
+        assertError(f.post("/goals", "{\"goal\": \"" + deep + "\"}"), "nested too deeply");
+        assertThat(f.get("/goals?limit=1").statusCode()).as("the server goes on").isEqualTo(200);
         assertError(f.get("/goals/1?wait=soon"), "wait must be a whole number");
         assertError(f.get("/goals?limit=x"), "limit must be a whole number");
         assertError(f.get("/goals/1?wait=-5"), "must not be negative");
