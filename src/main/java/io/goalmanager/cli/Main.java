@@ -97,6 +97,10 @@ public final class Main {
         int code = 2;
         AgentService server = null;
         SignalShutdown signals = new SignalShutdown(err);
+        if (o.once) {
+            // a signal cancels the goals; the report then ends with their final status
+            signals.onSignal(() -> GoalShutdown.cancelAll(gm, GOAL_STOP_MILLIS, err, "signal received"));
+        }
         try {
             server = ServiceLauncher.start(gm, o, err);
             List<Long> ids = new ArrayList<>();
@@ -104,8 +108,6 @@ public final class Main {
                 ids.add(gm.submitGoal(g));
             }
             if (o.once) {
-                // a signal cancels the goals; the report then ends with their final status
-                signals.onSignal(() -> GoalShutdown.cancelAll(gm, GOAL_STOP_MILLIS, err, "signal received"));
                 code = report(gm, ids, out);
             } else {
                 code = serve(gm, o, server, signals, err);

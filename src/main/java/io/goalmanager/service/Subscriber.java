@@ -24,6 +24,7 @@ final class Subscriber {
     private final Set<String> types;
     private final ArrayBlockingQueue<byte[]> queue;
     private final AtomicBoolean scheduled = new AtomicBoolean(true);
+    private final AtomicBoolean overflowed = new AtomicBoolean();
     private volatile boolean closing;
     private volatile boolean closed;
     private OutputStream out;
@@ -83,6 +84,9 @@ final class Subscriber {
     }
 
     private void overflow() {
+        if (!overflowed.compareAndSet(false, true)) {
+            return; // several publishers found the queue full at once
+        }
         closing = true;
         hub.remove(this);
         queue.clear();
