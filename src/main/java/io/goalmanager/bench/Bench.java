@@ -27,6 +27,7 @@ public final class Bench {
         m.put("interpreter", InterpreterBench::new);
         m.put("goals", GoalsBench::new);
         m.put("parse", () -> report -> ParseBench.main(new String[0]));
+        m.put("service", () -> report -> ServiceBench.main(new String[0]));
         return m;
     }
 
