@@ -73,6 +73,7 @@ public final class GoalManagerImpl implements GoalManager {
         this.env = new ExecutionEnvironment("gm-" + agentName, db, ops, state, constraints, agentName, cl, b.maxDepth);
         ActionSelector selector = b.selector != null ? b.selector : new UtilitarianActionSelector();
         this.goals = new BasicGoalManager(env, new GoalResolver(db, constraints, selector));
+        goals.setRetention(b.goalRetention);
         registerComponent(new BuiltinActions(goals));
         db.addListener(new DatabaseListener() {
             @Override
@@ -330,6 +331,7 @@ public final class GoalManagerImpl implements GoalManager {
         private ClassLoader classLoader;
         private int maxDepth = ExecutionEnvironment.DEFAULT_MAX_DEPTH;
         private boolean failOnScriptErrors = true;
+        private int goalRetention = BasicGoalManager.DEFAULT_RETENTION;
 
         private Builder() {
         }
@@ -382,6 +384,12 @@ public final class GoalManagerImpl implements GoalManager {
         /** Limit of nested action calls (default 1000). */
         public Builder maxDepth(int depth) {
             this.maxDepth = depth;
+            return this;
+        }
+
+        /** How many ended goals are remembered (default 100,000; older ones are forgotten). */
+        public Builder goalRetention(int n) {
+            this.goalRetention = n;
             return this;
         }
 

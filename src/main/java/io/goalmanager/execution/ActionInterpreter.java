@@ -246,8 +246,8 @@ public final class ActionInterpreter {
         ScheduledFuture<?> timer = null;
         boolean failureEffects = true;
         boolean hooksRegistered = false;
-        for (ExecutionListener l : env.listeners) {
-            l.actionStarted(this, rec);
+        if (!env.listeners.isEmpty()) {
+            tell(rec, true);
         }
         try {
             bindInputs(ctx, code, args);
@@ -374,10 +374,30 @@ public final class ActionInterpreter {
             if (TRACE.isDebugEnabled()) {
                 TRACE.debug("goal {} {} -> {}{}", goalId, rec.getText(), status, condition == null ? "" : " " + condition);
             }
-            for (ExecutionListener l : env.listeners) {
-                l.actionEnded(this, rec);
+            if (!env.listeners.isEmpty()) {
+                tell(rec, false);
             }
         }
+    }
+
+    /** Tells the execution listeners; one that throws is logged and does not fail the action. */
+    private void tell(ContextRecord rec, boolean started) {
+        for (ExecutionListener l : env.listeners) {
+            try {
+                if (started) {
+                    l.actionStarted(this, rec);
+                } else {
+                    l.actionEnded(this, rec);
+                }
+            } catch (RuntimeException e) {
+                TRACE.warn("execution listener failed: {}", e.toString());
+            }
+        }
+    }
+
+    /** Marks the goal's root record ended (the goal layer calls it when the goal ends). */
+    public void endRoot(ActionStatus status, Term condition) {
+        root.end(status, condition);
     }
 
     /**

@@ -33,6 +33,11 @@ public final class BasicGoalManager implements AutoCloseable {
     private final AtomicLong ids = new AtomicLong();
     private final ConcurrentHashMap<Long, Goal> goals = new ConcurrentHashMap<>();
     private final List<GoalListener> listeners = new CopyOnWriteArrayList<>();
+    /** Ended goals kept by default; older ones are forgotten (their ids then answer UNKNOWN). */
+    public static final int DEFAULT_RETENTION = 100_000;
+    private final java.util.concurrent.ConcurrentLinkedQueue<Long> ended = new java.util.concurrent.ConcurrentLinkedQueue<>();
+    private final java.util.concurrent.atomic.AtomicInteger endedCount = new java.util.concurrent.atomic.AtomicInteger();
+    private volatile int retention = DEFAULT_RETENTION;
     private volatile boolean closed;
 
     public BasicGoalManager(ExecutionEnvironment env, GoalResolver resolver) {
@@ -134,7 +139,38 @@ public final class BasicGoalManager implements AutoCloseable {
     }
 
     private void finish(Goal g, GoalStatus s, ActionStatus a, Term condition) {
-        transition(g, () -> g.finish(s, a, condition));
+        boolean ended;
+        synchronized (g.events) {
+            GoalInfo info = g.finish(s, a, condition);
+            ended = info != null;
+            if (ended) {
+                g.interpreter().endRoot(a, condition);
+            }
+            publish(info);
+        }
+        if (ended) {
+            retain(g.getId());
+        }
+    }
+
+    /**
+     * Keeps at most {@code retention} ended goals (the oldest go first), so that a Goal Manager
+     * running for weeks does not grow without bound; goals that have not ended are always kept.
+     */
+    private void retain(long id) {
+        ended.add(id);
+        if (endedCount.incrementAndGet() > retention) {
+            Long oldest = ended.poll();
+            if (oldest != null) {
+                endedCount.decrementAndGet();
+                goals.remove(oldest);
+            }
+        }
+    }
+
+    /** The number of ended goals kept (default {@link #DEFAULT_RETENTION}). */
+    public void setRetention(int retention) {
+        this.retention = Math.max(1, retention);
     }
 
     /** Makes a status change and tells the listeners of it, once, in the order of the changes. */
