@@ -10,6 +10,13 @@
   <Loggers>
     <Logger name="asl" level="off" additivity="false"/>
     <Logger name="io.goalmanager.trace" level="error"/>
+    <!-- as in the jar's log4j2.xml, so that tests of these loggers see them configured -->
+    <Logger name="belief" level="info" additivity="false">
+      <AppenderRef ref="stderr"/>
+    </Logger>
+    <Logger name="io.goalmanager.service.access" level="info" additivity="false">
+      <AppenderRef ref="stderr"/>
+    </Logger>
     <Root level="warn">
       <AppenderRef ref="stderr"/>
     </Root>

@@ -39,6 +39,8 @@ class ShutdownSignalTest {
         Path err = dir.resolve("stderr.log");
         String javaBin = Path.of(System.getProperty("java.home"), "bin", "java").toString();
         ProcessBuilder pb = new ProcessBuilder(javaBin, "-XX:+UseSerialGC", "-XX:TieredStopAtLevel=1",
+                // the jar's logging (op:log on stdout), not the quiet test configuration
+                "-Dlog4j2.configurationFile=log4j2.xml",
                 "-cp", System.getProperty("java.class.path"), "io.goalmanager.cli.Main",
                 "-dbfile", script.toString(), "-port", "0")
                 .redirectOutput(out.toFile()).redirectError(err.toFile());
