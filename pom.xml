@@ -57,6 +57,25 @@
       <artifactId>rsyntaxtextarea</artifactId>
       <version>3.6.0</version>
     </dependency>
+    <!-- The planner (io.goalmanager.planner). Its jar is a fat jar that also holds log4j 2.11,
+         json-simple, JUnit 4 and hamcrest classes and a log4j2.xml: declared after log4j so that
+         2.26.1 comes first on the class path, its transitive copies excluded, and only its own
+         classes shaded into goal-manager.jar (see the shade filter below). -->
+    <dependency>
+      <groupId>com.github.pellierd</groupId>
+      <artifactId>pddl4j</artifactId>
+      <version>3.8.3</version>
+      <exclusions>
+        <exclusion>
+          <groupId>org.apache.logging.log4j</groupId>
+          <artifactId>*</artifactId>
+        </exclusion>
+        <exclusion>
+          <groupId>com.googlecode.json-simple</groupId>
+          <artifactId>json-simple</artifactId>
+        </exclusion>
+      </exclusions>
+    </dependency>
 
     <dependency>
       <groupId>org.junit.jupiter</groupId>
@@ -134,6 +153,16 @@
             <configuration>
               <createDependencyReducedPom>false</createDependencyReducedPom>
               <filters>
+                <filter>
+                  <!-- only PDDL4J's own classes (and json-simple, which it uses): its bundled
+                       log4j 2.11, JUnit, hamcrest and log4j2.xml must not reach the jar -->
+                  <artifact>com.github.pellierd:pddl4j</artifact>
+                  <includes>
+                    <include>fr/uga/pddl4j/**</include>
+                    <include>org/json/simple/**</include>
+                    <include>LICENSE.txt</include>
+                  </includes>
+                </filter>
                 <filter>
                   <artifact>*:*</artifact>
                   <excludes>

@@ -15,6 +15,9 @@
     <Logger name="asl" level="trace" additivity="false">
       <AppenderRef ref="stdout"/>
     </Logger>
+    <!-- PDDL4J (the planner) logs an ERROR on every search because it measures memory with a Java
+         agent that is not installed; nothing is wrong, so that logger is off. -->
+    <Logger name="fr.uga.pddl4j.util.MemoryAgent" level="off"/>
     <Root level="warn">
       <AppenderRef ref="stderr"/>
     </Root>
