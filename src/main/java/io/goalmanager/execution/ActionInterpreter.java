@@ -865,6 +865,23 @@ public final class ActionInterpreter {
         return env.constraints.whyForbidden(entry, effects);
     }
 
+    /**
+     * Opens a node of {@code kind} (a plan) under {@code caller}'s node, with status PROGRESS, and
+     * returns a context in the caller's scope whose action calls are recorded under that node.
+     * End it with {@link #closeScope}.
+     */
+    public ActionContext openScope(ActionContext caller, ContextRecord.Kind kind, String text) {
+        ContextRecord rec = caller.record.child(kind, text);
+        rec.setStatus(ActionStatus.PROGRESS);
+        // marked like an async block's context so that the scope adds no level of call depth
+        return new ActionContext(this, caller, caller.entry, caller.code, caller.slots, caller.actor, rec, true);
+    }
+
+    /** Ends a node opened by {@link #openScope} with its final status and fail condition (or null). */
+    public void closeScope(ActionContext scope, ActionStatus status, Term condition) {
+        scope.record.end(status, condition);
+    }
+
     /** Whether {@code goal} holds now: observed when it can be, else inferred. */
     public boolean goalHolds(ActionContext ctx, Predicate goal) {
         return !holds(ctx, goal, Observability.DEFAULT).isEmpty();

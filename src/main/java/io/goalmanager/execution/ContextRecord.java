@@ -8,7 +8,8 @@ import java.util.List;
 
 /**
  * One node of a goal's context tree: the goal itself, an action call (with its bound arguments),
- * or an async block, with its status, times and fail condition. The editor's goal viewer and the
+ * an async block, an observation or a plan (whose steps are its children), with its status, times
+ * and fail condition. The editor's goal viewer and the
  * service show it live. A node keeps at most {@link #MAX_CHILDREN} children (the newest), so that
  * loops of calls do not grow without bound.
  */
@@ -17,7 +18,7 @@ public final class ContextRecord {
     public static final int MAX_CHILDREN = 200;
 
     /** What the node stands for. */
-    public enum Kind { GOAL, ACTION, ASYNC, OBSERVATION }
+    public enum Kind { GOAL, ACTION, ASYNC, OBSERVATION, PLAN }
 
     private final Kind kind;
     private volatile Object text;

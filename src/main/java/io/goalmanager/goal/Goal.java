@@ -7,6 +7,7 @@ import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
 import io.goalmanager.state.StateMachine;
 
+import java.util.ArrayList;
 import java.util.List;
 
 /**
@@ -26,6 +27,8 @@ public final class Goal {
     private volatile long started;
     private volatile long ended;
     private boolean suspendWhilePending;
+    // copied on write by recordPlan: most goals never plan, and an empty List.of() costs nothing
+    private volatile List<GoalPlan> plans = List.of();
 
     Goal(long id, Predicate predicate, Symbol actor, ExecutionType type, ActionInterpreter interpreter) {
         this.id = id;
@@ -94,7 +97,35 @@ public final class Goal {
     public GoalInfo info() {
         Term fc = failCondition;
         return new GoalInfo(id, predicate.toString(), actor.toString(), type, status, getActionStatus(),
-                fc == null ? null : fc.toString(), submitted, started, ended);
+                fc == null ? null : fc.toString(), submitted, started, ended, getPlan());
+    }
+
+    // ------------------------------------------------------------------ plans
+
+    /** Every plan made for this goal (its own state and its {@code goal:} steps), oldest first. */
+    public List<GoalPlan> getPlans() {
+        return plans;
+    }
+
+    /** The steps of the latest plan found for this goal, empty when none was. */
+    public List<String> getPlan() {
+        List<GoalPlan> list = plans;
+        for (int i = list.size() - 1; i >= 0; i--) {
+            GoalPlan p = list.get(i);
+            if (p.found()) {
+                return p.steps();
+            }
+        }
+        return List.of();
+    }
+
+    /** Adds a plan (called by the planner while the goal runs). */
+    public void recordPlan(GoalPlan plan) {
+        synchronized (this) {
+            List<GoalPlan> next = new ArrayList<>(plans);
+            next.add(plan);
+            plans = List.copyOf(next);
+        }
     }
 
     // ------------------------------------------------------------------ transitions

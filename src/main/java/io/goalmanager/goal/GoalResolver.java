@@ -22,12 +22,15 @@ import java.util.Map;
  * How a goal is reached (seed section 2.1; SPEC.md section 5): an action signature is called;
  * a state that already holds succeeds at once; otherwise the candidates whose post-conditions
  * unify with it are filtered (forbidden, pre-conditions) and the Action Selector picks one, after
- * which the state must hold. Used for submitted goals and for {@code goal:} steps alike.
+ * which the state must hold. Used for submitted goals and for {@code goal:} steps alike. With a
+ * {@link GoalPlanner}, a state no permissible action reaches now, and a conjunction
+ * {@code and(p, q, ...)}, are planned for; when no plan exists the statuses stay as without one.
  */
 public final class GoalResolver implements GoalSolver {
     private final ActionDatabase db;
     private final ActionConstraints constraints;
     private volatile ActionSelector selector;
+    private volatile GoalPlanner planner;
 
     public GoalResolver(ActionDatabase db, ActionConstraints constraints, ActionSelector selector) {
         this.db = db;
@@ -41,6 +44,15 @@ public final class GoalResolver implements GoalSolver {
 
     public ActionSelector getSelector() {
         return selector;
+    }
+
+    /** Plans for goals no single permissible action reaches; null (the default) plans nothing. */
+    public void setPlanner(GoalPlanner planner) {
+        this.planner = planner;
+    }
+
+    public GoalPlanner getPlanner() {
+        return planner;
     }
 
     /**
@@ -105,6 +117,13 @@ public final class GoalResolver implements GoalSolver {
         }
         List<ActionDatabase.Candidate> candidates = db.candidatesFor(goal);
         if (candidates.isEmpty()) {
+            // a single fact no action names in its effects is out of a plan's reach too (a plan's
+            // last step must make it hold), so only a conjunction is worth planning for
+            GoalPlanner p = planner;
+            if (p != null && goal.getName().equals("and") && goal.size() > 0) {
+                p.achieve(ctx, goal, actor, ActionStatus.FAIL_NOTFOUND);
+                return;
+            }
             throw new ActionFailure(ActionStatus.FAIL_NOTFOUND, new Predicate("not",
                     new Predicate("found", new Predicate("actionFor", goal))));
         }
@@ -140,7 +159,13 @@ public final class GoalResolver implements GoalSolver {
         }
         if (permissible.isEmpty()) {
             if (notForbidden == 0 && forbidden != null) {
+                // every action that could make the goal hold last is forbidden: no plan can either
                 throw new ActionFailure(ActionStatus.FAIL_FORBIDDEN, forbidden);
+            }
+            GoalPlanner p = planner;
+            if (p != null) {
+                p.achieve(ctx, goal, actor, ActionStatus.FAIL_PRECONDITIONS);
+                return;
             }
             throw new ActionFailure(ActionStatus.FAIL_PRECONDITIONS, new Predicate("not",
                     new Predicate("permissible", new Predicate("actionFor", goal))));
