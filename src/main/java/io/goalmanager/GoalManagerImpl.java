@@ -24,6 +24,9 @@ import io.goalmanager.goal.GoalInfo;
 import io.goalmanager.goal.GoalListener;
 import io.goalmanager.goal.GoalResolver;
 import io.goalmanager.goal.GoalStatus;
+import io.goalmanager.planner.Pddl4jPlanner;
+import io.goalmanager.planner.PlannerSettings;
+import io.goalmanager.planner.PlanningGoalSolver;
 import io.goalmanager.selector.ActionSelector;
 import io.goalmanager.selector.UtilitarianActionSelector;
 import io.goalmanager.state.StateMachine;
@@ -54,6 +57,7 @@ public final class GoalManagerImpl implements GoalManager {
     private final AslLoader loader;
     private final List<LoadResult> loadResults = new ArrayList<>();
     private final List<Path> scriptRoots = new ArrayList<>();
+    private final PlannerSettings plannerSettings;
     private volatile boolean closed;
 
     private GoalManagerImpl(Builder b) {
@@ -72,7 +76,12 @@ public final class GoalManagerImpl implements GoalManager {
         }
         this.env = new ExecutionEnvironment("gm-" + agentName, db, ops, state, constraints, agentName, cl, b.maxDepth);
         ActionSelector selector = b.selector != null ? b.selector : new UtilitarianActionSelector();
-        this.goals = new BasicGoalManager(env, new GoalResolver(db, constraints, selector));
+        GoalResolver resolver = new GoalResolver(db, constraints, selector);
+        this.goals = new BasicGoalManager(env, resolver);
+        this.plannerSettings = b.planner;
+        if (b.planner.kind() == PlannerSettings.Kind.PDDL4J) {
+            resolver.setPlanner(new PlanningGoalSolver(b.planner, new Pddl4jPlanner(), db, constraints, goals::getGoal));
+        }
         registerComponent(new BuiltinActions(goals));
         db.addListener(new DatabaseListener() {
             @Override
@@ -296,6 +305,11 @@ public final class GoalManagerImpl implements GoalManager {
         return agentName;
     }
 
+    /** How this Goal Manager plans ({@code -planner} and the flags with it). */
+    public PlannerSettings getPlannerSettings() {
+        return plannerSettings;
+    }
+
     @Override
     public void addGoalListener(GoalListener listener) {
         goals.addListener(listener);
@@ -330,6 +344,7 @@ public final class GoalManagerImpl implements GoalManager {
         private ClassLoader classLoader;
         private int maxDepth = ExecutionEnvironment.DEFAULT_MAX_DEPTH;
         private boolean failOnScriptErrors = true;
+        private PlannerSettings planner = PlannerSettings.defaults();
 
         private Builder() {
         }
@@ -382,6 +397,21 @@ public final class GoalManagerImpl implements GoalManager {
         /** Limit of nested action calls (default 1000). */
         public Builder maxDepth(int depth) {
             this.maxDepth = depth;
+            return this;
+        }
+
+        /**
+         * How to plan for goals no single permissible action reaches (default: PDDL4J, 2 s per
+         * plan, 3 replans); {@link PlannerSettings#none()} plans nothing. See {@code docs/planning.md}.
+         */
+        public Builder planner(PlannerSettings settings) {
+            this.planner = java.util.Objects.requireNonNull(settings, "settings");
+            return this;
+        }
+
+        /** The planner by name: {@code none} or {@code pddl4j}, with the other settings as they are. */
+        public Builder planner(String kind) {
+            this.planner = planner.withKind(PlannerSettings.Kind.parse(kind));
             return this;
         }
 

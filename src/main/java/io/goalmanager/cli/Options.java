@@ -1,6 +1,7 @@
 package io.goalmanager.cli;
 
 import io.goalmanager.GoalManagerImpl;
+import io.goalmanager.planner.PlannerSettings;
 import io.goalmanager.selector.ActionSelector;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -96,6 +97,22 @@ public final class Options {
             description = "Limit of nested action calls (default: ${DEFAULT-VALUE}).")
     int maxDepth;
 
+    @Option(names = {"-planner", "--planner"}, paramLabel = "none|pddl4j", defaultValue = "pddl4j",
+            description = "Plan for goals no single permissible action reaches (default: ${DEFAULT-VALUE}).")
+    String planner;
+
+    @Option(names = {"-plantimeout", "--plantimeout"}, paramLabel = "MS", defaultValue = "2000",
+            description = "Time bound of one planning call in milliseconds (default: ${DEFAULT-VALUE}).")
+    long planTimeout;
+
+    @Option(names = {"-maxreplans", "--maxreplans"}, paramLabel = "N", defaultValue = "3",
+            description = "How often a goal is planned again after a step failed or the state changed (default: ${DEFAULT-VALUE}).")
+    int maxReplans;
+
+    @Option(names = {"-planout", "--planout"}, paramLabel = "DIR",
+            description = "Write the PDDL domain and problem of every plan to DIR.")
+    Path planOut;
+
     @Option(names = {"-help", "--help", "-h"}, usageHelp = true, description = "Show this help and exit.")
     boolean help;
 
@@ -147,6 +164,7 @@ public final class Options {
     /** A builder with everything these options set up (goals are not submitted). */
     public GoalManagerImpl.Builder toBuilder() {
         GoalManagerImpl.Builder b = GoalManagerImpl.builder().agentName(agentName).maxDepth(maxDepth);
+        b.planner(plannerSettings());
         for (String a : badActions) {
             b.badAction(a);
         }
@@ -183,6 +201,24 @@ public final class Options {
             }
         }
         return b;
+    }
+
+    /** The planner flags as settings. */
+    PlannerSettings plannerSettings() {
+        PlannerSettings.Kind kind;
+        try {
+            kind = PlannerSettings.Kind.parse(planner);
+        } catch (IllegalArgumentException e) {
+            throw new UsageException("-planner: " + e.getMessage());
+        }
+        if (planTimeout <= 0) {
+            throw new UsageException("-plantimeout must be a positive number of milliseconds: " + planTimeout);
+        }
+        if (maxReplans < 0) {
+            throw new UsageException("-maxreplans cannot be negative: " + maxReplans);
+        }
+        return PlannerSettings.defaults().withKind(kind).withTimeoutMillis(planTimeout).withMaxReplans(maxReplans)
+                .withOutDir(planOut);
     }
 
     /** Files named with {@code -k FILE} (or {@code -init FILE}) inside {@code -beliefargs}. */
