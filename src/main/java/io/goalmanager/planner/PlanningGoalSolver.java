@@ -194,6 +194,9 @@ public final class PlanningGoalSolver implements GoalPlanner {
             ActionFailure lastFailure = null;
             for (int attempt = 0; ; attempt++) {
                 Planned p = plan(reason);
+                if (interp.isCancelRequested()) {
+                    throw new CancelSignal(); // a search cannot be interrupted: the cancel waited for it
+                }
                 if (!p.plan.found()) {
                     Term why = new Predicate(p.plan.outcome() == Plan.Outcome.TIMEOUT ? "timeout" : "not",
                             new Predicate("plan", goal));

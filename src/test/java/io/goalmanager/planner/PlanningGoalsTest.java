@@ -430,6 +430,25 @@ class PlanningGoalsTest {
     }
 
     @Test
+    void aGoalCancelledWhilePlanningEndsCancelled() throws Exception {
+        // no plan puts b1 on itself, but the relaxed problem does not show it: the search runs on
+        GoalManagerImpl gm = open(GoalManagerImpl.builder().dbFile(BLOCKS)
+                .planner(PlannerSettings.defaults().withTimeoutMillis(3_000)));
+        for (var f : Pddl4jPlannerTest.towers(10)) {
+            gm.getStateMachine().getBelief().assertFact(f);
+        }
+        long id = gm.submitGoal("and(on(b1,b1),ontable(b10))");
+        long deadline = System.currentTimeMillis() + 5_000;
+        while (gm.getGoalStatus(id) == GoalStatus.PENDING && System.currentTimeMillis() < deadline) {
+            Thread.sleep(5);
+        }
+        Thread.sleep(300);
+        assertThat(gm.cancelGoal(id)).isTrue();
+        assertThat(gm.joinOnGoal(id, 10_000)).isEqualTo(GoalStatus.CANCELED);
+        assertThat(gm.getActionStatus(id)).isEqualTo(ActionStatus.CANCEL);
+    }
+
+    @Test
     void goalInfoKeepsItsOldConstructor() {
         GoalInfo old = new GoalInfo(1, "p", "self", ExecutionType.ACT, GoalStatus.PENDING, ActionStatus.INITIALIZED,
                 null, 1, 0, 0);
