@@ -26,6 +26,7 @@ public final class Bench {
         m.put("belief", BeliefBenchmark::new);
         m.put("interpreter", InterpreterBench::new);
         m.put("goals", GoalsBench::new);
+        m.put("plan", PlanBench::new);
         return m;
     }
 
