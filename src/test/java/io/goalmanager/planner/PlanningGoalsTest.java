@@ -335,25 +335,8 @@ class PlanningGoalsTest {
         AtomicLong first = new AtomicLong(-1);
         AtomicLong second = new AtomicLong(-1);
         CountDownLatch firstStepping = new CountDownLatch(1);
-        AtomicBoolean held = new AtomicBoolean();
         // hold the first goal inside its first step until the second goal has its plan
-        StateListener gate = change -> {
-            if (change.getCause().getGoalId() == first.get() && held.compareAndSet(false, true)) {
-                firstStepping.countDown();
-                long deadline = System.currentTimeMillis() + 10_000;
-                while (System.currentTimeMillis() < deadline) {
-                    Goal g2 = second.get() < 0 ? null : gm.getGoal(second.get());
-                    if (g2 != null && !g2.getPlans().isEmpty()) {
-                        break;
-                    }
-                    try {
-                        Thread.sleep(5);
-                    } catch (InterruptedException e) {
-                        return;
-                    }
-                }
-            }
-        };
+        StateListener gate = gate(gm, first, second, firstStepping);
         gm.getStateMachine().addListener(gate);
         first.set(gm.submitGoal("and(on(a,b),on(b,c))"));
         assertThat(firstStepping.await(10, TimeUnit.SECONDS)).isTrue();
@@ -370,6 +353,57 @@ class PlanningGoalsTest {
             assertThat(gm.getStateMachine().holds(f)).as(f).isTrue();
         }
         // and its first step started after the first goal's plan had ended
+        ContextRecord plan1 = planNodes(gm.getGoal(first.get())).get(0);
+        ContextRecord plan2 = planNodes(gm.getGoal(second.get())).get(0);
+        assertThat(plan2.getChildren().get(0).getStarted()).isGreaterThanOrEqualTo(plan1.getEnded());
+    }
+
+    /** Holds goal {@code first}'s first state change until goal {@code second} has a plan. */
+    private static StateListener gate(GoalManagerImpl gm, AtomicLong first, AtomicLong second, CountDownLatch holding) {
+        AtomicBoolean held = new AtomicBoolean();
+        return change -> {
+            if (change.getCause().getGoalId() != first.get() || !held.compareAndSet(false, true)) {
+                return;
+            }
+            holding.countDown();
+            long deadline = System.currentTimeMillis() + 10_000;
+            while (System.currentTimeMillis() < deadline) {
+                Goal g2 = second.get() < 0 ? null : gm.getGoal(second.get());
+                if (g2 != null && !g2.getPlans().isEmpty()) {
+                    return;
+                }
+                try {
+                    Thread.sleep(5);
+                } catch (InterruptedException e) {
+                    return;
+                }
+            }
+        };
+    }
+
+    @Test
+    void plansThatNeedTheSameLockAreOrdered() throws Exception {
+        GoalManagerImpl gm = open(GoalManagerImpl.builder().planner(PlannerSettings.defaults()));
+        assertThat(gm.loadScriptText(String.join("\n",
+                "() = paint(Symbol ?x) { locks : brush; effects : { success : painted(?x); } }",
+                "() = varnish(Symbol ?x) {",
+                "  locks : brush;",
+                "  conditions : { pre : painted(?x); }",
+                "  effects : { success : varnished(?x); }",
+                "}"), "paint.asl").ok()).isTrue();
+        AtomicLong first = new AtomicLong(-1);
+        AtomicLong second = new AtomicLong(-1);
+        CountDownLatch holding = new CountDownLatch(1);
+        gm.getStateMachine().addListener(gate(gm, first, second, holding));
+        first.set(gm.submitGoal("varnished(chair)"));
+        assertThat(holding.await(10, TimeUnit.SECONDS)).isTrue();
+        second.set(gm.submitGoal("varnished(table)"));
+        assertThat(run(gm, first.get())).isEqualTo(GoalStatus.SUCCEEDED);
+        assertThat(run(gm, second.get())).isEqualTo(GoalStatus.SUCCEEDED);
+        GoalPlan p2 = gm.getGoal(second.get()).getPlans().get(0);
+        assertThat(p2.steps()).containsExactly("paint(self,table)", "varnish(self,table)");
+        assertThat(p2.after()).containsExactly(first.get());
+        assertThat(p2.reason()).endsWith("needs lock brush too");
         ContextRecord plan1 = planNodes(gm.getGoal(first.get())).get(0);
         ContextRecord plan2 = planNodes(gm.getGoal(second.get())).get(0);
         assertThat(plan2.getChildren().get(0).getStarted()).isGreaterThanOrEqualTo(plan1.getEnded());
@@ -431,21 +465,35 @@ class PlanningGoalsTest {
 
     @Test
     void aGoalCancelledWhilePlanningEndsCancelled() throws Exception {
-        // no plan puts b1 on itself, but the relaxed problem does not show it: the search runs on
+        // no plan puts b1 on b2 and b2 on b1, but each alone is reachable: the search runs to its bound
         GoalManagerImpl gm = open(GoalManagerImpl.builder().dbFile(BLOCKS)
                 .planner(PlannerSettings.defaults().withTimeoutMillis(3_000)));
         for (var f : Pddl4jPlannerTest.towers(10)) {
             gm.getStateMachine().getBelief().assertFact(f);
         }
-        long id = gm.submitGoal("and(on(b1,b1),ontable(b10))");
+        long id = gm.submitGoal("and(on(b1,b2),on(b2,b1))");
         long deadline = System.currentTimeMillis() + 5_000;
         while (gm.getGoalStatus(id) == GoalStatus.PENDING && System.currentTimeMillis() < deadline) {
             Thread.sleep(5);
         }
         Thread.sleep(300);
-        assertThat(gm.cancelGoal(id)).isTrue();
+        assertThat(gm.cancelGoal(id)).as("still planning").isTrue();
         assertThat(gm.joinOnGoal(id, 10_000)).isEqualTo(GoalStatus.CANCELED);
         assertThat(gm.getActionStatus(id)).isEqualTo(ActionStatus.CANCEL);
+    }
+
+    @Test
+    void aSearchThatRunsOutOfTimeFailsWithTimeoutPlan() {
+        GoalManagerImpl gm = open(GoalManagerImpl.builder().dbFile(BLOCKS)
+                .planner(PlannerSettings.defaults().withTimeoutMillis(300)));
+        for (var f : Pddl4jPlannerTest.towers(10)) {
+            gm.getStateMachine().getBelief().assertFact(f);
+        }
+        long id = gm.submitGoal("and(on(b1,b2),on(b2,b1))");
+        assertThat(run(gm, id)).isEqualTo(GoalStatus.FAILED);
+        assertThat(gm.getActionStatus(id)).isEqualTo(ActionStatus.FAIL_NOTFOUND);
+        assertThat(gm.getGoal(id).getFailCondition()).hasToString("timeout(plan(and(on(b1,b2),on(b2,b1))))");
+        assertThat(gm.getGoal(id).getPlans()).extracting(GoalPlan::outcome).containsExactly("TIMEOUT");
     }
 
     @Test
