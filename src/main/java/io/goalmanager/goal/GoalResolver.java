@@ -51,6 +51,7 @@ public final class GoalResolver implements GoalSolver {
         this.planner = planner;
     }
 
+    /** The planning hook, or null. */
     public GoalPlanner getPlanner() {
         return planner;
     }

@@ -39,6 +39,7 @@ public record Plan(Outcome outcome, List<PlanStep> steps, List<String> notes, St
         statics = Set.copyOf(statics);
     }
 
+    /** True when a plan was found. */
     public boolean found() {
         return outcome == Outcome.FOUND;
     }

@@ -66,22 +66,27 @@ public record PlannerSettings(Kind kind, long timeoutMillis, int maxReplans, Pat
         return defaults().withKind(Kind.NONE);
     }
 
+    /** These settings with another planner. */
     public PlannerSettings withKind(Kind k) {
         return new PlannerSettings(k, timeoutMillis, maxReplans, outDir, conflictWaitMillis);
     }
 
+    /** These settings with another time bound per planning call. */
     public PlannerSettings withTimeoutMillis(long ms) {
         return new PlannerSettings(kind, ms, maxReplans, outDir, conflictWaitMillis);
     }
 
+    /** These settings with another number of replans per goal. */
     public PlannerSettings withMaxReplans(int n) {
         return new PlannerSettings(kind, timeoutMillis, n, outDir, conflictWaitMillis);
     }
 
+    /** These settings writing the PDDL of every plan to {@code dir} (null: not written). */
     public PlannerSettings withOutDir(Path dir) {
         return new PlannerSettings(kind, timeoutMillis, maxReplans, dir, conflictWaitMillis);
     }
 
+    /** These settings with another longest wait for conflicting plans. */
     public PlannerSettings withConflictWaitMillis(long ms) {
         return new PlannerSettings(kind, timeoutMillis, maxReplans, outDir, ms);
     }

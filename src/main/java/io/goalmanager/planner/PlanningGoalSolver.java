@@ -64,6 +64,7 @@ public final class PlanningGoalSolver implements GoalPlanner {
         this.goals = goals;
     }
 
+    /** The settings it plans with. */
     public PlannerSettings getSettings() {
         return settings;
     }
@@ -209,12 +210,14 @@ public final class PlanningGoalSolver implements GoalPlanner {
                 if (r.done) {
                     return;
                 }
-                lastFailure = r.failure;
+                if (r.failure != null) {
+                    lastFailure = r.failure;
+                }
                 reason = r.reason;
                 if (attempt >= settings.maxReplans()) {
                     TRACE.debug("goal {}: giving up on {} after {} replans", interp.getGoalId(), goal, attempt);
-                    if (r.failure != null) {
-                        throw r.failure;
+                    if (lastFailure != null) {
+                        throw lastFailure;
                     }
                     throw new ActionFailure(ActionStatus.FAIL_POSTCONDITIONS, new Predicate("not", goal));
                 }
