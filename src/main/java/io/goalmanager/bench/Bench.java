@@ -28,6 +28,7 @@ public final class Bench {
         m.put("goals", GoalsBench::new);
         m.put("parse", () -> report -> ParseBench.main(new String[0]));
         m.put("service", () -> report -> ServiceBench.main(new String[0]));
+        m.put("plan", PlanBench::new);
         return m;
     }
 
