@@ -44,6 +44,11 @@ final class JsonViews {
         time(n, "submitted", g.submitted());
         time(n, "started", g.started());
         time(n, "ended", g.ended());
+        if (g.plan() != null && !g.plan().isEmpty()) {
+            // the steps of the goal's current plan, when the planner made one (docs/planning.md)
+            com.fasterxml.jackson.databind.node.ArrayNode plan = n.putArray("plan");
+            g.plan().forEach(plan::add);
+        }
         return n;
     }
 
