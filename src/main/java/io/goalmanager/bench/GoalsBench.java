@@ -131,7 +131,8 @@ public final class GoalsBench implements Bench.Benchmark {
             report.line("goals.sleeping_goals.peak_threads", peakThreads, "threads");
             report.line("goals.sleeping_goals.peak_rss", peakRssMiB(), "MiB");
             Runtime rt = Runtime.getRuntime();
-            report.line("goals.sleeping_goals.heap_used_after", (rt.totalMemory() - rt.freeMemory()) / 1048576.0, "MiB");
+            System.gc(); // what the 2,000 ended goals still hold, not the garbage they left
+            report.line("goals.sleeping_goals.heap_live_after_gc", (rt.totalMemory() - rt.freeMemory()) / 1048576.0, "MiB");
         }
     }
 

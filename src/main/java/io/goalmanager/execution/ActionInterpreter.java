@@ -249,6 +249,9 @@ public final class ActionInterpreter {
         if (!env.listeners.isEmpty()) {
             tell(rec, true);
         }
+        if (TRACE.isDebugEnabled()) {
+            TRACE.debug("goal {} {} started", goalId, rec.getText());
+        }
         try {
             bindInputs(ctx, code, args);
             // 1. forbidden (bad action, or effects reaching a bad state: checked again once the
@@ -372,12 +375,30 @@ public final class ActionInterpreter {
             }
             rec.end(status, condition);
             if (TRACE.isDebugEnabled()) {
-                TRACE.debug("goal {} {} -> {}{}", goalId, rec.getText(), status, condition == null ? "" : " " + condition);
+                TRACE.debug("goal {} {} -> {}{} {}", goalId, rec.getText(), status,
+                        condition == null ? "" : " " + condition, bindings(ctx));
             }
             if (!env.listeners.isEmpty()) {
                 tell(rec, false);
             }
         }
+    }
+
+    /** The bound variables of an action, for the trace: {@code {?to=kitchen, !start=hallway}}. */
+    private static String bindings(ActionContext ctx) {
+        StringBuilder sb = new StringBuilder("{");
+        for (Map.Entry<String, Integer> e : new java.util.TreeMap<>(ctx.code.slotIndex).entrySet()) {
+            Object v = ctx.slots[e.getValue()];
+            if (v == null || e.getKey().equals("?actor")) {
+                continue;
+            }
+            String text = Values.print(v);
+            if (text.length() > 60) {
+                text = text.substring(0, 57) + "...";
+            }
+            sb.append(sb.length() > 1 ? ", " : "").append(e.getKey()).append('=').append(text);
+        }
+        return sb.append('}').toString();
     }
 
     /** Tells the execution listeners; one that throws is logged and does not fail the action. */
