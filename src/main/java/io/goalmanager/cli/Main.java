@@ -70,7 +70,8 @@ public final class Main {
         }
         GoalManagerImpl gm;
         try {
-            gm = o.toBuilder().build();
+            // the editor opens on scripts with errors, so that they can be fixed there
+            gm = o.toBuilder().failOnScriptErrors(!o.editor || o.once).build();
         } catch (Options.UsageException e) {
             err.println("goal-manager: " + e.getMessage());
             return 2;
@@ -84,8 +85,8 @@ public final class Main {
             return 2;
         }
         for (LoadResult r : gm.getLoadResults()) {
-            for (AslProblem p : r.warnings()) {
-                err.println(p);
+            for (AslProblem p : r.problems()) {
+                err.println(p); // errors only when -editor let the start go on
             }
         }
         if (o.belief) {
@@ -134,8 +135,8 @@ public final class Main {
         AutoCloseable server = null;
         try {
             server = ServiceLauncher.start(gm, o, err);
-            if (o.editor) {
-                ServiceLauncher.openEditor(gm, o, stop);
+            if (o.editor && !ServiceLauncher.openEditor(gm, o, stop)) {
+                return 2;
             }
             stop.await();
             return 0;

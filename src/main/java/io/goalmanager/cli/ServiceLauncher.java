@@ -20,7 +20,21 @@ final class ServiceLauncher {
         return null;
     }
 
-    static void openEditor(GoalManagerImpl gm, Options o, CountDownLatch stop) {
-        System.err.println("goal-manager: the editor is not available in this build");
+    /**
+     * Opens the editor window ({@code -editor}); closing it counts {@code stop} down, which ends the
+     * process. False (with a message) when there is no display.
+     */
+    static boolean openEditor(GoalManagerImpl gm, Options o, CountDownLatch stop) {
+        if (java.awt.GraphicsEnvironment.isHeadless()) {
+            System.err.println("goal-manager: -editor needs a display (DISPLAY is not set, or java.awt.headless is on)");
+            return false;
+        }
+        try {
+            io.goalmanager.editor.GoalManagerEditor.open(gm, stop::countDown);
+            return true;
+        } catch (java.awt.HeadlessException | java.awt.AWTError e) {
+            System.err.println("goal-manager: cannot open the editor: " + e.getMessage());
+            return false;
+        }
     }
 }

@@ -70,6 +70,20 @@ final class ContextTreeModel extends DefaultTreeModel {
         return null;
     }
 
+    /** How the goal at the root reads: {@code goal 3 tidyUp(self)  SUCCEEDED  1.20 s  [fail condition]}. */
+    static String goalLabel(io.goalmanager.goal.GoalInfo g, long now) {
+        StringBuilder sb = new StringBuilder("goal ").append(g.id()).append("  ").append(g.goal()).append("   ")
+                .append(g.status());
+        if (g.started() != 0) {
+            long end = g.ended() != 0 ? g.ended() : now;
+            sb.append("   ").append(String.format(java.util.Locale.ROOT, "%.2f s", Math.max(0, end - g.started()) / 1000.0));
+        }
+        if (g.failCondition() != null) {
+            sb.append("   ").append(g.failCondition());
+        }
+        return sb.toString();
+    }
+
     /** How a step reads in the tree: {@code walk(self,kitchen)  SUCCESS  0.12 s  [fail condition]}. */
     static String label(ContextRecord r, long now) {
         StringBuilder sb = new StringBuilder(r.getText()).append("   ").append(r.getStatus());

@@ -42,7 +42,7 @@ final class ScriptFileTreeModel extends DefaultTreeModel {
         rootNode.removeAllChildren();
         for (Path r : roots) {
             boolean dir = Files.isDirectory(r);
-            DefaultMutableTreeNode n = new DefaultMutableTreeNode(new FileItem(r, dir, true, r.toString()), dir);
+            DefaultMutableTreeNode n = new DefaultMutableTreeNode(new FileItem(r, dir, true, EditorWindow.shortPath(r)), dir);
             if (dir) {
                 scan(n, r);
             }
