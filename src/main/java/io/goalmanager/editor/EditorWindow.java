@@ -137,7 +137,9 @@ final class EditorWindow extends JFrame {
                 cleanUp();
             }
         });
-        setPreferredSize(new Dimension(1400, 880));
+        // large enough for the three panes, never larger than the screen
+        java.awt.Rectangle screen = java.awt.GraphicsEnvironment.getLocalGraphicsEnvironment().getMaximumWindowBounds();
+        setPreferredSize(new Dimension(Math.min(1400, screen.width), Math.min(880, screen.height)));
         pack();
         setLocationRelativeTo(null);
         say("Double-click a script file to open and load it, an action to open its definition. "
