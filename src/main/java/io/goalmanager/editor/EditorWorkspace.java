@@ -197,9 +197,12 @@ final class EditorWorkspace {
         if (e instanceof ScriptEntry) {
             return ((ScriptEntry) e).getDefinition();
         }
-        return new ActionDefinition(e.getName(), e.getDescription(), e.getInputs(), e.getReturns(), e.getBenefit(),
-                e.getCost(), e.getMinUrgency(), e.getMaxUrgency(), e.getTimeout(), e.getConditions(), e.getEffects(),
-                e.getLocks(), e.getObserves(), e.getHooks(), List.of(), Block.EMPTY, Pos.NONE);
+        // settings at their defaults stay unwritten (null), as in a script that does not mention them
+        return new ActionDefinition(e.getName(), e.getDescription(), e.getInputs(), e.getReturns(),
+                e.getBenefit() == 0.0 ? null : e.getBenefit(), e.getCost() == 0.0 ? null : e.getCost(),
+                e.getMinUrgency() == 0.0 ? null : e.getMinUrgency(), e.getMaxUrgency() == 1.0 ? null : e.getMaxUrgency(),
+                e.getTimeout() == 0L ? null : e.getTimeout(), e.getConditions(), e.getEffects(), e.getLocks(),
+                e.getObserves(), e.getHooks(), List.of(), Block.EMPTY, Pos.NONE);
     }
 
     /** The entry as ASL text written by {@link AslWriter}; a primitive's with a comment saying what it is. */

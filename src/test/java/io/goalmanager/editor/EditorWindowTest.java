@@ -270,7 +270,105 @@ class EditorWindowTest {
         assertThat(dialogs.asked).hasSize(2).allMatch(q -> q.contains("unsaved changes"));
     }
 
+    @Test
+    void aNewActionFromTheTemplateLoadsWithF5AndSavesToANewFile() throws Exception {
+        dialogs.answer("greet");
+        edt(() -> {
+            window.commands().newAction(null);
+            return null;
+        });
+        ScriptTab tab = edt(() -> window.editor().current());
+        assertThat(tab.kind()).isEqualTo(ScriptTab.Kind.UNTITLED);
+        assertThat(tab.title()).isEqualTo("greet");
+        await("the template checks clean", () -> tab.problems().isEmpty());
+        clickInto(tab.textArea());
+        key(KeyEvent.VK_F5);
+        await("F5 loads it", () -> gm.getActionDatabase().hasName("greet"));
+        String untitled = gm.getActionDatabase().getEntries("greet").get(0).getSource();
+        assertThat(untitled).startsWith("untitled-");
+        await("the tree shows it", () -> window.actions().model().groupOf(untitled) != null);
+
+        assumeTrue(Fixtures.writerAvailable(), "AslWriter is not implemented in this build yet");
+        Path file = dir.resolve("robot/social.asl");
+        dialogs.answer(file);
+        keyWith(InputEvent.CTRL_DOWN_MASK, KeyEvent.VK_S); // no file yet: Save asks where
+        await("saved to the file", () -> file.equals(tab.file()) && !tab.isDirty());
+        assertThat(tab.kind()).isEqualTo(ScriptTab.Kind.FILE);
+        assertThat(gm.getActionDatabase().getEntries("greet")).singleElement()
+                .extracting(ActionEntry::getSource).isEqualTo(file.toString());
+        await("the untitled group is gone", () -> window.actions().model().groupOf(untitled) == null
+                && window.actions().model().groupOf(file.toString()) != null);
+        assertThat(new io.goalmanager.asl.AslLoader().load(file).definitions()).extracting(d -> d.name())
+                .containsExactly("greet");
+        await("the file tree shows the new file", () -> window.files().model().nodeOf(file) != null);
+    }
+
+    @Test
+    void contextMenusOfTheTrees() throws Exception {
+        ActionEntry grasp = gm.getActionDatabase().getEntries("grasp").get(0);
+        ScriptEntry explore = (ScriptEntry) gm.getActionDatabase().getEntries("exploreTo").get(0);
+        // a primitive opens read-only, and cannot be duplicated
+        edt(() -> {
+            TreePath p = new TreePath(window.actions().model().nodeOf(grasp).getPath());
+            window.actions().tree().setSelectionPath(p);
+            javax.swing.JPopupMenu m = window.actions().menu(p);
+            menuItem(m, "Open definition").doClick();
+            assertThat(menuItem(m, "Duplicate").isEnabled()).isFalse();
+            return null;
+        });
+        assumeTrue(Fixtures.writerAvailable(), "AslWriter is not implemented in this build yet");
+        ScriptTab primitive = edt(() -> window.editor().current());
+        assertThat(primitive.kind()).isEqualTo(ScriptTab.Kind.READ_ONLY);
+        assertThat(primitive.text()).contains("TestArm.grasp(Symbol)").contains("success : gripped(?actor,?object);").doesNotContain("benefit");
+        assertThat(edt(() -> primitive.textArea().isEditable())).isFalse();
+
+        // delete a script from its file, from the action's context menu
+        dialogs.answer(0); // yes, delete
+        edt(() -> {
+            TreePath p = new TreePath(window.actions().model().nodeOf(explore).getPath());
+            window.actions().tree().setSelectionPath(p);
+            menuItem(window.actions().menu(p), "Delete exploreTo from its file\u2026").doClick();
+            return null;
+        });
+        await("gone from the database", () -> !gm.getActionDatabase().hasName("exploreTo"));
+        Path nav = Path.of(explore.getSource());
+        assertThat(Files.readString(nav)).doesNotContain("exploreTo").contains("driveTo");
+        // Undo in the tab brings it back; saving makes it stick
+        edt(() -> {
+            window.editor().current().textArea().undoLastAction();
+            return null;
+        });
+        keyWith(InputEvent.CTRL_DOWN_MASK, KeyEvent.VK_S);
+        await("back after undo and save", () -> gm.getActionDatabase().hasName("exploreTo"));
+
+        // the file tree: remove a file's actions from the database, load them again
+        Path manip = dir.resolve("robot/manipulation.asl");
+        edt(() -> {
+            TreePath p = new TreePath(window.files().model().nodeOf(manip).getPath());
+            menuItem(window.files().menu(p), "Remove from the Action Database").doClick();
+            return null;
+        });
+        await("unloaded", () -> !gm.getActionDatabase().hasName("fetch")
+                && window.actions().model().groupOf(manip.toString()) == null);
+        edt(() -> {
+            TreePath p = new TreePath(window.files().model().nodeOf(manip).getPath());
+            menuItem(window.files().menu(p), "Load into the Action Database").doClick();
+            return null;
+        });
+        await("loaded again", () -> gm.getActionDatabase().hasName("fetch"));
+        assertThat(dialogs.errors).isEmpty();
+    }
+
     // ------------------------------------------------------------------ helpers
+
+    private static javax.swing.JMenuItem menuItem(javax.swing.JPopupMenu m, String text) {
+        for (Component c : m.getComponents()) {
+            if (c instanceof javax.swing.JMenuItem && text.equals(((javax.swing.JMenuItem) c).getText())) {
+                return (javax.swing.JMenuItem) c;
+            }
+        }
+        throw new AssertionError("no menu item " + text);
+    }
 
     private static <T> T edt(Supplier<T> s) {
         return GoalManagerEditor.onEdt(s);
