@@ -135,9 +135,7 @@ final class BeliefPanel extends JPanel {
         historyPanel.add(h, BorderLayout.PAGE_START);
         historyPanel.add(new JScrollPane(historyTable), BorderLayout.CENTER);
 
-        JSplitPane split = new JSplitPane(JSplitPane.VERTICAL_SPLIT, queryPanel, historyPanel);
-        split.setResizeWeight(0.4);
-        split.setBorder(null);
+        JSplitPane split = SplitPanes.of(JSplitPane.VERTICAL_SPLIT, queryPanel, historyPanel, 0.35);
         add(split, BorderLayout.CENTER);
 
         changes = new EdtQueue<>(this::changed);

@@ -97,9 +97,7 @@ final class EditorWindow extends JFrame {
             }
         }
 
-        JSplitPane left = new JSplitPane(JSplitPane.VERTICAL_SPLIT, actions, files);
-        left.setResizeWeight(0.62);
-        left.setBorder(null);
+        JSplitPane left = SplitPanes.of(JSplitPane.VERTICAL_SPLIT, actions, files, 0.62);
         right.setName("mainTabs");
         right.addTab("Editor", editor);
         right.addTab("Goals", goals);

@@ -174,12 +174,8 @@ final class GoalViewerPanel extends JPanel {
         logPanel.add(logTitle, BorderLayout.PAGE_START);
         logPanel.add(new JScrollPane(log), BorderLayout.CENTER);
 
-        JSplitPane bottom = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, ctx, logPanel);
-        bottom.setResizeWeight(0.6);
-        bottom.setBorder(null);
-        JSplitPane split = new JSplitPane(JSplitPane.VERTICAL_SPLIT, new JScrollPane(table), bottom);
-        split.setResizeWeight(0.35);
-        split.setBorder(null);
+        JSplitPane bottom = SplitPanes.of(JSplitPane.HORIZONTAL_SPLIT, ctx, logPanel, 0.6);
+        JSplitPane split = SplitPanes.of(JSplitPane.VERTICAL_SPLIT, new JScrollPane(table), bottom, 0.35);
         add(split, BorderLayout.CENTER);
 
         goalEvents = new EdtQueue<>(this::goalsChanged);

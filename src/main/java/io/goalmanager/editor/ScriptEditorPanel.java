@@ -99,9 +99,7 @@ final class ScriptEditorPanel extends JPanel {
         bottom.setPreferredSize(new java.awt.Dimension(400, 130));
         bottom.setMinimumSize(new java.awt.Dimension(100, 60));
 
-        JSplitPane split = new JSplitPane(JSplitPane.VERTICAL_SPLIT, cards, bottom);
-        split.setResizeWeight(0.82);
-        split.setBorder(null);
+        JSplitPane split = SplitPanes.of(JSplitPane.VERTICAL_SPLIT, cards, bottom, 0.8);
         add(split, BorderLayout.CENTER);
         tabs.addChangeListener(e -> {
             updateProblems();

@@ -23,8 +23,8 @@ import static org.junit.jupiter.api.Assumptions.assumeFalse;
 
 /**
  * Renders the editor with the robot scripts loaded and a goal run, as the pictures of
- * {@code docs/editor.md}: {@code editor.png} (the goal viewer) and {@code editor-script.png}
- * (the script editor with a problem). They go to {@code target/} unless the system property
+ * {@code docs/editor.md}: {@code editor.png} (the goal viewer), {@code editor-script.png}
+ * (the script editor with a problem) and {@code editor-beliefs.png} (a query and the history). They go to {@code target/} unless the system property
  * {@code editor.screenshots} names another folder ({@code -Deditor.screenshots=docs}).
  */
 class EditorScreenshotTest {
@@ -63,12 +63,15 @@ class EditorScreenshotTest {
                 });
                 long id = gm.getGoals().get(0).id();
                 assertThat(gm.joinOnGoal(id, 30_000)).isEqualTo(GoalStatus.SUCCEEDED);
-                GoalManagerEditor.onEdt(() -> {
-                    w.goals().goalField().setText("at(self,garden)");
-                    w.goals().submit();
-                    return null;
-                });
-                gm.joinOnGoal(gm.getGoals().get(1).id(), 30_000);
+                // one more that succeeds, one whose preconditions do not hold
+                for (String goal : new String[] {"at(self,garden)", "fetch(self,vase,garden)"}) {
+                    GoalManagerEditor.onEdt(() -> {
+                        w.goals().goalField().setText(goal);
+                        w.goals().submit();
+                        return null;
+                    });
+                    gm.joinOnGoal(gm.getGoals().get(gm.getGoals().size() - 1).id(), 30_000);
+                }
                 GoalManagerEditor.onEdt(() -> {
                     w.goals().select(id);
                     return null;
@@ -88,6 +91,15 @@ class EditorScreenshotTest {
                 });
                 Thread.sleep(500);
                 snap(w, out.resolve("editor-script.png"));
+
+                GoalManagerEditor.onEdt(() -> {
+                    w.mainTabs().setSelectedIndex(2);
+                    w.beliefs().queryField().setText("located(What,Where)");
+                    w.beliefs().runQuery("located(What,Where)");
+                    return null;
+                });
+                Thread.sleep(500);
+                snap(w, out.resolve("editor-beliefs.png"));
             } finally {
                 GoalManagerEditor.onEdt(() -> {
                     w.closeNow();
