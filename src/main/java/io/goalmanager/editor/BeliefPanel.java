@@ -67,23 +67,31 @@ final class BeliefPanel extends JPanel {
         query.addActionListener(e -> runQuery(query.getText()));
         query.setToolTipText("A query with variables, such as at(X,Y) or at(self,?where); without variables it asks whether it holds");
         live.setToolTipText("Ask again whenever the state changes");
-        JPanel q = new JPanel(new FlowLayout(FlowLayout.LEADING, 6, 4));
-        q.add(new JLabel("Query:"));
-        q.add(query);
-        q.add(ask);
-        q.add(live);
-        q.add(new JLabel("     Fact:"));
-        q.add(fact);
         JButton assertButton = new JButton("Assert");
         JButton retractButton = new JButton("Retract");
         assertButton.setName("assertFact");
         retractButton.setName("retractFact");
         assertButton.addActionListener(e -> change(true));
         retractButton.addActionListener(e -> change(false));
-        q.add(assertButton);
-        q.add(retractButton);
+        fact.addActionListener(e -> change(true));
+        fact.setToolTipText("A fact to assert (Enter) or retract, such as at(self,kitchen)");
+        // rows that never wrap: the fields take the width, the buttons keep their size
+        JLabel queryLabel = new JLabel("Query:");
+        JLabel factLabel = new JLabel("Fact:");
+        factLabel.setPreferredSize(queryLabel.getPreferredSize().width > factLabel.getPreferredSize().width
+                ? queryLabel.getPreferredSize() : factLabel.getPreferredSize());
+        queryLabel.setPreferredSize(factLabel.getPreferredSize());
+        JPanel rows = new JPanel(new java.awt.GridLayout(2, 1, 0, 3));
+        rows.setBorder(BorderFactory.createEmptyBorder(5, 8, 3, 8));
+        JPanel queryButtons = buttons(ask, live);
+        JPanel factButtons = buttons(assertButton, retractButton);
+        int w = Math.max(queryButtons.getPreferredSize().width, factButtons.getPreferredSize().width);
+        queryButtons.setPreferredSize(new java.awt.Dimension(w, queryButtons.getPreferredSize().height));
+        factButtons.setPreferredSize(new java.awt.Dimension(w, factButtons.getPreferredSize().height));
+        rows.add(row(queryLabel, query, queryButtons));
+        rows.add(row(factLabel, fact, factButtons));
         JPanel queryPanel = new JPanel(new BorderLayout());
-        queryPanel.add(q, BorderLayout.PAGE_START);
+        queryPanel.add(rows, BorderLayout.PAGE_START);
         answer.setBorder(BorderFactory.createEmptyBorder(0, 8, 4, 8));
         queryPanel.add(answer, BorderLayout.PAGE_END);
         JTable bindingTable = new JTable(bindings);
@@ -142,6 +150,22 @@ final class BeliefPanel extends JPanel {
         listener = changes::offer;
         state.addListener(listener);
         history.addAll(state.getHistory()); // after adding the listener, so no change is missed
+    }
+
+    private static JPanel row(JLabel label, JTextField field, JPanel buttons) {
+        JPanel row = new JPanel(new BorderLayout(6, 0));
+        row.add(label, BorderLayout.LINE_START);
+        row.add(field, BorderLayout.CENTER);
+        row.add(buttons, BorderLayout.LINE_END);
+        return row;
+    }
+
+    private static JPanel buttons(java.awt.Component... buttons) {
+        JPanel b = new JPanel(new FlowLayout(FlowLayout.LEADING, 6, 0));
+        for (java.awt.Component c : buttons) {
+            b.add(c);
+        }
+        return b;
     }
 
     JTextField queryField() {

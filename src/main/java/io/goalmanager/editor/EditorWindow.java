@@ -138,7 +138,9 @@ final class EditorWindow extends JFrame {
         // large enough for the three panes, never larger than the screen
         java.awt.Rectangle screen = java.awt.GraphicsEnvironment.getLocalGraphicsEnvironment().getMaximumWindowBounds();
         setPreferredSize(new Dimension(Math.min(1400, screen.width), Math.min(880, screen.height)));
-        pack();
+        // sized and placed before it is made displayable: moving a window that has its X peer
+        // already can leave AWT and the X server disagreeing about where it is (no window manager)
+        setSize(getPreferredSize());
         setLocationRelativeTo(null);
         say("Double-click a script file to open and load it, an action to open its definition. "
                 + "Right-click for more.");

@@ -102,19 +102,26 @@ final class GoalViewerPanel extends JPanel {
                 history(1);
             }
         });
-        JPanel top = new JPanel(new FlowLayout(FlowLayout.LEADING, 6, 4));
-        top.add(new JLabel("Goal:"));
-        top.add(goalField);
-        top.add(type);
-        top.add(submit);
-        top.add(new JLabel("   Selected goal:"));
-        top.add(cancel);
-        top.add(suspend);
-        top.add(resume);
+        // two rows that never wrap: the goal field takes the width, the buttons keep their size
+        JPanel submitRow = new JPanel(new BorderLayout(6, 0));
+        submitRow.setBorder(BorderFactory.createEmptyBorder(5, 8, 3, 8));
+        submitRow.add(new JLabel("Goal:"), BorderLayout.LINE_START);
+        submitRow.add(goalField, BorderLayout.CENTER);
+        JPanel submitButtons = new JPanel(new FlowLayout(FlowLayout.TRAILING, 6, 0));
+        submitButtons.add(type);
+        submitButtons.add(submit);
+        submitRow.add(submitButtons, BorderLayout.LINE_END);
+        JPanel goalRow = new JPanel(new FlowLayout(FlowLayout.LEADING, 6, 0));
+        goalRow.setBorder(BorderFactory.createEmptyBorder(0, 2, 4, 8));
+        goalRow.add(new JLabel("Selected goal:"));
+        goalRow.add(cancel);
+        goalRow.add(suspend);
+        goalRow.add(resume);
+        message.setBorder(BorderFactory.createEmptyBorder(0, 12, 0, 0));
+        goalRow.add(message);
         JPanel north = new JPanel(new BorderLayout());
-        north.add(top, BorderLayout.PAGE_START);
-        message.setBorder(BorderFactory.createEmptyBorder(0, 8, 4, 8));
-        north.add(message, BorderLayout.PAGE_END);
+        north.add(submitRow, BorderLayout.PAGE_START);
+        north.add(goalRow, BorderLayout.PAGE_END);
         add(north, BorderLayout.PAGE_START);
 
         cancel.addActionListener(e -> onSelected(gm::cancelGoal, "cancel"));

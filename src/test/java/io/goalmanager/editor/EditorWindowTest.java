@@ -13,6 +13,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 import javax.swing.JTree;
+import javax.swing.SwingUtilities;
 import javax.swing.tree.DefaultMutableTreeNode;
 import javax.swing.tree.TreePath;
 import java.awt.Component;
@@ -55,8 +56,8 @@ class EditorWindowTest {
         dialogs = new ScriptedDialogs();
         closed = new CountDownLatch(1);
         window = edt(() -> {
+            // left where the window puts itself (see EditorWindow: no moves once it has an X peer)
             EditorWindow w = new EditorWindow(gm, dialogs, closed::countDown);
-            w.setLocation(0, 0);
             w.setVisible(true);
             w.toFront();
             return w;
@@ -65,6 +66,8 @@ class EditorWindowTest {
         robot.setAutoDelay(15);
         robot.waitForIdle();
         await("the window shows", () -> window.isShowing());
+        robot.delay(200); // the split panes take their proportions once shown
+        robot.waitForIdle();
     }
 
     @AfterEach
@@ -74,6 +77,11 @@ class EditorWindowTest {
                 window.closeNow();
                 return null;
             });
+            // the X server takes the window away a moment later; the next test's clicks must not go to it
+            if (robot != null) {
+                robot.waitForIdle();
+                robot.delay(300);
+            }
         }
         if (gm != null) {
             gm.close();
@@ -404,13 +412,11 @@ class EditorWindowTest {
     }
 
     private void doubleClick(JTree tree, TreePath path) {
-        Rectangle r = edt(() -> {
+        aim(tree, () -> {
             tree.scrollPathToVisible(path);
-            return tree.getPathBounds(path);
+            Rectangle r = tree.getPathBounds(path);
+            return r == null ? new Rectangle() : r;
         });
-        assertThat(r).as("row of " + path).isNotNull();
-        robot.waitForIdle();
-        moveTo(tree, r.x + Math.min(r.width / 2, 40), r.y + r.height / 2);
         robot.setAutoDelay(0);
         robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
         robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
@@ -422,13 +428,49 @@ class EditorWindowTest {
     }
 
     private void click(Component c) {
-        Rectangle r = edt(() -> new Rectangle(0, 0, c.getWidth(), c.getHeight()));
-        click(c, r);
+        aim(c, () -> new Rectangle(0, 0, c.getWidth(), c.getHeight()));
+        robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
+        robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
+        robot.waitForIdle();
+    }
+
+    /**
+     * Moves the pointer into an area of a component, again until it is there: a panel shown a
+     * moment ago may still be laid out (its split panes take their proportions once shown).
+     */
+    private void aim(Component c, Supplier<Rectangle> area) {
+        for (int attempt = 0; ; attempt++) {
+            robot.waitForIdle();
+            Rectangle r = edt(area);
+            boolean laidOut = r.width > 0 && r.height > 0;
+            if (laidOut) {
+                moveTo(c, r.x + Math.min(r.width / 2, 40), r.y + r.height / 2);
+                robot.waitForIdle();
+                robot.delay(50);
+                boolean inside = edt(() -> {
+                    if (!c.isShowing()) {
+                        return false;
+                    }
+                    Point p = java.awt.MouseInfo.getPointerInfo().getLocation();
+                    Point inRoot = new Point(p);
+                    SwingUtilities.convertPointFromScreen(p, c);
+                    SwingUtilities.convertPointFromScreen(inRoot, window.getRootPane());
+                    // what is really under the pointer: c itself, not something covering it
+                    Component under = SwingUtilities.getDeepestComponentAt(window.getRootPane(), inRoot.x, inRoot.y);
+                    return area.get().contains(p) && under != null
+                            && (under == c || SwingUtilities.isDescendingFrom(under, c));
+                });
+                if (inside) {
+                    return;
+                }
+            }
+            assertThat(attempt).as("the pointer reaches " + c.getName()).isLessThan(20);
+            robot.delay(100);
+        }
     }
 
     private void click(Component c, Rectangle r) {
-        robot.waitForIdle();
-        moveTo(c, r.x + Math.min(r.width / 2, 40), r.y + r.height / 2);
+        aim(c, () -> r);
         robot.mousePress(InputEvent.BUTTON1_DOWN_MASK);
         robot.mouseRelease(InputEvent.BUTTON1_DOWN_MASK);
         robot.waitForIdle();
