@@ -54,6 +54,8 @@ final class EditorWorkspace {
     private final Map<String, LoadResult> lastResults = new HashMap<>();
     private final Set<String> unloaded = new java.util.HashSet<>();
     private int untitled;
+    private long resultsVersion;
+    private Sources sources;
 
     EditorWorkspace(GoalManagerImpl gm) {
         this.gm = gm;
@@ -89,22 +91,37 @@ final class EditorWorkspace {
      * (whatever the spelling of its path), else the path as given.
      */
     String sourceOf(Path file) {
-        Path want = normal(file);
-        for (String s : knownSources()) {
-            Path p = pathOf(s);
-            if (p != null && normal(p).equals(want)) {
-                return s;
-            }
-        }
-        return file.toString();
+        String s = sources().bySpelling.get(normal(file));
+        return s != null ? s : file.toString();
     }
 
-    private Set<String> knownSources() {
-        Set<String> out = new LinkedHashSet<>(lastResults.keySet());
-        for (ActionEntry e : gm.getActionDatabase().getEntries()) {
-            out.add(e.getSource());
+    /**
+     * The sources known (load results and database entries) by normalised path, and the sources
+     * that have entries; made again only when the database or the load results changed, because
+     * the script tree asks for every file it paints.
+     */
+    private Sources sources() {
+        long v = gm.getActionDatabase().getVersion();
+        if (sources == null || sources.dbVersion != v || sources.results != resultsVersion) {
+            Map<Path, String> by = new HashMap<>();
+            Set<String> withEntries = new java.util.HashSet<>();
+            for (ActionEntry e : gm.getActionDatabase().getEntries()) {
+                withEntries.add(e.getSource());
+            }
+            Set<String> all = new LinkedHashSet<>(lastResults.keySet());
+            all.addAll(withEntries);
+            for (String src : all) {
+                Path p = pathOf(src);
+                if (p != null) {
+                    by.putIfAbsent(normal(p), src);
+                }
+            }
+            sources = new Sources(v, resultsVersion, by, withEntries);
         }
-        return out;
+        return sources;
+    }
+
+    private record Sources(long dbVersion, long results, Map<Path, String> bySpelling, Set<String> withEntries) {
     }
 
     /** The script file an entry was loaded from, if it is a file that exists. */
@@ -128,15 +145,7 @@ final class EditorWorkspace {
             return false;
         }
         LoadResult r = lastResults.get(s);
-        if (r != null && r.ok()) {
-            return true;
-        }
-        for (ActionEntry e : gm.getActionDatabase().getEntries()) {
-            if (e.getSource().equals(s)) {
-                return true;
-            }
-        }
-        return false;
+        return (r != null && r.ok()) || sources().withEntries.contains(s);
     }
 
     /** The result of the last load of a file (by the editor or at start), or null. */
@@ -156,6 +165,7 @@ final class EditorWorkspace {
             LoadResult r = new LoadResult(source, List.of(), List.of(new AslProblem(source, 1, 1,
                     AslProblem.Severity.ERROR, "cannot read file: " + e.getMessage())));
             lastResults.put(source, r);
+            resultsVersion++;
             return r;
         }
         return loadText(text, source);
@@ -165,6 +175,7 @@ final class EditorWorkspace {
     LoadResult loadText(String text, String source) {
         LoadResult r = gm.loadScriptText(text, source);
         lastResults.put(source, r);
+        resultsVersion++;
         if (r.ok()) {
             unloaded.remove(source);
         }
@@ -344,6 +355,7 @@ final class EditorWorkspace {
         if (oldSource != null && !oldSource.equals(source)) {
             gm.getActionDatabase().removeSource(oldSource);
             lastResults.remove(oldSource);
+            resultsVersion++;
         }
         return new SaveResult(file, true, loadText(full, source));
     }
