@@ -217,6 +217,9 @@ public final class AslTokenMaker extends TokenMakerBase {
                 while (k < end && namePart(buf[k])) {
                     k++;
                 }
+            } else if ((buf[k] == '?' || buf[k] == '!') && k + 1 < end && nameStart(buf[k + 1])) {
+                lastSignificant = "call";
+                return k; // a variable holding the predicate (goal:!state): scanned as a variable
             } else {
                 while (k < end && "+-*/%=!<>|&".indexOf(buf[k]) >= 0) {
                     k++;

@@ -46,6 +46,14 @@ class AslTokenMakerTest {
     }
 
     @Test
+    void aVariableAsTheNameCalled() {
+        assertThat(tokens("goal:!state; op:!=(?a, 1);")).containsExactly("goal:=" + Token.PREPROCESSOR,
+                "!state=" + Token.ANNOTATION, ";=" + Token.SEPARATOR, "op:=" + Token.PREPROCESSOR,
+                "!==" + Token.FUNCTION, "(=" + Token.SEPARATOR, "?a=" + Token.VARIABLE, ",=" + Token.SEPARATOR,
+                "1=" + Token.LITERAL_NUMBER_DECIMAL_INT, ")=" + Token.SEPARATOR, ";=" + Token.SEPARATOR);
+    }
+
+    @Test
     void sectionKeywordsAndObserveFlagsAreNotCalls() {
         assertThat(tokens("pre obs : at(?actor, kitchen);")).startsWith("pre=" + Token.RESERVED_WORD_2,
                 "obs=" + Token.RESERVED_WORD_2, ":=" + Token.OPERATOR, "at=" + Token.IDENTIFIER);
