@@ -71,7 +71,8 @@ public final class Main {
         warnIgnored(o, err);
         GoalManagerImpl gm;
         try {
-            gm = o.toBuilder().build();
+            // the editor opens on scripts with errors, so that they can be fixed there
+            gm = o.toBuilder().failOnScriptErrors(!o.editor || o.once).build();
         } catch (Options.UsageException e) {
             err.println("goal-manager: " + e.getMessage());
             return 2;
@@ -85,8 +86,8 @@ public final class Main {
             return 2;
         }
         for (LoadResult r : gm.getLoadResults()) {
-            for (AslProblem p : r.warnings()) {
-                err.println(p);
+            for (AslProblem p : r.problems()) {
+                err.println(p); // errors only when -editor let the start go on
             }
         }
         if (o.belief) {
@@ -169,8 +170,8 @@ public final class Main {
      */
     static int serve(GoalManagerImpl gm, Options o, AgentService server, SignalShutdown signals, PrintStream err) {
         try {
-            if (o.editor) {
-                ServiceLauncher.openEditor(gm, o, signals.stopLatch());
+            if (o.editor && !ServiceLauncher.openEditor(gm, o, signals.stopLatch())) {
+                return 2;
             }
             signals.await();
         } catch (InterruptedException e) {
