@@ -71,12 +71,12 @@ class ActionTreeModelTest {
     @Test
     void groupsBySourceFilesFirstThenComponents() {
         assertThat(model.groupNodes()).extracting(Object::toString)
-                .containsExactly("manipulation.asl", "navigation.asl", "tidy.asl", "TestArm");
+                .containsExactly("manipulation.asl", "navigation.asl", "tidy.asl", "BuiltinActions", "TestArm");
         assertThat(ActionTreeModel.item(model.groupNodes().get(0)).kind()).isEqualTo(ActionTreeModel.Kind.FILE);
         assertThat(ActionTreeModel.item(model.groupNodes().get(3)).kind()).isEqualTo(ActionTreeModel.Kind.COMPONENT);
         // actions in load order within their file
         assertThat(labels(model.groupNodes().get(1))).containsExactly("driveTo(?room)", "exploreTo(?room)", "returnToDock()");
-        assertThat(labels(model.groupNodes().get(3))).containsExactly("grasp(?object)", "release(?object)");
+        assertThat(labels(model.groupNodes().get(4))).containsExactly("grasp(?object)", "release(?object)");
     }
 
     @Test
@@ -119,7 +119,7 @@ class ActionTreeModelTest {
         assertThat(events).containsExactly("removed tidyUp()", "removed tidy.asl");
         model.entryAdded(tidy);
         assertThat(model.groupNodes()).extracting(Object::toString)
-                .containsExactly("manipulation.asl", "navigation.asl", "tidy.asl", "TestArm");
+                .containsExactly("manipulation.asl", "navigation.asl", "tidy.asl", "BuiltinActions", "TestArm");
     }
 
     @Test
@@ -129,7 +129,7 @@ class ActionTreeModelTest {
         DefaultMutableTreeNode g = model.groupOf("untitled-1");
         assertThat(ActionTreeModel.item(g).kind()).isEqualTo(ActionTreeModel.Kind.TEXT);
         assertThat(model.groupNodes()).extracting(Object::toString)
-                .containsExactly("manipulation.asl", "navigation.asl", "tidy.asl", "untitled-1", "TestArm");
+                .containsExactly("manipulation.asl", "navigation.asl", "tidy.asl", "untitled-1", "BuiltinActions", "TestArm");
     }
 
     @Test
