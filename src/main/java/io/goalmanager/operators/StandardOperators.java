@@ -160,10 +160,13 @@ public final class StandardOperators {
         try {
             return Class.forName(name, true, c.classLoader());
         } catch (ClassNotFoundException e) {
-            if (name.indexOf('.') < 0) {
-                return Class.forName("java.lang." + name, true, c.classLoader());
+            // as in declarations: java.lang and the project's own types (Symbol, Predicate, ...) by
+            // their simple names, and the DIARC package names as aliases
+            Class<?> k = new io.goalmanager.asl.TypeResolver(c.classLoader()).resolve(name);
+            if (k == null || k.isPrimitive()) {
+                throw e;
             }
-            throw e;
+            return k;
         }
     }
 
