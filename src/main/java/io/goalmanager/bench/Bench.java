@@ -39,6 +39,10 @@ public final class Bench {
      */
     public static void main(String[] args) throws Exception {
         Map<String, Supplier<Benchmark>> all = benchmarks();
+        if (args.length == 1 && args[0].equals("--list")) {
+            System.out.println(String.join(" ", all.keySet()));
+            return;
+        }
         List<String> names = new ArrayList<>(args.length == 0 ? all.keySet() : List.of(args));
         for (String n : names) {
             if (!all.containsKey(n)) {
