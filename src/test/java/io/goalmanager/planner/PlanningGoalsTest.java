@@ -338,7 +338,9 @@ class PlanningGoalsTest {
         // hold the first goal inside its first step until the second goal has its plan
         StateListener gate = gate(gm, first, second, firstStepping);
         gm.getStateMachine().addListener(gate);
-        first.set(gm.submitGoal("and(on(a,b),on(b,c))"));
+        // the gate must know the id before the goal can change the state (it may run at once)
+        first.set(nextGoalId(gm));
+        assertThat(gm.submitGoal("and(on(a,b),on(b,c))")).isEqualTo(first.get());
         assertThat(firstStepping.await(10, TimeUnit.SECONDS)).isTrue();
         // from the state now, d on a would first take c off a: the same arm, and a's top blocked
         second.set(gm.submitGoal("on(d,a)"));
@@ -356,6 +358,11 @@ class PlanningGoalsTest {
         ContextRecord plan1 = planNodes(gm.getGoal(first.get())).get(0);
         ContextRecord plan2 = planNodes(gm.getGoal(second.get())).get(0);
         assertThat(plan2.getChildren().get(0).getStarted()).isGreaterThanOrEqualTo(plan1.getEnded());
+    }
+
+    /** The id the next submitted goal gets (ids increase by one from the last). */
+    private static long nextGoalId(GoalManagerImpl gm) {
+        return gm.getGoals().stream().mapToLong(io.goalmanager.goal.GoalInfo::id).max().orElse(0) + 1;
     }
 
     /** Holds goal {@code first}'s first state change until goal {@code second} has a plan. */
@@ -395,7 +402,9 @@ class PlanningGoalsTest {
         AtomicLong second = new AtomicLong(-1);
         CountDownLatch holding = new CountDownLatch(1);
         gm.getStateMachine().addListener(gate(gm, first, second, holding));
-        first.set(gm.submitGoal("varnished(chair)"));
+        // the gate must know the id before the goal can change the state (it may run at once)
+        first.set(nextGoalId(gm));
+        assertThat(gm.submitGoal("varnished(chair)")).isEqualTo(first.get());
         assertThat(holding.await(10, TimeUnit.SECONDS)).isTrue();
         second.set(gm.submitGoal("varnished(table)"));
         assertThat(run(gm, first.get())).isEqualTo(GoalStatus.SUCCEEDED);
