@@ -10,6 +10,8 @@
   <Loggers>
     <Logger name="asl" level="off" additivity="false"/>
     <Logger name="io.goalmanager.trace" level="error"/>
+    <!-- as in the jar: PDDL4J's memory agent complains on every search -->
+    <Logger name="fr.uga.pddl4j.util.MemoryAgent" level="off"/>
     <!-- as in the jar's log4j2.xml, so that tests of these loggers see them configured -->
     <Logger name="belief" level="info" additivity="false">
       <AppenderRef ref="stderr"/>

@@ -26,31 +26,17 @@ class ActionLifecycleTest {
                 .configure(config).start();
     }
 
-    private static Outcome succeeded(ScriptRun run, String goal) {
-        Outcome o = run.goal(goal);
-        assertThat(o.status()).as(o.toString()).isEqualTo(GoalStatus.SUCCEEDED);
-        assertThat(o.actionStatus()).as(o.toString()).isEqualTo(ActionStatus.SUCCESS);
-        return o;
-    }
-
-    private static Outcome failed(ScriptRun run, String goal, ActionStatus status) {
-        Outcome o = run.goal(goal);
-        assertThat(o.status()).as(o.toString()).isEqualTo(GoalStatus.FAILED);
-        assertThat(o.actionStatus()).as(o.toString()).isEqualTo(status);
-        return o;
-    }
-
     // ------------------------------------------------------------------ 1. forbidden
 
     @Test
     void aBadActionFailsWithForbiddenAtTheCallAndNothingOfItRuns() {
         try (ScriptRun run = start(b -> b.badAction("walk"))) {
-            Outcome o = succeeded(run, "callForbidden()");
+            Outcome o = run.succeeded("callForbidden()");
             assertThat(o.messages()).containsExactly("forbidden forbidden(walk)");
             assertThat(run.holds("walkFailed(self)")).as("no failure effect for a forbidden action").isFalse();
             assertThat(run.holds("walkTried(self)")).as("no always effect for a forbidden action").isFalse();
 
-            Outcome direct = failed(run, "walk()", ActionStatus.FAIL_FORBIDDEN);
+            Outcome direct = run.failed("walk()", ActionStatus.FAIL_FORBIDDEN);
             assertThat(direct.messages()).isEmpty();
         }
     }
@@ -58,7 +44,7 @@ class ActionLifecycleTest {
     @Test
     void anActionWhoseEffectsWouldReachABadStateIsForbidden() {
         try (ScriptRun run = start(b -> b.badState("at(self,lava)"))) {
-            Outcome o = succeeded(run, "visitLavaAndBeach()");
+            Outcome o = run.succeeded("visitLavaAndBeach()");
             assertThat(o.messages()).containsExactly("lava forbidden: forbidden(at(self,lava))", "going to beach");
             assertThat(run.holds("at(self,lava)")).isFalse();
             assertThat(run.holds("at(self,beach)")).isTrue();
@@ -70,7 +56,7 @@ class ActionLifecycleTest {
     @Test
     void aLockKeepsTwoAsyncBlocksFromRunningTheLockedActionTogether() {
         try (ScriptRun run = start()) {
-            Outcome o = succeeded(run, "twoMovers()");
+            Outcome o = run.succeeded("twoMovers()");
             List<String> m = o.messages();
             assertThat(m).hasSize(4);
             String first = m.get(0).substring("begin ".length());
@@ -97,7 +83,7 @@ class ActionLifecycleTest {
     @Test
     void waitersGetTheLockInArrivalOrder() {
         try (ScriptRun run = start()) {
-            Outcome o = succeeded(run, "fifo()");
+            Outcome o = run.succeeded("fifo()");
             assertThat(o.messages()).containsExactly("got a", "got b", "got c", "got d", "got e");
         }
     }
@@ -125,18 +111,18 @@ class ActionLifecycleTest {
     @Test
     void preconditionsAreAConjunctionOfDisjunctions() {
         try (ScriptRun run = start("a(x)", "b(x)")) {
-            succeeded(run, "cnf()");
+            run.succeeded("cnf()");
         }
         try (ScriptRun run = start("a(x)", "c(x)")) {
-            succeeded(run, "cnf()");
+            run.succeeded("cnf()");
         }
         try (ScriptRun run = start("a(x)")) {
-            Outcome o = failed(run, "cnf()", ActionStatus.FAIL_PRECONDITIONS);
+            Outcome o = run.failed("cnf()", ActionStatus.FAIL_PRECONDITIONS);
             assertThat(o.failCondition()).isEqualTo("not(or(b(x),c(x)))");
             assertThat(o.messages()).isEmpty();
         }
         try (ScriptRun run = start("b(x)", "c(x)")) {
-            Outcome o = failed(run, "cnf()", ActionStatus.FAIL_PRECONDITIONS);
+            Outcome o = run.failed("cnf()", ActionStatus.FAIL_PRECONDITIONS);
             assertThat(o.failCondition()).isEqualTo("not(a(x))");
         }
     }
@@ -144,22 +130,22 @@ class ActionLifecycleTest {
     @Test
     void obligationsAreCheckedLikePreconditionsWithTheirOwnStatus() {
         try (ScriptRun run = start("ready(self)", "allowed(self)")) {
-            assertThat(succeeded(run, "obliged()").messages()).containsExactly("obliged ran");
+            assertThat(run.succeeded("obliged()").messages()).containsExactly("obliged ran");
         }
         try (ScriptRun run = start("ready(self)")) {
-            Outcome o = failed(run, "obliged()", ActionStatus.FAIL_OBLIGATIONS);
+            Outcome o = run.failed("obliged()", ActionStatus.FAIL_OBLIGATIONS);
             assertThat(o.failCondition()).isEqualTo("not(allowed(self))");
             assertThat(o.messages()).isEmpty();
         }
         try (ScriptRun run = start("allowed(self)")) {
-            failed(run, "obliged()", ActionStatus.FAIL_PRECONDITIONS);
+            run.failed("obliged()", ActionStatus.FAIL_PRECONDITIONS);
         }
     }
 
     @Test
     void aPreconditionFailureAppliesFailureEffectsOnly() {
         try (ScriptRun run = start()) {
-            Outcome o = failed(run, "preFailsWithEffects()", ActionStatus.FAIL_PRECONDITIONS);
+            Outcome o = run.failed("preFailsWithEffects()", ActionStatus.FAIL_PRECONDITIONS);
             assertThat(o.failCondition()).isEqualTo("not(key(door))");
             assertThat(run.holds("locked(out)")).isTrue();
             assertThat(run.holds("wrong(always)")).isFalse();
@@ -172,7 +158,7 @@ class ActionLifecycleTest {
     @Test
     void alwaysEffectsHoldFromTheStartAndStayWhenTheActionFails() {
         try (ScriptRun run = start()) {
-            Outcome o = failed(run, "attempt()", ActionStatus.FAIL);
+            Outcome o = run.failed("attempt()", ActionStatus.FAIL);
             assertThat(o.messages()).containsExactly("always effect held during the body");
             assertThat(run.holds("tried(self)")).isTrue();
             assertThat(run.holds("failedOnce(self)")).isTrue();
@@ -183,7 +169,7 @@ class ActionLifecycleTest {
     @Test
     void successEffectsOnlyOnSuccess() {
         try (ScriptRun run = start()) {
-            succeeded(run, "succeed()");
+            run.succeeded("succeed()");
             assertThat(run.holds("triedOk(self)")).isTrue();
             assertThat(run.holds("doneOk(self)")).isTrue();
             assertThat(run.holds("wrong(failure)")).isFalse();
@@ -193,7 +179,7 @@ class ActionLifecycleTest {
     @Test
     void notAndTildeEffectsRetract() {
         try (ScriptRun run = start("holding(self,cup)", "holding(self,plate)", "holding(self,fork)")) {
-            succeeded(run, "retractBoth()");
+            run.succeeded("retractBoth()");
             assertThat(run.holds("holding(self,cup)")).isFalse();
             assertThat(run.holds("holding(self,plate)")).isFalse();
             assertThat(run.holds("holding(self,fork)")).isTrue();
@@ -203,7 +189,7 @@ class ActionLifecycleTest {
     @Test
     void effectsApplyInDeclarationOrder() {
         try (ScriptRun run = start()) {
-            succeeded(run, "orderMatters()");
+            run.succeeded("orderMatters()");
             assertThat(run.holds("flag(one)")).isFalse();
             assertThat(run.holds("flag(two)")).isTrue();
         }
@@ -212,13 +198,13 @@ class ActionLifecycleTest {
     @Test
     void freeVariablesAreBoundByTheConditionsFirstSolution() {
         try (ScriptRun run = start("at(self,a)")) {
-            Outcome o = succeeded(run, "moveTo(b)");
+            Outcome o = run.succeeded("moveTo(b)");
             assertThat(o.messages()).containsExactly("moved from a to b");
             assertThat(run.holds("at(self,b)")).isTrue();
             assertThat(run.holds("at(self,a)")).isFalse();
         }
         try (ScriptRun run = start("cup(red)", "cup(blue)")) {
-            Outcome o = succeeded(run, "pickAnyCup()");
+            Outcome o = run.succeeded("pickAnyCup()");
             assertThat(o.messages()).containsExactly("picked red");
             assertThat(run.holds("picked(red)")).isTrue();
             assertThat(run.holds("picked(blue)")).isFalse();
@@ -230,12 +216,12 @@ class ActionLifecycleTest {
     @Test
     void overallConditionsAreCheckedBeforeEveryStep() {
         try (ScriptRun run = start("powered(self)")) {
-            Outcome o = failed(run, "patrol()", ActionStatus.FAIL_OVERALLCONDITIONS);
+            Outcome o = run.failed("patrol()", ActionStatus.FAIL_OVERALLCONDITIONS);
             assertThat(o.messages()).containsExactly("step 0", "step 1", "step 2");
             assertThat(o.failCondition()).isEqualTo("not(powered(self))");
         }
         try (ScriptRun run = start()) {
-            Outcome o = failed(run, "overallFromStart()", ActionStatus.FAIL_OVERALLCONDITIONS);
+            Outcome o = run.failed("overallFromStart()", ActionStatus.FAIL_OVERALLCONDITIONS);
             assertThat(o.messages()).isEmpty();
         }
     }
@@ -305,16 +291,16 @@ class ActionLifecycleTest {
     void anActionThatRunsPastItsTimeoutFails() {
         try (ScriptRun run = start()) {
             long t0 = System.nanoTime();
-            Outcome o = failed(run, "slowSleep()", ActionStatus.FAIL);
+            Outcome o = run.failed("slowSleep()", ActionStatus.FAIL);
             assertThat(o.failCondition()).isEqualTo("timeout(slowSleep)");
             assertThat((System.nanoTime() - t0) / 1_000_000).isLessThan(2_000);
             assertThat(o.messages()).isEmpty();
 
-            Outcome p = failed(run, "slowPrimitive()", ActionStatus.FAIL);
+            Outcome p = run.failed("slowPrimitive()", ActionStatus.FAIL);
             assertThat(p.failCondition()).isEqualTo("timeout(slowPrimitive)");
             assertThat(robot.workFinished).isFalse();
 
-            assertThat(succeeded(run, "fastEnough()").messages()).containsExactly("fast enough");
+            assertThat(run.succeeded("fastEnough()").messages()).containsExactly("fast enough");
         }
     }
 
@@ -323,7 +309,7 @@ class ActionLifecycleTest {
     @Test
     void anEffectFlaggedObservableWithoutAnObserverFailsWithPostconditions() {
         try (ScriptRun run = start()) {
-            Outcome o = failed(run, "flaggedNoObserver()", ActionStatus.FAIL_POSTCONDITIONS);
+            Outcome o = run.failed("flaggedNoObserver()", ActionStatus.FAIL_POSTCONDITIONS);
             assertThat(o.messages()).containsExactly("body ran");
             assertThat(run.holds("seen(flag)")).isFalse();
             assertThat(run.holds("unflagged(effect)")).as("success effects are not applied").isFalse();
@@ -333,18 +319,18 @@ class ActionLifecycleTest {
     @Test
     void observableEffectsAreVerifiedByAnObserver() {
         try (ScriptRun run = start()) {
-            succeeded(run, "putBack(cup)");
+            run.succeeded("putBack(cup)");
             assertThat(robot.calls).contains("place(cup)");
             assertThat(run.holds("on(table,cup)")).isTrue();
 
-            Outcome o = failed(run, "fakePutBack(plate)", ActionStatus.FAIL_POSTCONDITIONS);
+            Outcome o = run.failed("fakePutBack(plate)", ActionStatus.FAIL_POSTCONDITIONS);
             assertThat(o.failCondition()).isEqualTo("not(on(table,plate))");
             assertThat(run.holds("on(table,plate)")).isFalse();
             assertThat(run.holds("claimed(plate)")).isFalse();
 
             // an inferred effect is not observed: simply asserted
             int before = robot.observations.get();
-            succeeded(run, "inferOnlyEffect(fork)");
+            run.succeeded("inferOnlyEffect(fork)");
             assertThat(run.holds("on(table,fork)")).isTrue();
             assertThat(robot.observations.get()).isEqualTo(before);
         }
@@ -353,12 +339,12 @@ class ActionLifecycleTest {
     @Test
     void anAslObserverScriptVerifiesEffectsAndConditions() {
         try (ScriptRun run = start()) {
-            succeeded(run, "markGood()");
+            run.succeeded("markGood()");
             assertThat(run.holds("mark(good)")).isTrue();
-            Outcome o = failed(run, "markBad()", ActionStatus.FAIL_POSTCONDITIONS);
+            Outcome o = run.failed("markBad()", ActionStatus.FAIL_POSTCONDITIONS);
             assertThat(o.failCondition()).isEqualTo("not(mark(bad))");
             assertThat(run.holds("mark(bad)")).isFalse();
-            assertThat(succeeded(run, "needsObservedMark()").messages()).containsExactly("saw the good mark");
+            assertThat(run.succeeded("needsObservedMark()").messages()).containsExactly("saw the good mark");
         }
     }
 
@@ -387,8 +373,8 @@ class ActionLifecycleTest {
                 .prolog("connected(hallway,kitchen).\nconnected(kitchen,pantry).\n"
                         + "reachable(X) :- connected(hallway,X).\n"
                         + "reachable(X) :- connected(hallway,Y), connected(Y,X).\n").start()) {
-            assertThat(succeeded(run, "visit(pantry)").messages()).containsExactly("visiting pantry");
-            Outcome o = failed(run, "visit(moon)", ActionStatus.FAIL_PRECONDITIONS);
+            assertThat(run.succeeded("visit(pantry)").messages()).containsExactly("visiting pantry");
+            Outcome o = run.failed("visit(moon)", ActionStatus.FAIL_PRECONDITIONS);
             assertThat(o.failCondition()).isEqualTo("not(reachable(moon))");
         }
     }
@@ -396,17 +382,17 @@ class ActionLifecycleTest {
     @Test
     void negatedPreconditionsHoldByNegationAsFailure() {
         try (ScriptRun run = start("broken(vase)", "hidden(key)")) {
-            assertThat(succeeded(run, "pickIntact(cup)").messages()).containsExactly("picked cup");
-            Outcome vase = failed(run, "pickIntact(vase)", ActionStatus.FAIL_PRECONDITIONS);
+            assertThat(run.succeeded("pickIntact(cup)").messages()).containsExactly("picked cup");
+            Outcome vase = run.failed("pickIntact(vase)", ActionStatus.FAIL_PRECONDITIONS);
             assertThat(vase.failCondition()).isEqualTo("broken(vase)");
-            failed(run, "pickIntact(key)", ActionStatus.FAIL_PRECONDITIONS);
+            run.failed("pickIntact(key)", ActionStatus.FAIL_PRECONDITIONS);
         }
     }
 
     @Test
     void finallyRunsWhenTheActionTimesOut() {
         try (ScriptRun run = start()) {
-            Outcome o = failed(run, "slowWithCleanup()", ActionStatus.FAIL);
+            Outcome o = run.failed("slowWithCleanup()", ActionStatus.FAIL);
             assertThat(o.failCondition()).isEqualTo("timeout(slowWithCleanup)");
             assertThat(o.messages()).containsExactly("cleanup after timeout");
         }
@@ -415,7 +401,7 @@ class ActionLifecycleTest {
     @Test
     void aFailingActionStillWaitsForItsAsyncBlocks() {
         try (ScriptRun run = start()) {
-            Outcome o = succeeded(run, "waitsForChildOfFailure()");
+            Outcome o = run.succeeded("waitsForChildOfFailure()");
             assertThat(o.messages()).containsExactly("child finished", "caught");
         }
     }
@@ -437,7 +423,7 @@ class ActionLifecycleTest {
     @Test
     void anObligationFailureAppliesFailureEffects() {
         try (ScriptRun run = start()) {
-            failed(run, "obligationFails()", ActionStatus.FAIL_OBLIGATIONS);
+            run.failed("obligationFails()", ActionStatus.FAIL_OBLIGATIONS);
             assertThat(run.holds("refused(self)")).isTrue();
         }
     }
@@ -445,7 +431,7 @@ class ActionLifecycleTest {
     @Test
     void aBadStateIsCheckedAgainstTheEffectsAsTheyWillBeBound() {
         try (ScriptRun run = start(b -> b.badState("picked(poison)"), "cup(red)")) {
-            Outcome o = succeeded(run, "collectRed()");
+            Outcome o = run.succeeded("collectRed()");
             assertThat(o.messages()).containsExactly("collected red");
             assertThat(run.holds("picked(red)")).isTrue();
         }
@@ -454,9 +440,9 @@ class ActionLifecycleTest {
     @Test
     void aBadStateReachedByAnAlwaysEffectIsForbidden() {
         try (ScriptRun run = start(b -> b.badState("poured(acid)"))) {
-            failed(run, "pourIn(acid)", ActionStatus.FAIL_FORBIDDEN);
+            run.failed("pourIn(acid)", ActionStatus.FAIL_FORBIDDEN);
             assertThat(run.holds("poured(acid)")).isFalse();
-            succeeded(run, "pourIn(water)");
+            run.succeeded("pourIn(water)");
         }
     }
 
@@ -464,7 +450,7 @@ class ActionLifecycleTest {
     void aBadStateReachedByASideEffectIsForbidden() {
         io.goalmanager.testing.Sensors sensors = new io.goalmanager.testing.Sensors();
         try (ScriptRun run = ScriptRun.with().component(sensors).configure(b -> b.badState("wet(floor)")).start()) {
-            failed(run, "mop(floor)", ActionStatus.FAIL_FORBIDDEN);
+            run.failed("mop(floor)", ActionStatus.FAIL_FORBIDDEN);
             assertThat(sensors.calls).isEmpty();
             assertThat(run.holds("wet(floor)")).isFalse();
         }

@@ -15,17 +15,10 @@ class AsyncTest {
         return ScriptRun.with().resource("asl/execution/async.asl").start();
     }
 
-    private static Outcome succeeded(ScriptRun run, String goal) {
-        Outcome o = run.goal(goal);
-        assertThat(o.status()).as(o.toString()).isEqualTo(GoalStatus.SUCCEEDED);
-        assertThat(o.actionStatus()).as(o.toString()).isEqualTo(ActionStatus.SUCCESS);
-        return o;
-    }
-
     @Test
     void asyncGivesALongIdAtOnceAndTheBodyRunsLater() {
         try (ScriptRun run = start()) {
-            Outcome o = succeeded(run, "idAtOnce()");
+            Outcome o = run.succeeded("idAtOnce()");
             assertThat(o.messages()).containsExactly("got id of class java.lang.Long", "async done", "joined");
         }
     }
@@ -33,7 +26,7 @@ class AsyncTest {
     @Test
     void theBodyRunsOnASnapshotOfTheVariables() {
         try (ScriptRun run = start()) {
-            Outcome o = succeeded(run, "snapshot()");
+            Outcome o = run.succeeded("snapshot()");
             assertThat(o.messages()).containsExactly("outside set 3", "inside sees 1", "inside set 2",
                     "outside after join 3");
         }
@@ -42,7 +35,7 @@ class AsyncTest {
     @Test
     void eachBlockKeepsTheValuesOfItsOwnStart() {
         try (ScriptRun run = start()) {
-            Outcome o = succeeded(run, "loopSnapshots()");
+            Outcome o = run.succeeded("loopSnapshots()");
             assertThat(o.messages()).containsExactlyInAnyOrder("async 0", "async 1", "async 2");
         }
     }
@@ -50,7 +43,7 @@ class AsyncTest {
     @Test
     void joinWithATimeoutGivesProgressWhileTheBlockRuns() {
         try (ScriptRun run = start()) {
-            Outcome o = succeeded(run, "joinTimeout()");
+            Outcome o = run.succeeded("joinTimeout()");
             assertThat(o.messages()).containsExactly("after short join PROGRESS", "slow block done",
                     "after full join SUCCESS", "joined again SUCCESS");
         }
@@ -59,10 +52,10 @@ class AsyncTest {
     @Test
     void joinGivesTheBlocksFinalStatusAndAJoinedFailureDoesNotFailTheAction() {
         try (ScriptRun run = start()) {
-            Outcome o = succeeded(run, "joinStatuses()");
+            Outcome o = run.succeeded("joinStatuses()");
             assertThat(o.messages()).containsExactly("ok block", "ok gives SUCCESS", "exit gives FAIL_NOTFOUND",
                     "failed call gives FAIL", "precondition gives FAIL_PRECONDITIONS");
-            Outcome j = succeeded(run, "joinedFailure()");
+            Outcome j = run.succeeded("joinedFailure()");
             assertThat(j.messages()).containsExactly("joined FAIL_PRECONDITIONS");
         }
     }
@@ -70,7 +63,7 @@ class AsyncTest {
     @Test
     void exitAndReturnInsideAsyncEndOnlyTheBlock() {
         try (ScriptRun run = start()) {
-            Outcome o = succeeded(run, "exitAndReturnInAsync()");
+            Outcome o = run.succeeded("exitAndReturnInAsync()");
             assertThat(o.messages()).containsExactlyInAnyOrder("a runs", "b runs", "a gives SUCCESS",
                     "b gives SUCCESS", "outer script goes on");
             assertThat(o.messages()).containsSubsequence("a runs", "a gives SUCCESS", "b gives SUCCESS",
@@ -83,7 +76,7 @@ class AsyncTest {
     @Test
     void anActionDoesNotCompleteBeforeItsAsyncBlocks() {
         try (ScriptRun run = start()) {
-            Outcome o = succeeded(run, "waitsForChildren()");
+            Outcome o = run.succeeded("waitsForChildren()");
             assertThat(o.messages()).containsExactly("spawner body done", "child done", "after spawner");
         }
     }
@@ -96,7 +89,7 @@ class AsyncTest {
             assertThat(o.actionStatus()).isEqualTo(ActionStatus.FAIL_CHILD);
             assertThat(o.messages()).containsExactly("leaky body done");
 
-            Outcome c = succeeded(run, "callsLeaky()");
+            Outcome c = run.succeeded("callsLeaky()");
             assertThat(c.messages()).containsExactly("leaky body done", "caught child failure");
         }
     }
@@ -104,7 +97,7 @@ class AsyncTest {
     @Test
     void nestedAsyncBlocksAreWaitedFor() {
         try (ScriptRun run = start()) {
-            Outcome o = succeeded(run, "nestedAsync()");
+            Outcome o = run.succeeded("nestedAsync()");
             assertThat(o.messages()).containsExactlyInAnyOrder("first inner", "second inner", "short join PROGRESS",
                     "slow inner done", "full join SUCCESS");
             assertThat(o.messages()).endsWith("slow inner done", "full join SUCCESS");
@@ -114,7 +107,7 @@ class AsyncTest {
     @Test
     void anUnjoinedFailedInnerBlockFailsTheOuterBlock() {
         try (ScriptRun run = start()) {
-            Outcome o = succeeded(run, "nestedFailure()");
+            Outcome o = run.succeeded("nestedFailure()");
             assertThat(o.messages()).containsExactly("outer block body done", "outer gives FAIL_CHILD");
         }
     }
@@ -122,7 +115,7 @@ class AsyncTest {
     @Test
     void blocksRunConcurrently() {
         try (ScriptRun run = start()) {
-            Outcome o = succeeded(run, "parallel()");
+            Outcome o = run.succeeded("parallel()");
             GoalInfo info = run.info(o.id());
             // four blocks of 500 ms each: concurrently well under their 2,000 ms sum
             assertThat(info.ended() - info.started()).isBetween(450L, 1_500L);

@@ -28,30 +28,16 @@ class GoalSubmissionTest {
         return ScriptRun.with().resource("asl/goal/goals.asl").fact(facts).configure(config).start();
     }
 
-    private static Outcome succeeded(ScriptRun run, String goal) {
-        Outcome o = run.goal(goal);
-        assertThat(o.status()).as(o.toString()).isEqualTo(GoalStatus.SUCCEEDED);
-        assertThat(o.actionStatus()).as(o.toString()).isEqualTo(ActionStatus.SUCCESS);
-        return o;
-    }
-
-    private static Outcome failed(ScriptRun run, String goal, ActionStatus status) {
-        Outcome o = run.goal(goal);
-        assertThat(o.status()).as(o.toString()).isEqualTo(GoalStatus.FAILED);
-        assertThat(o.actionStatus()).as(o.toString()).isEqualTo(status);
-        return o;
-    }
-
     // ------------------------------------------------------------------ signature goals
 
     @Test
     void actionSignatureGoalsWithAndWithoutTheActor() {
         try (ScriptRun run = start()) {
-            assertThat(succeeded(run, "walkForward(self)").messages()).containsExactly("self walks forward");
-            assertThat(succeeded(run, "walkForward()").messages()).containsExactly("self walks forward");
-            assertThat(succeeded(run, "say(self, \"good morning\")").messages()).containsExactly("self says good morning");
-            assertThat(succeeded(run, "say(\"hi\")").messages()).containsExactly("self says hi");
-            Outcome r = succeeded(run, "walkForward(robot1)");
+            assertThat(run.succeeded("walkForward(self)").messages()).containsExactly("self walks forward");
+            assertThat(run.succeeded("walkForward()").messages()).containsExactly("self walks forward");
+            assertThat(run.succeeded("say(self, \"good morning\")").messages()).containsExactly("self says good morning");
+            assertThat(run.succeeded("say(\"hi\")").messages()).containsExactly("self says hi");
+            Outcome r = run.succeeded("walkForward(robot1)");
             assertThat(r.messages()).containsExactly("robot1 walks forward");
             assertThat(run.info(r.id()).actor()).isEqualTo("robot1");
         }
@@ -60,7 +46,7 @@ class GoalSubmissionTest {
     @Test
     void theAgentNameIsTheDefaultActor() {
         try (ScriptRun run = start(b -> b.agentName("leader"))) {
-            Outcome o = succeeded(run, "walkForward()");
+            Outcome o = run.succeeded("walkForward()");
             assertThat(o.messages()).containsExactly("leader walks forward");
             assertThat(run.info(o.id()).actor()).isEqualTo("leader");
         }
@@ -71,11 +57,11 @@ class GoalSubmissionTest {
     @Test
     void aStateGoalRunsTheCandidateWithTheHighestUtility() {
         try (ScriptRun run = start("at(self,hallway)")) {
-            Outcome o = succeeded(run, "at(self,kitchen)");
+            Outcome o = run.succeeded("at(self,kitchen)");
             assertThat(o.messages()).containsExactly("walk self to kitchen");
             assertThat(run.holds("at(self,kitchen)")).isTrue();
             // walk is no longer permissible (not in the hallway): crawl is the only one left
-            Outcome p = succeeded(run, "at(self,garden)");
+            Outcome p = run.succeeded("at(self,garden)");
             assertThat(p.messages()).containsExactly("crawl self to garden");
         }
     }
@@ -83,36 +69,36 @@ class GoalSubmissionTest {
     @Test
     void onATieTheActionLoadedFirstWins() {
         try (ScriptRun run = start()) {
-            assertThat(succeeded(run, "painted(door)").messages()).containsExactly("blue door");
+            assertThat(run.succeeded("painted(door)").messages()).containsExactly("blue door");
         }
         String reversed = "() = paintGreen(Symbol ?thing) { benefit = 3.0; cost = 2.0; effects : { success : painted(?thing); }"
                 + " op:log(\"info\", \"green ?thing\"); }\n"
                 + "() = paintBlue(Symbol ?thing) { benefit = 2.0; cost = 1.0; effects : { success : painted(?thing); }"
                 + " op:log(\"info\", \"blue ?thing\"); }\n";
         try (ScriptRun run = ScriptRun.of(reversed)) {
-            assertThat(succeeded(run, "painted(door)").messages()).containsExactly("green door");
+            assertThat(run.succeeded("painted(door)").messages()).containsExactly("green door");
         }
     }
 
     @Test
     void anAlwaysEffectMakesACandidateToo() {
         try (ScriptRun run = start()) {
-            assertThat(succeeded(run, "rang(bell)").messages()).containsExactly("ringing");
+            assertThat(run.succeeded("rang(bell)").messages()).containsExactly("ringing");
         }
     }
 
     @Test
     void goalAndObsForms() {
         try (ScriptRun run = start("at(self,hallway)")) {
-            Outcome g = succeeded(run, "goal(self,at(self,kitchen))");
+            Outcome g = run.succeeded("goal(self,at(self,kitchen))");
             assertThat(g.messages()).containsExactly("walk self to kitchen");
-            Outcome r = succeeded(run, "goal(robot1,at(robot1,pantry))");
+            Outcome r = run.succeeded("goal(robot1,at(robot1,pantry))");
             assertThat(r.messages()).containsExactly("crawl robot1 to pantry");
             assertThat(run.info(r.id()).actor()).isEqualTo("robot1");
 
-            Outcome seen = succeeded(run, "obs(self,at(self,kitchen))");
+            Outcome seen = run.succeeded("obs(self,at(self,kitchen))");
             assertThat(seen.messages()).isEmpty();
-            Outcome notSeen = failed(run, "obs(self,at(self,moon))", ActionStatus.FAIL_POSTCONDITIONS);
+            Outcome notSeen = run.failed("obs(self,at(self,moon))", ActionStatus.FAIL_POSTCONDITIONS);
             assertThat(notSeen.messages()).as("obs runs no action").isEmpty();
         }
     }
@@ -120,7 +106,7 @@ class GoalSubmissionTest {
     @Test
     void aGoalThatAlreadyHoldsSucceedsWithoutRunningAnything() {
         try (ScriptRun run = start("at(self,kitchen)")) {
-            Outcome o = succeeded(run, "at(self,kitchen)");
+            Outcome o = run.succeeded("at(self,kitchen)");
             assertThat(o.messages()).isEmpty();
             assertThat(run.gm().getGoal(o.id()).getContextTree().getChildren()).isEmpty();
         }
@@ -129,46 +115,46 @@ class GoalSubmissionTest {
     @Test
     void noCandidateFailsWithNotFound() {
         try (ScriptRun run = start()) {
-            Outcome o = failed(run, "flying(self)", ActionStatus.FAIL_NOTFOUND);
+            Outcome o = run.failed("flying(self)", ActionStatus.FAIL_NOTFOUND);
             assertThat(o.failCondition()).contains("flying(self)");
-            failed(run, "noSuchActionOrState(self, 1, 2)", ActionStatus.FAIL_NOTFOUND);
+            run.failed("noSuchActionOrState(self, 1, 2)", ActionStatus.FAIL_NOTFOUND);
         }
     }
 
     @Test
     void allCandidatesForbiddenFailsWithForbidden() {
         try (ScriptRun run = start(b -> b.badAction("walk").badAction("crawl"))) {
-            Outcome o = failed(run, "at(self,kitchen)", ActionStatus.FAIL_FORBIDDEN);
+            Outcome o = run.failed("at(self,kitchen)", ActionStatus.FAIL_FORBIDDEN);
             assertThat(o.messages()).isEmpty();
         }
         try (ScriptRun run = start(b -> b.badState("at(self,lava)"))) {
-            failed(run, "at(self,lava)", ActionStatus.FAIL_FORBIDDEN);
-            assertThat(succeeded(run, "at(self,beach)").messages()).containsExactly("crawl self to beach");
+            run.failed("at(self,lava)", ActionStatus.FAIL_FORBIDDEN);
+            assertThat(run.succeeded("at(self,beach)").messages()).containsExactly("crawl self to beach");
         }
     }
 
     @Test
     void aForbiddenCandidateIsSetAside() {
         try (ScriptRun run = start(b -> b.badAction("walk"), "at(self,hallway)")) {
-            assertThat(succeeded(run, "at(self,kitchen)").messages()).containsExactly("crawl self to kitchen");
+            assertThat(run.succeeded("at(self,kitchen)").messages()).containsExactly("crawl self to kitchen");
         }
     }
 
     @Test
     void noPermissibleCandidateFailsWithPreconditions() {
         try (ScriptRun run = start(b -> b.badAction("force"))) {
-            Outcome o = failed(run, "unlocked(safe)", ActionStatus.FAIL_PRECONDITIONS);
+            Outcome o = run.failed("unlocked(safe)", ActionStatus.FAIL_PRECONDITIONS);
             assertThat(o.messages()).isEmpty();
         }
         try (ScriptRun run = start(b -> b.badAction("force"), "key(safe)")) {
-            succeeded(run, "unlocked(safe)");
+            run.succeeded("unlocked(safe)");
         }
     }
 
     @Test
     void anActionThatDoesNotReachTheGoalFailsWithPostconditions() {
         try (ScriptRun run = start()) {
-            Outcome o = failed(run, "open(door)", ActionStatus.FAIL_POSTCONDITIONS);
+            Outcome o = run.failed("open(door)", ActionStatus.FAIL_POSTCONDITIONS);
             assertThat(o.messages()).containsExactly("pretending to open door");
             assertThat(o.failCondition()).isEqualTo("not(open(door))");
         }
@@ -192,11 +178,11 @@ class GoalSubmissionTest {
             return worst;
         };
         try (ScriptRun run = start(b -> b.selector(lowest), "at(self,hallway)")) {
-            assertThat(succeeded(run, "at(self,kitchen)").messages()).containsExactly("crawl self to kitchen");
+            assertThat(run.succeeded("at(self,kitchen)").messages()).containsExactly("crawl self to kitchen");
             assertThat(offered).containsExactly(List.of("walk", "crawl"));
         }
         try (ScriptRun run = start(b -> b.selector(lowest))) {
-            succeeded(run, "at(self,kitchen)");
+            run.succeeded("at(self,kitchen)");
             assertThat(offered.get(1)).as("walk's preconditions do not hold: not offered").containsExactly("crawl");
         }
     }
@@ -204,7 +190,7 @@ class GoalSubmissionTest {
     @Test
     void aSelectorChoosingNothingFailsTheGoalWithForbidden() {
         try (ScriptRun run = start(b -> b.selector((goal, candidates, state) -> null))) {
-            Outcome o = failed(run, "at(self,kitchen)", ActionStatus.FAIL_FORBIDDEN);
+            Outcome o = run.failed("at(self,kitchen)", ActionStatus.FAIL_FORBIDDEN);
             assertThat(o.messages()).isEmpty();
         }
     }
@@ -212,9 +198,9 @@ class GoalSubmissionTest {
     @Test
     void goalStepsInsideScripts() {
         try (ScriptRun run = start("at(self,hallway)")) {
-            Outcome o = succeeded(run, "tour()");
+            Outcome o = run.succeeded("tour()");
             assertThat(o.messages()).containsExactly("walk self to kitchen", "crawl self to garden");
-            Outcome g = succeeded(run, "goalInside()");
+            Outcome g = run.succeeded("goalInside()");
             assertThat(g.messages()).hasSize(3);
             assertThat(g.messages().get(0)).startsWith("no way to fly: ").contains("flying(self)");
             assertThat(g.messages()).endsWith("blue wall", "wall painted");
@@ -226,7 +212,7 @@ class GoalSubmissionTest {
     @Test
     void actorPrefixesAndPerActorEffects() {
         try (ScriptRun run = start(b -> b.agentName("leader"))) {
-            Outcome o = succeeded(run, "teamUp()");
+            Outcome o = run.succeeded("teamUp()");
             assertThat(o.messages()).containsExactly("robot1 stands up", "robot2 stands up", "robot3 stands up",
                     "leader stands up", "everybody is standing");
             for (String who : List.of("robot1", "robot2", "robot3", "leader")) {
@@ -239,7 +225,7 @@ class GoalSubmissionTest {
     @Test
     void aVariableActorPrefixOnActAndGoalCalls() {
         try (ScriptRun run = start()) {
-            Outcome o = succeeded(run, "delegate(helper7)");
+            Outcome o = run.succeeded("delegate(helper7)");
             assertThat(o.messages()).containsExactly("helper7 stands up", "crawl helper7 to kitchen",
                     "delegated to helper7, I am self");
             assertThat(run.holds("standing(helper7)")).isTrue();
@@ -294,7 +280,7 @@ class GoalSubmissionTest {
             assertThat(done.started()).isBetween(done.submitted(), after);
             assertThat(done.ended()).isBetween(done.started() + 250, after);
 
-            Outcome f = failed(run, "open(door)", ActionStatus.FAIL_POSTCONDITIONS);
+            Outcome f = run.failed("open(door)", ActionStatus.FAIL_POSTCONDITIONS);
             GoalInfo failedInfo = run.info(f.id());
             assertThat(failedInfo.failCondition()).isEqualTo("not(open(door))");
             assertThat(failedInfo.status()).isEqualTo(GoalStatus.FAILED);
@@ -345,7 +331,7 @@ class GoalSubmissionTest {
     @Test
     void theContextTreeRecordsEveryActionWithItsStatus() {
         try (ScriptRun run = start()) {
-            Outcome o = succeeded(run, "outer()");
+            Outcome o = run.succeeded("outer()");
             ContextRecord root = run.gm().getGoal(o.id()).getContextTree();
             assertThat(root.getKind()).isEqualTo(ContextRecord.Kind.GOAL);
             assertThat(root.getChildren()).hasSize(1);
@@ -376,7 +362,7 @@ class GoalSubmissionTest {
                 throw new IllegalStateException("listener bug");
             });
             run.gm().addGoalListener(g -> seen.add(g.status()));
-            assertThat(succeeded(run, "walkForward()").messages()).containsExactly("self walks forward");
+            assertThat(run.succeeded("walkForward()").messages()).containsExactly("self walks forward");
             ScriptRun.awaitTerminalEvent(seen, 2_000);
             assertThat(seen).containsExactly(GoalStatus.PENDING, GoalStatus.ACTIVE, GoalStatus.SUCCEEDED);
         }
@@ -387,10 +373,10 @@ class GoalSubmissionTest {
         List<String> record = new CopyOnWriteArrayList<>();
         try (ScriptRun run = ScriptRun.with().component(new io.goalmanager.testing.Arm("arm1", record), "agent:robot1")
                 .start()) {
-            succeeded(run, "waved(robot1)");
+            run.succeeded("waved(robot1)");
             assertThat(record).containsExactly("arm1:wave(robot1)");
             assertThat(run.holds("waved(robot1)")).isTrue();
-            Outcome o = succeeded(run, "goal(robot1,waved(robot1))");
+            Outcome o = run.succeeded("goal(robot1,waved(robot1))");
             assertThat(run.info(o.id()).actor()).isEqualTo("robot1");
         }
     }
@@ -414,23 +400,23 @@ class GoalSubmissionTest {
     @Test
     void nullaryPredicatesAsGoalsConditionsAndEffects() {
         try (ScriptRun run = start()) {
-            failed(run, "needLights()", ActionStatus.FAIL_PRECONDITIONS);
-            assertThat(succeeded(run, "lightsOn()").messages()).containsExactly("switching");
+            run.failed("needLights()", ActionStatus.FAIL_PRECONDITIONS);
+            assertThat(run.succeeded("lightsOn()").messages()).containsExactly("switching");
             assertThat(run.holds("lightsOn")).isTrue();
-            assertThat(succeeded(run, "needLights()").messages()).containsExactly("lights are on");
-            assertThat(succeeded(run, "lightsOn").messages()).as("already holds").isEmpty();
-            succeeded(run, "darken()");
+            assertThat(run.succeeded("needLights()").messages()).containsExactly("lights are on");
+            assertThat(run.succeeded("lightsOn").messages()).as("already holds").isEmpty();
+            run.succeeded("darken()");
             assertThat(run.holds("lightsOn")).isFalse();
-            assertThat(succeeded(run, "goal(self,lightsOn())").messages()).containsExactly("switching");
-            succeeded(run, "obs(self,lightsOn())");
+            assertThat(run.succeeded("goal(self,lightsOn())").messages()).containsExactly("switching");
+            run.succeeded("obs(self,lightsOn())");
         }
     }
 
     @Test
     void goalAndObsFormsWithANullaryState() {
         try (ScriptRun run = start()) {
-            assertThat(succeeded(run, "goal(self,lightsOn)").messages()).containsExactly("switching");
-            succeeded(run, "obs(self,lightsOn)");
+            assertThat(run.succeeded("goal(self,lightsOn)").messages()).containsExactly("switching");
+            run.succeeded("obs(self,lightsOn)");
         }
     }
 }

@@ -86,6 +86,22 @@ public final class ScriptRun implements AutoCloseable {
         return gm.submitGoal(goal, type);
     }
 
+    /** Runs {@code goal} and asserts it SUCCEEDED with action status SUCCESS; the outcome for more checks. */
+    public Outcome succeeded(String goal) {
+        Outcome o = goal(goal);
+        org.assertj.core.api.Assertions.assertThat(o.status()).as(o.toString()).isEqualTo(GoalStatus.SUCCEEDED);
+        org.assertj.core.api.Assertions.assertThat(o.actionStatus()).as(o.toString()).isEqualTo(ActionStatus.SUCCESS);
+        return o;
+    }
+
+    /** Runs {@code goal} and asserts it FAILED with this action status; the outcome for more checks. */
+    public Outcome failed(String goal, ActionStatus status) {
+        Outcome o = goal(goal);
+        org.assertj.core.api.Assertions.assertThat(o.status()).as(o.toString()).isEqualTo(GoalStatus.FAILED);
+        org.assertj.core.api.Assertions.assertThat(o.actionStatus()).as(o.toString()).isEqualTo(status);
+        return o;
+    }
+
     /** Submits a goal and waits (10 s at most) for it to end. */
     public Outcome goal(String goal) {
         return join(submit(goal), DEFAULT_TIMEOUT_MS);
