@@ -77,7 +77,7 @@ public final class BasicGoalManager implements AutoCloseable {
             }
         });
         goals.put(id, g);
-        transition(g, g::info);
+        transition(g, () -> true); // PENDING
         try {
             env.getExecutor().execute(() -> run(g, sig));
         } catch (RejectedExecutionException e) {
@@ -107,11 +107,13 @@ public final class BasicGoalManager implements AutoCloseable {
         // (putting it for every goal would copy log4j's context map twice per goal)
         try {
             synchronized (g.events) {
-                GoalInfo info = g.start();
+                boolean changed = g.start();
                 if (!g.wasStarted() || g.getStatus().isTerminated()) {
                     return; // cancelled while pending
                 }
-                publish(info);
+                if (changed) {
+                    publish(g);
+                }
             }
             ActionInterpreter interp = g.interpreter();
             if (interp.isCancelRequested()) {
@@ -141,12 +143,11 @@ public final class BasicGoalManager implements AutoCloseable {
     private void finish(Goal g, GoalStatus s, ActionStatus a, Term condition) {
         boolean ended;
         synchronized (g.events) {
-            GoalInfo info = g.finish(s, a, condition);
-            ended = info != null;
+            ended = g.finish(s, a, condition);
             if (ended) {
                 g.interpreter().endRoot(a, condition);
+                publish(g);
             }
-            publish(info);
         }
         if (ended) {
             retain(g.getId());
@@ -174,16 +175,20 @@ public final class BasicGoalManager implements AutoCloseable {
     }
 
     /** Makes a status change and tells the listeners of it, once, in the order of the changes. */
-    private void transition(Goal g, java.util.function.Supplier<GoalInfo> change) {
+    private void transition(Goal g, java.util.function.BooleanSupplier change) {
         synchronized (g.events) {
-            publish(change.get());
+            if (change.getAsBoolean()) {
+                publish(g);
+            }
         }
     }
 
-    private void publish(GoalInfo info) {
-        if (info == null || listeners.isEmpty()) {
+    /** Tells the listeners the goal's status now; the snapshot is made only when someone listens. */
+    private void publish(Goal g) {
+        if (listeners.isEmpty()) {
             return;
         }
+        GoalInfo info = g.info();
         for (GoalListener l : listeners) {
             try {
                 l.goalChanged(info);
@@ -243,7 +248,9 @@ public final class BasicGoalManager implements AutoCloseable {
         g.interpreter().suspend();
         synchronized (g.events) {
             if (g.getStatus() == GoalStatus.PENDING && !g.wasStarted()) {
-                publish(g.markSuspended()); // a pending goal is suspended at once
+                if (g.markSuspended()) {
+                    publish(g); // a pending goal is suspended at once
+                }
             }
         }
         return true;

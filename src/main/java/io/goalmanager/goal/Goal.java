@@ -136,22 +136,22 @@ public final class Goal {
     }
 
     // ------------------------------------------------------------------ transitions
-    // Each returns the goal's snapshot after the change, or null when nothing changed, so that
-    // listeners hear of every change exactly once (BasicGoalManager publishes under `events`).
+    // Each says whether the status changed, so that listeners hear of every change exactly once
+    // (BasicGoalManager makes the change and publishes the snapshot under `events`).
 
     /** Serialises a goal's status changes with the publication of their events. */
     final Object events = new Object();
 
-    /** PENDING -> ACTIVE (stays SUSPENDED when a suspend came first); null when already terminal. */
-    synchronized GoalInfo start() {
+    /** PENDING -> ACTIVE (stays SUSPENDED when a suspend came first); false when nothing changed. */
+    synchronized boolean start() {
         if (status.isTerminated()) {
-            return null;
+            return false;
         }
         started = System.currentTimeMillis();
         wasStarted = true;
         GoalStatus before = status;
         status = suspendWhilePending ? GoalStatus.SUSPENDED : GoalStatus.ACTIVE;
-        return before == status ? null : info();
+        return before != status;
     }
 
     /** True once a goal thread took the goal (even when it ended before doing anything). */
@@ -159,40 +159,40 @@ public final class Goal {
         return wasStarted;
     }
 
-    synchronized GoalInfo markSuspended() {
+    synchronized boolean markSuspended() {
         if (status.isTerminated() || status == GoalStatus.SUSPENDED) {
-            return null;
+            return false;
         }
         if (!wasStarted) {
             suspendWhilePending = true;
         }
         status = GoalStatus.SUSPENDED;
-        return info();
+        return true;
     }
 
-    synchronized GoalInfo markResumed() {
+    synchronized boolean markResumed() {
         if (status.isTerminated()) {
-            return null;
+            return false;
         }
         suspendWhilePending = false;
         if (status != GoalStatus.SUSPENDED) {
-            return null;
+            return false;
         }
         status = wasStarted ? GoalStatus.ACTIVE : GoalStatus.PENDING;
-        return info();
+        return true;
     }
 
-    /** Ends the goal; null when it had already ended (the first end wins). */
-    synchronized GoalInfo finish(GoalStatus s, ActionStatus actionStatus, Term condition) {
+    /** Ends the goal; false when it had already ended (the first end wins). */
+    synchronized boolean finish(GoalStatus s, ActionStatus actionStatus, Term condition) {
         if (status.isTerminated()) {
-            return null;
+            return false;
         }
         failCondition = condition;
         finalActionStatus = actionStatus;
         ended = System.currentTimeMillis();
         status = s;
         notifyAll();
-        return info();
+        return true;
     }
 
     /** Waits until terminal or {@code timeoutMillis} pass (0 or negative: no wait); the status then. */
