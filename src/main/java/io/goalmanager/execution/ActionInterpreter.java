@@ -322,7 +322,7 @@ public final class ActionInterpreter {
             awaitChildren(ctx);
             ctx.checkpoint();
             // 7. verify observable effects, then apply success effects
-            if (hasObservable(code)) {
+            if (code.verifiesEffects) {
                 rec.setStatus(ActionStatus.VERIFYING_EFFECTS);
                 Term unverified = verify(ctx, code.always);
                 if (unverified == null) {
@@ -444,20 +444,6 @@ public final class ActionInterpreter {
             }
         }
         return env.constraints.whyForbidden(code.entry, effects);
-    }
-
-    private static boolean hasObservable(CompiledAction code) {
-        for (CompiledAction.Effect e : code.always) {
-            if (e.mode != Observability.INFER) {
-                return true;
-            }
-        }
-        for (CompiledAction.Effect e : code.success) {
-            if (e.mode != Observability.INFER) {
-                return true;
-            }
-        }
-        return false;
     }
 
     private void bindInputs(ActionContext ctx, CompiledAction code, Object[] args) {
@@ -838,12 +824,9 @@ public final class ActionInterpreter {
 
     /** An action completes only after its async blocks; an un-joined failed one fails it with FAIL_CHILD. */
     private void awaitChildren(ActionContext ctx) {
-        List<AsyncHandle> kids;
-        synchronized (ctx.children) {
-            if (ctx.children.isEmpty()) {
-                return;
-            }
-            kids = new ArrayList<>(ctx.children);
+        List<AsyncHandle> kids = children(ctx);
+        if (kids.isEmpty()) {
+            return;
         }
         AsyncHandle failed = null;
         for (AsyncHandle h : kids) {
@@ -862,14 +845,15 @@ public final class ActionInterpreter {
         }
     }
 
-    private void awaitChildrenQuietly(ActionContext ctx) {
-        List<AsyncHandle> kids;
+    /** The async blocks {@code ctx} started so far (a copy: they may still be adding). */
+    private static List<AsyncHandle> children(ActionContext ctx) {
         synchronized (ctx.children) {
-            if (ctx.children.isEmpty()) {
-                return;
-            }
-            kids = new ArrayList<>(ctx.children);
+            return ctx.children.isEmpty() ? List.of() : new ArrayList<>(ctx.children);
         }
+    }
+
+    private void awaitChildrenQuietly(ActionContext ctx) {
+        List<AsyncHandle> kids = children(ctx);
         for (AsyncHandle h : kids) {
             while (h.status() == null) {
                 try {

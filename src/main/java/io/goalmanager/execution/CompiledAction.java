@@ -64,6 +64,8 @@ final class CompiledAction {
     final Nodes.Expr[] cancelHooks;
     final Nodes.Expr[] suspendHooks;
     final Nodes.Expr[] resumeHooks;
+    /** True when some success or always effect may be observed after the body (computed once). */
+    final boolean verifiesEffects;
 
     CompiledAction(ActionEntry entry, Map<String, Integer> slotIndex, Class<?>[] slotTypes, int[] inputSlots,
                    Nodes.Expr[] inputDefaults, int[] returnSlots, Nodes.Expr[] returnDefaults,
@@ -89,6 +91,16 @@ final class CompiledAction {
         this.cancelHooks = cancelHooks;
         this.suspendHooks = suspendHooks;
         this.resumeHooks = resumeHooks;
+        this.verifiesEffects = observable(always) || observable(success);
+    }
+
+    private static boolean observable(Effect[] effects) {
+        for (Effect e : effects) {
+            if (e.mode != io.goalmanager.asl.ast.Observability.INFER) {
+                return true;
+            }
+        }
+        return false;
     }
 
     int slotCount() {
