@@ -80,7 +80,7 @@ public final class ActionInterpreter {
                 new Nodes.Expr[0], new int[0], new Nodes.Expr[0], new CompiledAction.Clause[0],
                 new CompiledAction.Clause[0], new CompiledAction.Clause[0], new CompiledAction.Effect[0],
                 new CompiledAction.Effect[0], new CompiledAction.Effect[0], new CompiledAction.Effect[0],
-                new Template[0], null, new Nodes.Expr[0], new Nodes.Expr[0], new Nodes.Expr[0]);
+                null, new Nodes.Expr[0], new Nodes.Expr[0], new Nodes.Expr[0]);
     }
 
     public long getGoalId() {

@@ -58,8 +58,6 @@ final class CompiledAction {
     final Effect[] success;
     final Effect[] failure;
     final Effect[] nonperf;
-    /** Post-conditions (success and always effects, side effects excluded), for constraint checks. */
-    final Template[] post;
     final Nodes.Stmt body;
     final Nodes.Expr[] cancelHooks;
     final Nodes.Expr[] suspendHooks;
@@ -70,7 +68,7 @@ final class CompiledAction {
     CompiledAction(ActionEntry entry, Map<String, Integer> slotIndex, Class<?>[] slotTypes, int[] inputSlots,
                    Nodes.Expr[] inputDefaults, int[] returnSlots, Nodes.Expr[] returnDefaults,
                    Clause[] pre, Clause[] overall, Clause[] obligation,
-                   Effect[] always, Effect[] success, Effect[] failure, Effect[] nonperf, Template[] post,
+                   Effect[] always, Effect[] success, Effect[] failure, Effect[] nonperf,
                    Nodes.Stmt body, Nodes.Expr[] cancelHooks, Nodes.Expr[] suspendHooks, Nodes.Expr[] resumeHooks) {
         this.entry = entry;
         this.slotIndex = slotIndex;
@@ -86,7 +84,6 @@ final class CompiledAction {
         this.success = success;
         this.failure = failure;
         this.nonperf = nonperf;
-        this.post = post;
         this.body = body;
         this.cancelHooks = cancelHooks;
         this.suspendHooks = suspendHooks;

@@ -103,10 +103,6 @@ final class ScriptCompiler {
             Expr d = e.getReturns().get(i).defaultValue();
             returnDefaults[i] = d == null ? null : expr(d);
         }
-        List<Template> post = new ArrayList<>();
-        for (Predicate p : e.getPostConditions()) {
-            post.add(new Template(p, slots));
-        }
         Nodes.Stmt body = def == null ? null : block(def.body(), def.pos());
         List<Nodes.Expr> cancel = new ArrayList<>();
         List<Nodes.Expr> suspend = new ArrayList<>();
@@ -121,7 +117,7 @@ final class ScriptCompiler {
         return new CompiledAction(e, Map.copyOf(slots), types.toArray(new Class<?>[0]), inputSlots, inputDefaults,
                 returnSlots, returnDefaults, clauses(e, ConditionType.PRE), clauses(e, ConditionType.OVERALL),
                 clauses(e, ConditionType.OBLIGATION), effects(e, EffectType.ALWAYS), effects(e, EffectType.SUCCESS),
-                effects(e, EffectType.FAILURE), effects(e, EffectType.NONPERF), post.toArray(new Template[0]), body,
+                effects(e, EffectType.FAILURE), effects(e, EffectType.NONPERF), body,
                 cancel.toArray(new Nodes.Expr[0]), suspend.toArray(new Nodes.Expr[0]), resume.toArray(new Nodes.Expr[0]));
     }
 
