@@ -3,55 +3,96 @@ package io.goalmanager.belief;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
 
+import java.util.AbstractCollection;
+import java.util.Arrays;
 import java.util.Collection;
 import java.util.Collections;
-import java.util.HashMap;
-import java.util.LinkedHashSet;
+import java.util.Iterator;
 import java.util.List;
-import java.util.Map;
-import java.util.Set;
+import java.util.NoSuchElementException;
 import java.util.concurrent.atomic.AtomicInteger;
 
 /**
  * The ground facts of one functor, in assertion order, indexed by the value of every argument
  * position (so a query with any bound argument reads one bucket instead of every fact).
  *
- * <p>An index bucket holds a single fact directly, or a set when several facts share the value:
- * most keys (object names) are unique, and a bare reference is far cheaper than a set.
+ * <p>Laid out for few memory accesses per change, since at 100,000 facts almost every access is a
+ * cache miss (about 150 ns on the machines this runs on) and a chain of dependent misses is what
+ * made a hash set of terms grow 4-8x from 1,000 to 100,000 facts:
+ * <ul>
+ *   <li>Each fact gets a small int id. The fact table is open addressing over {@code long} words
+ *       ({@code hash << 32 | id + 1}) with the fact's {@link FactKey} bytes in a parallel array:
+ *       finding a fact reads a word and one byte array, never the stored term.</li>
+ *   <li>{@code rec[id * stride]} holds the fact's position in the assertion-order list and in each
+ *       argument bucket, so removing it writes those slots directly.</li>
+ *   <li>Argument indexes are keyed by value hash ({@link ArgIndex}), their buckets and the
+ *       assertion-order list leave holes on removal ({@link IdList}).</li>
+ * </ul>
  *
  * <p>Shared copy-on-write between a belief and its copies: {@link #share()} counts holders, and a
  * holder that wants to change a shared index clones it first ({@link FactStore}). A shared index is
- * never changed, so holders with different locks may read it at the same time.
+ * never changed, so holders with different locks may read it at the same time; reads never
+ * change an index (no compaction on read).
  */
 final class FunctorIndex {
+    private static final long LOW = 0xFFFFFFFFL;
     private final int arity;
-    private final LinkedHashSet<Term> facts;
-    /** Per argument position: value -> Term or LinkedHashSet of Terms. Null below arity 2 (the fact set suffices). */
-    private final HashMap<Symbol, Object>[] byArg;
+    /** Ints per fact in {@link #rec}: its position in {@link #order}, then one per indexed argument. */
+    private final int stride;
+
+    // the fact table: open addressing, linear probing, at most half full
+    private long[] words;
+    private byte[][] keys;
+    private int bits;
+
+    // per fact id
+    private Term[] terms;
+    private int[] rec;
+    private int[] freeIds;
+    private int freeCount;
+    private int nextId;
+
+    private int size;
+    private final IdList order;
+    /** Per argument position; null below arity 2 (the fact table and order suffice). */
+    private final ArgIndex[] byArg;
     private final AtomicInteger holders = new AtomicInteger(1);
 
-    @SuppressWarnings("unchecked")
     FunctorIndex(int arity) {
         this.arity = arity;
-        this.facts = new LinkedHashSet<>();
-        this.byArg = arity < 2 ? null : new HashMap[arity];
+        this.byArg = arity < 2 ? null : new ArgIndex[arity];
+        this.stride = 1 + (byArg == null ? 0 : arity);
         if (byArg != null) {
             for (int i = 0; i < arity; i++) {
-                byArg[i] = new HashMap<>();
+                byArg[i] = new ArgIndex();
             }
         }
+        this.bits = 3;
+        this.words = new long[1 << bits];
+        this.keys = new byte[1 << bits][];
+        this.terms = new Term[4];
+        this.rec = new int[4 * stride];
+        this.freeIds = new int[4];
+        this.order = new IdList(4);
     }
 
-    @SuppressWarnings("unchecked")
     private FunctorIndex(FunctorIndex from) {
         this.arity = from.arity;
-        this.facts = new LinkedHashSet<>(from.facts);
-        this.byArg = from.byArg == null ? null : new HashMap[arity];
+        this.stride = from.stride;
+        this.words = from.words.clone();
+        this.keys = from.keys.clone();
+        this.bits = from.bits;
+        this.terms = from.terms.clone();
+        this.rec = from.rec.clone();
+        this.freeIds = from.freeIds.clone();
+        this.freeCount = from.freeCount;
+        this.nextId = from.nextId;
+        this.size = from.size;
+        this.order = new IdList(from.order);
+        this.byArg = from.byArg == null ? null : new ArgIndex[arity];
         if (byArg != null) {
             for (int i = 0; i < arity; i++) {
-                HashMap<Symbol, Object> m = new HashMap<>(from.byArg[i]);
-                m.replaceAll((k, v) -> v instanceof Term ? v : new LinkedHashSet<>((Set<Term>) v));
-                byArg[i] = m;
+                byArg[i] = new ArgIndex(from.byArg[i]);
             }
         }
     }
@@ -76,84 +117,79 @@ final class FunctorIndex {
     }
 
     int size() {
-        return facts.size();
+        return size;
     }
 
     boolean contains(Term fact) {
-        return facts.contains(fact);
+        List<Symbol> args = fact.getArgs();
+        return find(args, FactKey.hash(args)) >= 0;
     }
 
-    Set<Term> all() {
-        return facts;
+    /** Every fact, in assertion order. */
+    Collection<Term> all() {
+        return new Facts(order, terms);
     }
 
+    /** Adds a canonical ground fact; false when it was already there. */
     boolean add(Term fact) {
-        if (!facts.add(fact)) {
+        List<Symbol> args = fact.getArgs();
+        int hash = FactKey.hash(args);
+        if (find(args, hash) >= 0) {
             return false;
         }
+        if ((size + 1) * 2 > words.length) {
+            growTable();
+        }
+        int id = newId();
+        terms[id] = fact;
+        int base = id * stride;
+        rec[base] = order.add(id);
         if (byArg != null) {
-            List<Symbol> args = fact.getArgs();
             for (int i = 0; i < arity; i++) {
-                index(byArg[i], args.get(i), fact);
+                byArg[i].add(FactKey.argHash(args.get(i)), id, rec, stride, 1 + i);
             }
         }
+        insert(hash, id, FactKey.encode(args));
+        size++;
         return true;
     }
 
+    /** Removes a canonical ground fact; false when it was not there. */
     boolean remove(Term fact) {
-        if (!facts.remove(fact)) {
+        List<Symbol> args = fact.getArgs();
+        int hash = FactKey.hash(args);
+        int slot = find(args, hash);
+        if (slot < 0) {
             return false;
         }
+        int id = (int) words[slot] - 1;
+        delete(slot);
+        int base = id * stride;
+        order.remove(rec[base]);
+        if (order.sparse()) {
+            order.compact(rec, stride, 0);
+        }
         if (byArg != null) {
-            List<Symbol> args = fact.getArgs();
             for (int i = 0; i < arity; i++) {
-                unindex(byArg[i], args.get(i), fact);
+                byArg[i].remove(FactKey.argHash(args.get(i)), id, rec, stride, 1 + i);
             }
         }
+        terms[id] = null;
+        freeId(id);
+        size--;
         return true;
-    }
-
-    @SuppressWarnings("unchecked")
-    private static void index(Map<Symbol, Object> m, Symbol key, Term fact) {
-        Object cur = m.get(key);
-        if (cur == null) {
-            m.put(key, fact);
-        } else if (cur instanceof Term) {
-            LinkedHashSet<Term> s = new LinkedHashSet<>(4);
-            s.add((Term) cur);
-            s.add(fact);
-            m.put(key, s);
-        } else {
-            ((Set<Term>) cur).add(fact);
-        }
-    }
-
-    @SuppressWarnings("unchecked")
-    private static void unindex(Map<Symbol, Object> m, Symbol key, Term fact) {
-        Object cur = m.get(key);
-        if (cur instanceof Term) {
-            m.remove(key);
-        } else if (cur != null) {
-            Set<Term> s = (Set<Term>) cur;
-            s.remove(fact);
-            if (s.size() == 1) {
-                m.put(key, s.iterator().next());
-            } else if (s.isEmpty()) {
-                m.remove(key);
-            }
-        }
     }
 
     /**
      * The facts that can match {@code pattern}: the smallest bucket among its ground arguments, or
-     * every fact when no argument is ground. The caller still matches each candidate.
+     * every fact when no argument is ground. The caller still matches each candidate (a bucket is
+     * chosen by hash and may hold facts with another value there).
      */
-    @SuppressWarnings("unchecked")
     Collection<Term> candidates(Term pattern) {
         if (byArg == null) {
-            return facts;
+            return all();
         }
-        Object best = null;
+        int best = Integer.MIN_VALUE;
         int bestSize = Integer.MAX_VALUE;
         List<Symbol> args = pattern.getArgs();
         for (int i = 0; i < arity; i++) {
@@ -161,19 +197,151 @@ final class FunctorIndex {
             if (!a.isGround()) {
                 continue;
             }
-            Object b = byArg[i].get(a);
-            if (b == null) {
+            int found = byArg[i].lookup(FactKey.argHash(a));
+            if (found == -1) {
                 return Collections.emptyList();
             }
-            int size = b instanceof Term ? 1 : ((Set<Term>) b).size();
-            if (size < bestSize) {
-                best = b;
-                bestSize = size;
+            if (found >= 0) {
+                return Collections.singletonList(terms[found]);
+            }
+            int n = byArg[i].bucket(found).live();
+            if (n < bestSize) {
+                best = i;
+                bestSize = n;
             }
         }
-        if (best == null) {
-            return facts;
+        if (best == Integer.MIN_VALUE) {
+            return all();
         }
-        return best instanceof Term ? Collections.singletonList((Term) best) : (Set<Term>) best;
+        return new Facts(byArg[best].bucket(byArg[best].lookup(FactKey.argHash(args.get(best)))), terms);
+    }
+
+    // ------------------------------------------------------------------ fact table
+
+    /** The slot holding these arguments, or -1. */
+    private int find(List<Symbol> args, int hash) {
+        int mask = words.length - 1;
+        for (int i = FactKey.home(hash, bits); ; i = (i + 1) & mask) {
+            long w = words[i];
+            if (w == 0) {
+                return -1;
+            }
+            if ((int) (w >>> 32) == hash && FactKey.matches(keys[i], args)) {
+                return i;
+            }
+        }
+    }
+
+    private void insert(int hash, int id, byte[] key) {
+        int mask = words.length - 1;
+        int i = FactKey.home(hash, bits);
+        while (words[i] != 0) {
+            i = (i + 1) & mask;
+        }
+        words[i] = ((long) hash << 32) | ((id + 1) & LOW);
+        keys[i] = key;
+    }
+
+    /** Backward-shift deletion (see {@link ArgIndex}): the table never fills with tombstones. */
+    private void delete(int hole) {
+        int mask = words.length - 1;
+        int j = hole;
+        while (true) {
+            j = (j + 1) & mask;
+            long w = words[j];
+            if (w == 0) {
+                break;
+            }
+            int home = FactKey.home((int) (w >>> 32), bits);
+            boolean stays = hole <= j ? (hole < home && home <= j) : (hole < home || home <= j);
+            if (!stays) {
+                words[hole] = w;
+                keys[hole] = keys[j];
+                hole = j;
+            }
+        }
+        words[hole] = 0;
+        keys[hole] = null;
+    }
+
+    private void growTable() {
+        long[] oldWords = words;
+        byte[][] oldKeys = keys;
+        bits++;
+        words = new long[1 << bits];
+        keys = new byte[1 << bits][];
+        for (int i = 0; i < oldWords.length; i++) {
+            long w = oldWords[i];
+            if (w != 0) {
+                insert((int) (w >>> 32), (int) w - 1, oldKeys[i]);
+            }
+        }
+    }
+
+    // ------------------------------------------------------------------ ids
+
+    private int newId() {
+        if (freeCount > 0) {
+            // the id freed last: its record is still in cache after a retract
+            return freeIds[--freeCount];
+        }
+        if (nextId == terms.length) {
+            terms = Arrays.copyOf(terms, nextId * 2);
+            rec = Arrays.copyOf(rec, nextId * 2 * stride);
+        }
+        return nextId++;
+    }
+
+    private void freeId(int id) {
+        if (freeCount == freeIds.length) {
+            freeIds = Arrays.copyOf(freeIds, freeCount * 2);
+        }
+        freeIds[freeCount++] = id;
+    }
+
+    /** The live facts of an id list, as terms; a view valid until the index changes. */
+    private static final class Facts extends AbstractCollection<Term> {
+        private final IdList ids;
+        private final Term[] terms;
+
+        Facts(IdList ids, Term[] terms) {
+            this.ids = ids;
+            this.terms = terms;
+        }
+
+        @Override
+        public int size() {
+            return ids.live();
+        }
+
+        @Override
+        public Iterator<Term> iterator() {
+            return new Iterator<>() {
+                private final int span = ids.span();
+                private int pos = skip(0);
+
+                private int skip(int from) {
+                    while (from < span && ids.at(from) < 0) {
+                        from++;
+                    }
+                    return from;
+                }
+
+                @Override
+                public boolean hasNext() {
+                    return pos < span;
+                }
+
+                @Override
+                public Term next() {
+                    if (pos >= span) {
+                        throw new NoSuchElementException();
+                    }
+                    Term t = terms[ids.at(pos)];
+                    pos = skip(pos + 1);
+                    return t;
+                }
+            };
+        }
     }
 }

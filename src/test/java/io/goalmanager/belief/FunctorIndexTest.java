@@ -1,0 +1,171 @@
+package io.goalmanager.belief;
+
+import io.goalmanager.fol.Predicate;
+import io.goalmanager.fol.Symbol;
+import io.goalmanager.fol.Term;
+import io.goalmanager.fol.Variable;
+import org.junit.jupiter.api.Test;
+
+import java.util.ArrayList;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Random;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+/**
+ * The fact index against a model (an insertion-ordered set of terms) under long random runs of
+ * asserts and retracts, with values chosen to collide: "Aa" and "BB" have the same Java hash, so
+ * argument buckets and the fact table hold facts that only the byte keys tell apart.
+ */
+class FunctorIndexTest {
+    private static final String[] VALUES = {"Aa", "BB", "a", "b", "c", "7", "'x y'", "f(Aa)", "f(BB)", "g(a,b)", "é", "日本"};
+
+    private static Symbol value(Random rnd) {
+        String v = VALUES[rnd.nextInt(VALUES.length)];
+        if (v.startsWith("f(")) {
+            return new Term("f", new Symbol(v.substring(2, v.length() - 1)));
+        }
+        if (v.startsWith("g(")) {
+            return new Term("g", new Symbol("a"), new Symbol("b"));
+        }
+        return new Symbol(v);
+    }
+
+    private static Term fact(Random rnd, int arity) {
+        List<Symbol> args = new ArrayList<>();
+        for (int i = 0; i < arity; i++) {
+            args.add(value(rnd));
+        }
+        return new Predicate("p", args);
+    }
+
+    /** A pattern with each argument bound (to a random value) or a fresh variable. */
+    private static Term pattern(Random rnd, int arity) {
+        List<Symbol> args = new ArrayList<>();
+        for (int i = 0; i < arity; i++) {
+            args.add(rnd.nextBoolean() ? value(rnd) : new Variable("?v" + i));
+        }
+        return new Predicate("p", args);
+    }
+
+    private static List<Term> expected(LinkedHashSet<Term> model, Term pattern) {
+        Pattern p = new Pattern(pattern);
+        Symbol[] values = new Symbol[p.slotCount()];
+        List<Term> out = new ArrayList<>();
+        for (Term t : model) {
+            if (p.match(t, values)) {
+                out.add(t);
+            }
+        }
+        return out;
+    }
+
+    private static List<Term> actual(FunctorIndex idx, Term pattern) {
+        Pattern p = new Pattern(pattern);
+        Symbol[] values = new Symbol[p.slotCount()];
+        List<Term> out = new ArrayList<>();
+        for (Term t : idx.candidates(pattern)) {
+            if (p.match(t, values)) {
+                out.add(t);
+            }
+        }
+        return out;
+    }
+
+    private static void check(FunctorIndex idx, LinkedHashSet<Term> model, Random rnd, int arity) {
+        assertThat(idx.size()).isEqualTo(model.size());
+        assertThat(new ArrayList<>(idx.all())).containsExactlyElementsOf(model);
+        for (int q = 0; q < 5; q++) {
+            Term pat = pattern(rnd, arity);
+            assertThat(actual(idx, pat)).as("candidates of %s", pat).containsExactlyElementsOf(expected(model, pat));
+            Term probe = fact(rnd, arity);
+            assertThat(idx.contains(probe)).as("contains %s", probe).isEqualTo(model.contains(probe));
+        }
+    }
+
+    private static void run(int arity, long seed) {
+        Random rnd = new Random(seed);
+        FunctorIndex idx = new FunctorIndex(arity);
+        LinkedHashSet<Term> model = new LinkedHashSet<>();
+        FunctorIndex snapshot = null;
+        List<Term> snapshotModel = null;
+        for (int step = 0; step < 20_000; step++) {
+            Term f = fact(rnd, arity);
+            if (rnd.nextInt(100) < 55) {
+                assertThat(idx.add(f)).as("add %s at step %d", f, step).isEqualTo(model.add(f));
+            } else {
+                assertThat(idx.remove(f)).as("remove %s at step %d", f, step).isEqualTo(model.remove(f));
+            }
+            if (step % 97 == 0) {
+                check(idx, model, rnd, arity);
+            }
+            if (step % 1_000 == 500) {
+                // a clone is independent: later changes to the original do not show in it
+                snapshot = idx.cloneIndex();
+                snapshotModel = new ArrayList<>(model);
+            }
+        }
+        check(idx, model, rnd, arity);
+        assertThat(snapshot).isNotNull();
+        assertThat(new ArrayList<>(snapshot.all())).containsExactlyElementsOf(snapshotModel);
+    }
+
+    @Test
+    void unaryFactsMatchTheModel() {
+        run(1, 1);
+    }
+
+    @Test
+    void binaryFactsMatchTheModel() {
+        run(2, 2);
+        run(2, 3);
+    }
+
+    @Test
+    void ternaryFactsMatchTheModel() {
+        run(3, 4);
+    }
+
+    @Test
+    void growingAndShrinkingKeepsOrderAndIndexes() {
+        FunctorIndex idx = new FunctorIndex(2);
+        LinkedHashSet<Term> model = new LinkedHashSet<>();
+        for (int round = 0; round < 3; round++) {
+            for (int i = 0; i < 5_000; i++) {
+                Term f = new Predicate("at", new Symbol("obj" + i), new Symbol("room" + (i % 7)));
+                assertThat(idx.add(f)).isEqualTo(model.add(f));
+            }
+            for (int i = 0; i < 5_000; i += 1 + (round % 2)) {
+                Term f = new Predicate("at", new Symbol("obj" + i), new Symbol("room" + (i % 7)));
+                assertThat(idx.remove(f)).isEqualTo(model.remove(f));
+            }
+            assertThat(new ArrayList<>(idx.all())).containsExactlyElementsOf(model);
+            Term room3 = new Predicate("at", new Variable("?o"), new Symbol("room3"));
+            assertThat(actual(idx, room3)).containsExactlyElementsOf(expected(model, room3));
+            Term obj1 = new Predicate("at", new Symbol("obj1"), new Variable("?r"));
+            assertThat(actual(idx, obj1)).containsExactlyElementsOf(expected(model, obj1));
+        }
+        assertThat(idx.size()).isEqualTo(model.size());
+    }
+
+    @Test
+    void byteKeysTellCollidingFactsApart() {
+        Term aa = new Predicate("p", new Symbol("Aa"), new Symbol("x"));
+        Term bb = new Predicate("p", new Symbol("BB"), new Symbol("x"));
+        assertThat(aa.hashCode()).isEqualTo(bb.hashCode());
+        assertThat(FactKey.matches(FactKey.encode(aa.getArgs()), bb.getArgs())).isFalse();
+        assertThat(FactKey.matches(FactKey.encode(aa.getArgs()), aa.getArgs())).isTrue();
+        // a compound argument is not the same as a symbol with the same text
+        Term compound = new Predicate("p", new Term("f", new Symbol("a")), new Symbol("x"));
+        Term text = new Predicate("p", new Symbol("f(a)"), new Symbol("x"));
+        assertThat(FactKey.matches(FactKey.encode(compound.getArgs()), text.getArgs())).isFalse();
+        FunctorIndex idx = new FunctorIndex(2);
+        assertThat(idx.add(aa)).isTrue();
+        assertThat(idx.contains(bb)).isFalse();
+        assertThat(idx.add(bb)).isTrue();
+        assertThat(idx.remove(aa)).isTrue();
+        assertThat(idx.contains(bb)).isTrue();
+        assertThat(idx.contains(aa)).isFalse();
+    }
+}
