@@ -16,9 +16,10 @@ import java.util.concurrent.atomic.AtomicInteger;
  * The ground facts of one functor, in assertion order, indexed by the value of every argument
  * position (so a query with any bound argument reads one bucket instead of every fact).
  *
- * <p>Laid out for few memory accesses per change, since at 100,000 facts almost every access is a
- * cache miss (about 150 ns on the machines this runs on) and a chain of dependent misses is what
- * made a hash set of terms grow 4-8x from 1,000 to 100,000 facts:
+ * <p>Laid out for few memory accesses per change: at 100,000 facts almost every access is a cache
+ * miss (70-200 ns on the 2-core machines this is measured on, once the working set passes a few
+ * MB), and a chain of dependent misses is what makes a plain hash set of terms 3-4x slower at
+ * 100,000 facts than at 1,000:
  * <ul>
  *   <li>Each fact gets a small int id. The fact table is open addressing over {@code long} words
  *       ({@code hash << 32 | id + 1}) with the fact's {@link FactKey} bytes in a parallel array:

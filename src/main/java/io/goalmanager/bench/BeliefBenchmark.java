@@ -73,6 +73,7 @@ final class BeliefBenchmark implements Bench.Benchmark {
             for (int n : sizes) {
                 Map<String, Double> one = new LinkedHashMap<>();
                 benchBelief(n, silent, one);
+                benchHashSet(n, silent, one);
                 one.forEach((k, v) -> byRound.computeIfAbsent(k, x -> new ArrayList<>()).add(v));
             }
         }
@@ -95,6 +96,14 @@ final class BeliefBenchmark implements Bench.Benchmark {
             if (small != null && big != null) {
                 report.line("belief." + op + ".growth_1k_to_100k", big / small, "x");
             }
+        }
+        Double setSmall = figures.get("baseline.hashset_remove_add.1000");
+        Double setBig = figures.get("baseline.hashset_remove_add.100000");
+        Double small = figures.get("belief.retract_assert.1000");
+        Double big = figures.get("belief.retract_assert.100000");
+        if (setSmall != null && setBig != null && small != null && big != null) {
+            report.line("baseline.hashset_remove_add.growth_1k_to_100k", setBig / setSmall, "x");
+            report.line("belief.retract_assert.growth_vs_hashset_growth", (big / small) / (setBig / setSmall), "");
         }
         for (String key : new ArrayList<>(figures.keySet())) {
             if (!key.startsWith("raw.")) {
@@ -194,6 +203,26 @@ final class BeliefBenchmark implements Bench.Benchmark {
             c.close();
         }));
         b.close();
+    }
+
+    // ------------------------------------------------------------------ memory baseline
+
+    /**
+     * The machine's own growth: a {@code java.util.HashSet} of the same terms doing the same
+     * remove+add. It does less than the belief (no argument indexes, no order, no lock), so its
+     * absolute figure is lower; what it shows is how much slower a random hash lookup gets once
+     * the structure no longer fits in the CPU caches.
+     */
+    private void benchHashSet(int n, Report report, Map<String, Double> figures) {
+        java.util.HashSet<Term> set = new java.util.HashSet<>(data(n));
+        int objs = objects(n);
+        Random rnd = new Random(42);
+        put(report, figures, "baseline.hashset_remove_add." + n, measure(() -> {
+            int i = rnd.nextInt(objs);
+            set.remove(at(i));
+            set.add(at(i));
+        }));
+        check(set.size() == n, "hash set size");
     }
 
     // ------------------------------------------------------------------ raw tuProlog
