@@ -21,9 +21,8 @@ import java.util.concurrent.atomic.AtomicInteger;
  * MB), and a chain of dependent misses is what makes a plain hash set of terms 3-4x slower at
  * 100,000 facts than at 1,000:
  * <ul>
- *   <li>Each fact gets a small int id. The fact table is open addressing over {@code long} words
- *       ({@code hash << 32 | id + 1}) with the fact's {@link FactKey} bytes in a parallel array:
- *       finding a fact reads a word and one byte array, never the stored term.</li>
+ *   <li>Each fact gets a small int id. The {@link FactTable} finds it by content, in one slot
+ *       that holds its hash, id and (mostly) its whole {@link FactKey}: never the stored term.</li>
  *   <li>{@code rec[id * stride]} holds the fact's position in the assertion-order list and in each
  *       argument bucket, so removing it writes those slots directly.</li>
  *   <li>Argument indexes are keyed by value hash ({@link ArgIndex}), their buckets and the
@@ -36,15 +35,11 @@ import java.util.concurrent.atomic.AtomicInteger;
  * change an index (no compaction on read).
  */
 final class FunctorIndex {
-    private static final long LOW = 0xFFFFFFFFL;
     private final int arity;
     /** Ints per fact in {@link #rec}: its position in {@link #order}, then one per indexed argument. */
     private final int stride;
 
-    // the fact table: open addressing, linear probing, at most half full
-    private long[] words;
-    private byte[][] keys;
-    private int bits;
+    private final FactTable table;
 
     // per fact id
     private Term[] terms;
@@ -68,9 +63,7 @@ final class FunctorIndex {
                 byArg[i] = new ArgIndex();
             }
         }
-        this.bits = 3;
-        this.words = new long[1 << bits];
-        this.keys = new byte[1 << bits][];
+        this.table = new FactTable();
         this.terms = new Term[4];
         this.rec = new int[4 * stride];
         this.freeIds = new int[4];
@@ -80,9 +73,7 @@ final class FunctorIndex {
     private FunctorIndex(FunctorIndex from) {
         this.arity = from.arity;
         this.stride = from.stride;
-        this.words = from.words.clone();
-        this.keys = from.keys.clone();
-        this.bits = from.bits;
+        this.table = new FactTable(from.table);
         this.terms = from.terms.clone();
         this.rec = from.rec.clone();
         this.freeIds = from.freeIds.clone();
@@ -123,7 +114,7 @@ final class FunctorIndex {
 
     boolean contains(Term fact) {
         List<Symbol> args = fact.getArgs();
-        return find(args, FactKey.hash(args)) >= 0;
+        return table.find(args, FactKey.hash(args)) >= 0;
     }
 
     /** Every fact, in assertion order. */
@@ -135,13 +126,11 @@ final class FunctorIndex {
     boolean add(Term fact) {
         List<Symbol> args = fact.getArgs();
         int hash = FactKey.hash(args);
-        if (find(args, hash) >= 0) {
+        int id = newId();
+        if (table.add(args, hash, FactKey.encode(args), id) >= 0) {
+            freeId(id);
             return false;
         }
-        if ((size + 1) * 2 > words.length) {
-            growTable();
-        }
-        int id = newId();
         terms[id] = fact;
         int base = id * stride;
         rec[base] = order.add(id);
@@ -150,7 +139,6 @@ final class FunctorIndex {
                 byArg[i].add(FactKey.argHash(args.get(i)), id, rec, stride, 1 + i);
             }
         }
-        insert(hash, id, FactKey.encode(args));
         size++;
         return true;
     }
@@ -158,13 +146,10 @@ final class FunctorIndex {
     /** Removes a canonical ground fact; false when it was not there. */
     boolean remove(Term fact) {
         List<Symbol> args = fact.getArgs();
-        int hash = FactKey.hash(args);
-        int slot = find(args, hash);
-        if (slot < 0) {
+        int id = table.remove(args, FactKey.hash(args));
+        if (id < 0) {
             return false;
         }
-        int id = (int) words[slot] - 1;
-        delete(slot);
         int base = id * stride;
         order.remove(rec[base]);
         if (order.sparse()) {
@@ -215,68 +200,6 @@ final class FunctorIndex {
             return all();
         }
         return new Facts(byArg[best].bucket(byArg[best].lookup(FactKey.argHash(args.get(best)))), terms);
-    }
-
-    // ------------------------------------------------------------------ fact table
-
-    /** The slot holding these arguments, or -1. */
-    private int find(List<Symbol> args, int hash) {
-        int mask = words.length - 1;
-        for (int i = FactKey.home(hash, bits); ; i = (i + 1) & mask) {
-            long w = words[i];
-            if (w == 0) {
-                return -1;
-            }
-            if ((int) (w >>> 32) == hash && FactKey.matches(keys[i], args)) {
-                return i;
-            }
-        }
-    }
-
-    private void insert(int hash, int id, byte[] key) {
-        int mask = words.length - 1;
-        int i = FactKey.home(hash, bits);
-        while (words[i] != 0) {
-            i = (i + 1) & mask;
-        }
-        words[i] = ((long) hash << 32) | ((id + 1) & LOW);
-        keys[i] = key;
-    }
-
-    /** Backward-shift deletion (see {@link ArgIndex}): the table never fills with tombstones. */
-    private void delete(int hole) {
-        int mask = words.length - 1;
-        int j = hole;
-        while (true) {
-            j = (j + 1) & mask;
-            long w = words[j];
-            if (w == 0) {
-                break;
-            }
-            int home = FactKey.home((int) (w >>> 32), bits);
-            boolean stays = hole <= j ? (hole < home && home <= j) : (hole < home || home <= j);
-            if (!stays) {
-                words[hole] = w;
-                keys[hole] = keys[j];
-                hole = j;
-            }
-        }
-        words[hole] = 0;
-        keys[hole] = null;
-    }
-
-    private void growTable() {
-        long[] oldWords = words;
-        byte[][] oldKeys = keys;
-        bits++;
-        words = new long[1 << bits];
-        keys = new byte[1 << bits][];
-        for (int i = 0; i < oldWords.length; i++) {
-            long w = oldWords[i];
-            if (w != 0) {
-                insert((int) (w >>> 32), (int) w - 1, oldKeys[i]);
-            }
-        }
     }
 
     // ------------------------------------------------------------------ ids

@@ -161,6 +161,19 @@ class FunctorIndexTest {
         Term text = new Predicate("p", new Symbol("f(a)"), new Symbol("x"));
         assertThat(FactKey.matches(FactKey.encode(compound.getArgs()), text.getArgs())).isFalse();
         FunctorIndex idx = new FunctorIndex(2);
+        // keys too long to sit in the table's slot (more than 23 bytes) are compared whole
+        Term longAa = new Predicate("p", new Symbol("AaAaAaAaAaAaAaAaAaAaAaAa"), new Symbol("x"));
+        Term longBb = new Predicate("p", new Symbol("BBBBBBBBBBBBBBBBBBBBBBBB"), new Symbol("x"));
+        assertThat(longAa.hashCode()).isEqualTo(longBb.hashCode());
+        assertThat(FactKey.encode(longAa.getArgs()).length).isGreaterThan(23);
+        assertThat(idx.add(longAa)).isTrue();
+        assertThat(idx.contains(longBb)).isFalse();
+        assertThat(idx.add(longBb)).isTrue();
+        assertThat(idx.add(longAa)).isFalse();
+        assertThat(idx.remove(longAa)).isTrue();
+        assertThat(idx.contains(longBb)).isTrue();
+        assertThat(idx.remove(longBb)).isTrue();
+        assertThat(idx.size()).isZero();
         assertThat(idx.add(aa)).isTrue();
         assertThat(idx.contains(bb)).isFalse();
         assertThat(idx.add(bb)).isTrue();
