@@ -147,9 +147,7 @@ final class ArgIndex {
                 break;
             }
             int home = FactKey.home((int) (w >>> 32), bits);
-            // the entry at j may move back to the hole unless its home lies cyclically in (hole, j]
-            boolean stays = hole <= j ? (hole < home && home <= j) : (hole < home || home <= j);
-            if (!stays) {
+            if (!FactKey.staysPast(hole, home, j)) {
                 words[hole] = w;
                 hole = j;
             }

@@ -11,8 +11,8 @@ import java.util.List;
  *
  * <p>Why bytes: checking that a stored fact equals a probe by {@link Term#equals} walks the stored
  * term, its argument list, each argument, its name and the name's characters, five objects that
- * are all out of cache once a belief holds 100,000 facts. One byte array is one object, so the
- * check costs one memory access instead of five in a row.
+ * are all out of cache once a belief holds 100,000 facts. A short key fits in the fact table's
+ * slot ({@link FactTable}), so the check costs no memory access beyond the slot itself.
  *
  * <p>The encoding is injective: each argument is a tag ({@code S} symbol, {@code Y} typed symbol,
  * {@code T} compound), its name's length in characters, its characters (one byte below 0x80, two
@@ -46,6 +46,15 @@ final class FactKey {
     /** The table slot for a hash in a table of {@code 1 << bits} slots (Fibonacci hashing). */
     static int home(int hash, int bits) {
         return (hash * 0x9E3779B1) >>> (32 - bits);
+    }
+
+    /**
+     * For backward-shift deletion in a linear-probing table: true when an entry at slot {@code j}
+     * whose home is {@code home} must stay, because its home lies cyclically in {@code (hole, j]}
+     * (moving it to the hole would put it before its home).
+     */
+    static boolean staysPast(int hole, int home, int j) {
+        return hole <= j ? (hole < home && home <= j) : (hole < home || home <= j);
     }
 
     // ------------------------------------------------------------------ encoding

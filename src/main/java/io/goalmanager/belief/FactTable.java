@@ -148,9 +148,7 @@ final class FactTable {
                 break;
             }
             int home = FactKey.home((int) (w >>> 32), bits);
-            // the entry at j may move back to the hole unless its home lies cyclically in (hole, j]
-            boolean stays = hole <= j ? (hole < home && home <= j) : (hole < home || home <= j);
-            if (!stays) {
+            if (!FactKey.staysPast(hole, home, j)) {
                 System.arraycopy(slots, j * W, slots, hole * W, W);
                 if (overflow != null) {
                     overflow[hole] = overflow[j];

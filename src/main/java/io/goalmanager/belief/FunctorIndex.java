@@ -48,7 +48,6 @@ final class FunctorIndex {
     private int freeCount;
     private int nextId;
 
-    private int size;
     private final IdList order;
     /** Per argument position; null below arity 2 (the fact table and order suffice). */
     private final ArgIndex[] byArg;
@@ -79,7 +78,6 @@ final class FunctorIndex {
         this.freeIds = from.freeIds.clone();
         this.freeCount = from.freeCount;
         this.nextId = from.nextId;
-        this.size = from.size;
         this.order = new IdList(from.order);
         this.byArg = from.byArg == null ? null : new ArgIndex[arity];
         if (byArg != null) {
@@ -109,7 +107,7 @@ final class FunctorIndex {
     }
 
     int size() {
-        return size;
+        return table.size();
     }
 
     boolean contains(Term fact) {
@@ -139,7 +137,6 @@ final class FunctorIndex {
                 byArg[i].add(FactKey.argHash(args.get(i)), id, rec, stride, 1 + i);
             }
         }
-        size++;
         return true;
     }
 
@@ -162,7 +159,6 @@ final class FunctorIndex {
         }
         terms[id] = null;
         freeId(id);
-        size--;
         return true;
     }
 
