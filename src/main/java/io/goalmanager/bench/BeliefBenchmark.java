@@ -47,7 +47,7 @@ final class BeliefBenchmark implements Bench.Benchmark {
     private final Map<Integer, Integer> solutionsMany = new LinkedHashMap<>();
 
     BeliefBenchmark() {
-        this(Double.parseDouble(System.getProperty("bench.budget", "0.6")));
+        this(Double.parseDouble(System.getProperty("bench.budget", "0.4")));
     }
 
     BeliefBenchmark(double budgetSeconds) {
@@ -59,7 +59,7 @@ final class BeliefBenchmark implements Bench.Benchmark {
         report.note("belief: PrologBelief vs raw tuProlog 3.3.0; medians in us per operation");
         Map<String, Double> figures = new LinkedHashMap<>();
         int[] sizes = sizes();
-        int rounds = Integer.getInteger("bench.rounds", 3);
+        int rounds = Integer.getInteger("bench.rounds", 5);
         // A silent pass first: the JIT has compiled the belief and tuProlog before anything counts
         // (without it, the first size's Prolog figures measure the interpreter on a busy 2-core box).
         BeliefBenchmark warmUp = new BeliefBenchmark(budget / 2);
