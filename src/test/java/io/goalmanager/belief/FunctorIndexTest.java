@@ -150,6 +150,32 @@ class FunctorIndexTest {
     }
 
     @Test
+    void longKeysSurviveTheTableGrowingAndShifting() {
+        // short and long keys mixed: the long ones move with their slots when the table grows
+        // and when a deletion shifts a run back
+        FunctorIndex idx = new FunctorIndex(2);
+        LinkedHashSet<Term> model = new LinkedHashSet<>();
+        for (int i = 0; i < 600; i++) {
+            String name = i % 2 == 0 ? "o" + i : "a_rather_long_object_name_" + i;
+            Term f = new Predicate("at", new Symbol(name), new Symbol("room" + (i % 5)));
+            assertThat(idx.add(f)).isTrue();
+            model.add(f);
+        }
+        for (int i = 0; i < 600; i += 3) {
+            String name = i % 2 == 0 ? "o" + i : "a_rather_long_object_name_" + i;
+            Term f = new Predicate("at", new Symbol(name), new Symbol("room" + (i % 5)));
+            assertThat(idx.remove(f)).isTrue();
+            model.remove(f);
+        }
+        for (Term f : model) {
+            assertThat(idx.contains(f)).as("contains %s", f).isTrue();
+        }
+        assertThat(idx.contains(new Predicate("at", new Symbol("a_rather_long_object_name_3"), new Symbol("room3")))).isFalse();
+        assertThat(new ArrayList<>(idx.all())).containsExactlyElementsOf(model);
+        assertThat(new ArrayList<>(idx.cloneIndex().all())).containsExactlyElementsOf(model);
+    }
+
+    @Test
     void byteKeysTellCollidingFactsApart() {
         Term aa = new Predicate("p", new Symbol("Aa"), new Symbol("x"));
         Term bb = new Predicate("p", new Symbol("BB"), new Symbol("x"));
