@@ -73,18 +73,6 @@ final class FactKey {
         return out;
     }
 
-    /** True when {@code key} is the key of these arguments, without building the probe's key. */
-    static boolean matches(byte[] key, List<Symbol> args) {
-        int at = 0;
-        for (int i = 0; i < args.size(); i++) {
-            at = compare(args.get(i), key, at);
-            if (at < 0) {
-                return false;
-            }
-        }
-        return at == key.length;
-    }
-
     private static int length(Symbol s) {
         if (s instanceof Term) {
             Term t = (Term) s;
@@ -120,46 +108,6 @@ final class FactKey {
         return writeText(s.getName(), out, at);
     }
 
-    /** Compares one argument against the key from {@code at}: the offset after it, or -1 on a difference. */
-    private static int compare(Symbol s, byte[] key, int at) {
-        if (at >= key.length) {
-            return -1;
-        }
-        if (s instanceof Term) {
-            Term t = (Term) s;
-            if (key[at++] != COMPOUND) {
-                return -1;
-            }
-            at = compareText(t.getName(), key, at);
-            if (at < 0) {
-                return -1;
-            }
-            long arity = readVarint(key, at);
-            if (arity < 0 || (int) (arity >>> 32) != t.size()) {
-                return -1;
-            }
-            at = (int) arity;
-            for (Symbol a : t.getArgs()) {
-                at = compare(a, key, at);
-                if (at < 0) {
-                    return -1;
-                }
-            }
-            return at;
-        }
-        if (s.hasType()) {
-            if (key[at++] != TYPED) {
-                return -1;
-            }
-            at = compareText(s.getName(), key, at);
-            return at < 0 ? -1 : compareText(s.getType(), key, at);
-        }
-        if (key[at++] != SYMBOL) {
-            return -1;
-        }
-        return compareText(s.getName(), key, at);
-    }
-
     // ------------------------------------------------------------------ text
 
     private static int textLength(String s) {
@@ -189,34 +137,6 @@ final class FactKey {
         return at;
     }
 
-    private static int compareText(String s, byte[] key, int at) {
-        long len = readVarint(key, at);
-        if (len < 0 || (int) (len >>> 32) != s.length()) {
-            return -1;
-        }
-        at = (int) len;
-        for (int i = 0; i < s.length(); i++) {
-            char c = s.charAt(i);
-            if (c < 0x80) {
-                if (at >= key.length || key[at++] != (byte) c) {
-                    return -1;
-                }
-            } else if (c < 0x800) {
-                if (at + 1 >= key.length
-                        || key[at++] != (byte) (0xC0 | (c >> 6))
-                        || key[at++] != (byte) (0x80 | (c & 0x3F))) {
-                    return -1;
-                }
-            } else if (at + 2 >= key.length
-                    || key[at++] != (byte) (0xE0 | (c >> 12))
-                    || key[at++] != (byte) (0x80 | ((c >> 6) & 0x3F))
-                    || key[at++] != (byte) (0x80 | (c & 0x3F))) {
-                return -1;
-            }
-        }
-        return at;
-    }
-
     private static int varintLength(int v) {
         int n = 1;
         while ((v >>>= 7) != 0) {
@@ -232,21 +152,5 @@ final class FactKey {
         }
         out[at++] = (byte) v;
         return at;
-    }
-
-    /** Reads a varint: {@code value << 32 | offset after it}, or -1 past the end of the key. */
-    private static long readVarint(byte[] key, int at) {
-        int v = 0;
-        for (int shift = 0; shift < 35; shift += 7) {
-            if (at >= key.length) {
-                return -1;
-            }
-            byte b = key[at++];
-            v |= (b & 0x7F) << shift;
-            if (b >= 0) {
-                return ((long) v << 32) | at;
-            }
-        }
-        return -1;
     }
 }

@@ -171,8 +171,7 @@ final class FunctorIndex {
         if (byArg == null) {
             return all();
         }
-        int best = Integer.MIN_VALUE;
-        int bestSize = Integer.MAX_VALUE;
+        IdList best = null;
         List<Symbol> args = pattern.getArgs();
         for (int i = 0; i < arity; i++) {
             Symbol a = args.get(i);
@@ -186,16 +185,12 @@ final class FunctorIndex {
             if (found >= 0) {
                 return Collections.singletonList(terms[found]);
             }
-            int n = byArg[i].bucket(found).live();
-            if (n < bestSize) {
-                best = i;
-                bestSize = n;
+            IdList bucket = byArg[i].bucket(found);
+            if (best == null || bucket.live() < best.live()) {
+                best = bucket;
             }
         }
-        if (best == Integer.MIN_VALUE) {
-            return all();
-        }
-        return new Facts(byArg[best].bucket(byArg[best].lookup(FactKey.argHash(args.get(best)))), terms);
+        return best == null ? all() : new Facts(best, terms);
     }
 
     // ------------------------------------------------------------------ ids

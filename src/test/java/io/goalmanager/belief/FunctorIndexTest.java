@@ -180,12 +180,12 @@ class FunctorIndexTest {
         Term aa = new Predicate("p", new Symbol("Aa"), new Symbol("x"));
         Term bb = new Predicate("p", new Symbol("BB"), new Symbol("x"));
         assertThat(aa.hashCode()).isEqualTo(bb.hashCode());
-        assertThat(FactKey.matches(FactKey.encode(aa.getArgs()), bb.getArgs())).isFalse();
-        assertThat(FactKey.matches(FactKey.encode(aa.getArgs()), aa.getArgs())).isTrue();
+        assertThat(FactKey.encode(aa.getArgs())).isNotEqualTo(FactKey.encode(bb.getArgs()));
+        assertThat(FactKey.encode(aa.getArgs())).isEqualTo(FactKey.encode(new Predicate("p", new Symbol("Aa"), new Symbol("x")).getArgs()));
         // a compound argument is not the same as a symbol with the same text
         Term compound = new Predicate("p", new Term("f", new Symbol("a")), new Symbol("x"));
         Term text = new Predicate("p", new Symbol("f(a)"), new Symbol("x"));
-        assertThat(FactKey.matches(FactKey.encode(compound.getArgs()), text.getArgs())).isFalse();
+        assertThat(FactKey.encode(compound.getArgs())).isNotEqualTo(FactKey.encode(text.getArgs()));
         FunctorIndex idx = new FunctorIndex(2);
         // keys too long to sit in the table's slot (more than 23 bytes) are compared whole
         Term longAa = new Predicate("p", new Symbol("AaAaAaAaAaAaAaAaAaAaAaAa"), new Symbol("x"));
