@@ -21,6 +21,30 @@
     <main.class>io.goalmanager.cli.Main</main.class>
   </properties>
 
+  <!-- What a user of the library gets (see docs/embedding.md):
+       * compile: what every Goal Manager needs - the ASL parser (ANTLR), the belief (tuProlog), the
+         logging API (log4j-api), JSON (Jackson, for the HTTP/JSON API), the command-line options
+         (picocli, also behind GoalManagerImpl.fromArgs).
+       * optional: what one feature needs; a user who wants the feature declares the dependency.
+         Without it the feature fails with a message naming the dependency (OptionalFeature).
+         The command line's jar (classifier "all", target/goal-manager.jar) holds all of them.
+       Adding a dependency (e.g. Jetty, gRPC/protobuf): put it in <dependencies> below, versions in
+       <properties>. When the dependencyConvergence check of the enforcer (in <build>) fails, pin the
+       version that wins in <dependencyManagement> (a line per artifact, with the reason) rather
+       than excluding: exclusions belong only to jars that bundle or duplicate classes. -->
+  <dependencyManagement>
+    <dependencies>
+      <!-- Whole families that must move together: each BOM pins every module of its family. -->
+      <dependency>
+        <groupId>org.junit</groupId>
+        <artifactId>junit-bom</artifactId>
+        <version>${junit.version}</version>
+        <type>pom</type>
+        <scope>import</scope>
+      </dependency>
+    </dependencies>
+  </dependencyManagement>
+
   <dependencies>
     <dependency>
       <groupId>org.antlr</groupId>
@@ -38,11 +62,6 @@
       <version>${log4j.version}</version>
     </dependency>
     <dependency>
-      <groupId>org.apache.logging.log4j</groupId>
-      <artifactId>log4j-core</artifactId>
-      <version>${log4j.version}</version>
-    </dependency>
-    <dependency>
       <groupId>com.fasterxml.jackson.core</groupId>
       <artifactId>jackson-databind</artifactId>
       <version>${jackson.version}</version>
@@ -52,19 +71,33 @@
       <artifactId>picocli</artifactId>
       <version>4.7.7</version>
     </dependency>
+
+    <!-- The logging implementation: the command line's (with src/main/cli/log4j2.xml, in the
+         "all" jar only); a library user brings their own. Runtime: no code here compiles against it. -->
+    <dependency>
+      <groupId>org.apache.logging.log4j</groupId>
+      <artifactId>log4j-core</artifactId>
+      <version>${log4j.version}</version>
+      <scope>runtime</scope>
+      <optional>true</optional>
+    </dependency>
+    <!-- The editor (io.goalmanager.editor, -editor). -->
     <dependency>
       <groupId>com.fifesoft</groupId>
       <artifactId>rsyntaxtextarea</artifactId>
       <version>3.6.0</version>
+      <optional>true</optional>
     </dependency>
     <!-- The planner (io.goalmanager.planner). Its jar is a fat jar that also holds log4j 2.11,
          json-simple, JUnit 4 and hamcrest classes and a log4j2.xml: declared after log4j so that
          2.26.1 comes first on the class path, its transitive copies excluded, and only its own
-         classes shaded into goal-manager.jar (see the shade filter below). -->
+         classes shaded into the "all" jar (see the shade filter below). docs/embedding.md says
+         what a library user who wants the planner adds. -->
     <dependency>
       <groupId>com.github.pellierd</groupId>
       <artifactId>pddl4j</artifactId>
       <version>3.8.3</version>
+      <optional>true</optional>
       <exclusions>
         <exclusion>
           <groupId>org.apache.logging.log4j</groupId>
@@ -76,11 +109,23 @@
         </exclusion>
       </exclusions>
     </dependency>
+    <!-- The JUnit 5 kit for script tests (io.goalmanager.testing): its extension and dynamic tests.
+         Users have JUnit in their own test scope; TestGoalManager and the assertions need nothing. -->
+    <dependency>
+      <groupId>org.junit.jupiter</groupId>
+      <artifactId>junit-jupiter-api</artifactId>
+      <optional>true</optional>
+    </dependency>
 
     <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
-      <version>${junit.version}</version>
+      <scope>test</scope>
+    </dependency>
+    <!-- runs test classes from tests (the JUnit kit's own tests) -->
+    <dependency>
+      <groupId>org.junit.platform</groupId>
+      <artifactId>junit-platform-launcher</artifactId>
       <scope>test</scope>
     </dependency>
     <dependency>
@@ -92,8 +137,41 @@
   </dependencies>
 
   <build>
-    <finalName>goal-manager</finalName>
+    <testResources>
+      <testResource>
+        <directory>src/test/resources</directory>
+      </testResource>
+      <!-- the command line's log4j2.xml, for tests that start the command line in a child JVM -->
+      <testResource>
+        <directory>src/main/cli</directory>
+      </testResource>
+    </testResources>
     <plugins>
+      <!-- Checked on every build (validate): one version of each dependency in the whole tree,
+           a Java and a Maven that can build this. See the note above <dependencyManagement>. -->
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-enforcer-plugin</artifactId>
+        <version>3.6.2</version>
+        <executions>
+          <execution>
+            <id>enforce</id>
+            <goals><goal>enforce</goal></goals>
+            <configuration>
+              <rules>
+                <dependencyConvergence/>
+                <banDuplicatePomDependencyVersions/>
+                <requireJavaVersion>
+                  <version>[17,)</version>
+                </requireJavaVersion>
+                <requireMavenVersion>
+                  <version>[3.6.3,)</version>
+                </requireMavenVersion>
+              </rules>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
       <plugin>
         <groupId>org.antlr</groupId>
         <artifactId>antlr4-maven-plugin</artifactId>
@@ -108,6 +186,11 @@
             <goals><goal>antlr4</goal></goals>
           </execution>
         </executions>
+      </plugin>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-resources-plugin</artifactId>
+        <version>3.3.1</version>
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
@@ -128,20 +211,71 @@
         <configuration>
           <trimStackTrace>true</trimStackTrace>
           <argLine>-Xss8m</argLine>
+          <systemPropertyVariables>
+            <!-- what LibraryArtifactTest builds and installs: this project's version -->
+            <goalmanager.version>${project.version}</goalmanager.version>
+          </systemPropertyVariables>
         </configuration>
       </plugin>
+      <!-- The library: target/goal-manager-VERSION.jar, this project's classes only. -->
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-jar-plugin</artifactId>
         <version>3.4.2</version>
         <configuration>
           <archive>
-            <manifest>
-              <mainClass>${main.class}</mainClass>
-            </manifest>
+            <manifestEntries>
+              <Implementation-Title>${project.name}</Implementation-Title>
+              <Implementation-Version>${project.version}</Implementation-Version>
+              <Automatic-Module-Name>io.goalmanager</Automatic-Module-Name>
+            </manifestEntries>
           </archive>
         </configuration>
       </plugin>
+      <!-- -sources and -javadoc jars (skip them with -Dmaven.source.skip -Dmaven.javadoc.skip, as
+           bin/goal-manager does when it only needs the command line). -->
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-source-plugin</artifactId>
+        <version>3.3.1</version>
+        <executions>
+          <execution>
+            <id>attach-sources</id>
+            <goals><goal>jar-no-fork</goal></goals>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-javadoc-plugin</artifactId>
+        <version>3.11.2</version>
+        <configuration>
+          <release>17</release>
+          <quiet>true</quiet>
+          <!-- broken references, HTML and syntax are errors; a public member without a comment is not -->
+          <doclint>all,-missing</doclint>
+          <failOnWarnings>false</failOnWarnings>
+          <links>
+            <link>https://docs.oracle.com/en/java/javase/17/docs/api/</link>
+          </links>
+          <detectOfflineLinks>false</detectOfflineLinks>
+          <offline>true</offline>
+        </configuration>
+        <executions>
+          <execution>
+            <id>attach-javadocs</id>
+            <goals><goal>jar</goal></goals>
+          </execution>
+        </executions>
+      </plugin>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-install-plugin</artifactId>
+        <version>3.1.4</version>
+      </plugin>
+      <!-- The command line's self-contained jar: attached with classifier "all"
+           (goal-manager-VERSION-all.jar in a repository) and written as target/goal-manager.jar,
+           which bin/goal-manager, bin/bench and `java -jar` use. -->
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-shade-plugin</artifactId>
@@ -151,7 +285,18 @@
             <phase>package</phase>
             <goals><goal>shade</goal></goals>
             <configuration>
+              <shadedArtifactAttached>true</shadedArtifactAttached>
+              <shadedClassifierName>all</shadedClassifierName>
+              <finalName>goal-manager</finalName>
               <createDependencyReducedPom>false</createDependencyReducedPom>
+              <artifactSet>
+                <!-- the JUnit kit is for tests: the command line needs no JUnit -->
+                <excludes>
+                  <exclude>org.junit.*:*</exclude>
+                  <exclude>org.opentest4j:*</exclude>
+                  <exclude>org.apiguardian:*</exclude>
+                </excludes>
+              </artifactSet>
               <filters>
                 <filter>
                   <!-- only PDDL4J's own classes (and json-simple, which it uses): its bundled
@@ -166,6 +311,8 @@
                 <filter>
                   <artifact>*:*</artifact>
                   <excludes>
+                    <exclude>META-INF/MANIFEST.MF</exclude>
+                    <exclude>META-INF/DEPENDENCIES</exclude>
                     <exclude>META-INF/*.SF</exclude>
                     <exclude>META-INF/*.DSA</exclude>
                     <exclude>META-INF/*.RSA</exclude>
@@ -183,6 +330,13 @@
                   </manifestEntries>
                 </transformer>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ServicesResourceTransformer"/>
+                <transformer implementation="org.apache.maven.plugins.shade.resource.ApacheLicenseResourceTransformer"/>
+                <transformer implementation="org.apache.maven.plugins.shade.resource.ApacheNoticeResourceTransformer"/>
+                <!-- the command line's logging configuration: only in this jar, never in the library -->
+                <transformer implementation="org.apache.maven.plugins.shade.resource.IncludeResourceTransformer">
+                  <resource>log4j2.xml</resource>
+                  <file>${basedir}/src/main/cli/log4j2.xml</file>
+                </transformer>
               </transformers>
             </configuration>
           </execution>

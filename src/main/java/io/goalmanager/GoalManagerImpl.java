@@ -24,8 +24,8 @@ import io.goalmanager.goal.GoalInfo;
 import io.goalmanager.goal.GoalListener;
 import io.goalmanager.goal.GoalResolver;
 import io.goalmanager.goal.GoalStatus;
-import io.goalmanager.planner.Pddl4jPlanner;
 import io.goalmanager.planner.PlannerSettings;
+import io.goalmanager.planner.Planners;
 import io.goalmanager.planner.PlanningGoalSolver;
 import io.goalmanager.selector.ActionSelector;
 import io.goalmanager.selector.UtilitarianActionSelector;
@@ -75,12 +75,13 @@ public final class GoalManagerImpl implements GoalManager {
             constraints.forbidState(p);
         }
         this.env = new ExecutionEnvironment("gm-" + agentName, db, ops, state, constraints, agentName, cl, b.maxDepth);
+        env.setRecordBindings(b.recordBindings);
         ActionSelector selector = b.selector != null ? b.selector : new UtilitarianActionSelector();
         GoalResolver resolver = new GoalResolver(db, constraints, selector);
         this.goals = new BasicGoalManager(env, resolver);
         this.plannerSettings = b.planner;
         if (b.planner.kind() == PlannerSettings.Kind.PDDL4J) {
-            resolver.setPlanner(new PlanningGoalSolver(b.planner, new Pddl4jPlanner(), db, constraints, goals::getGoal));
+            resolver.setPlanner(new PlanningGoalSolver(b.planner, Planners.pddl4j(), db, constraints, goals::getGoal));
         }
         goals.setRetention(b.goalRetention);
         registerComponent(new BuiltinActions(goals));
@@ -345,6 +346,7 @@ public final class GoalManagerImpl implements GoalManager {
         private ClassLoader classLoader;
         private int maxDepth = ExecutionEnvironment.DEFAULT_MAX_DEPTH;
         private boolean failOnScriptErrors = true;
+        private boolean recordBindings;
         private int goalRetention = BasicGoalManager.DEFAULT_RETENTION;
         private PlannerSettings planner = PlannerSettings.defaults();
 
@@ -420,6 +422,16 @@ public final class GoalManagerImpl implements GoalManager {
         /** The planner by name: {@code none} or {@code pddl4j}, with the other settings as they are. */
         public Builder planner(String kind) {
             this.planner = planner.withKind(PlannerSettings.Kind.parse(kind));
+            return this;
+        }
+
+        /**
+         * Whether every action's context record keeps its bound variables when the action ends
+         * ({@link io.goalmanager.execution.ContextRecord#getBindings()}), for tests and tools that
+         * show them (default false: it costs a print of each value per action).
+         */
+        public Builder recordBindings(boolean on) {
+            this.recordBindings = on;
             return this;
         }
 

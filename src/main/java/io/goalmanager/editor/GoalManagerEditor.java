@@ -23,6 +23,10 @@ import java.util.concurrent.atomic.AtomicReference;
 public final class GoalManagerEditor {
     private final EditorWindow window;
 
+    /** Why the editor cannot open when its optional dependency is missing. */
+    public static final String RSYNTAXTEXTAREA_MISSING = "the Goal Manager editor needs RSyntaxTextArea on the class "
+            + "path: add the dependency com.fifesoft:rsyntaxtextarea:3.6.0 (see docs/embedding.md, optional features)";
+
     private GoalManagerEditor(EditorWindow window) {
         this.window = window;
     }
@@ -33,8 +37,12 @@ public final class GoalManagerEditor {
      * @param onClosed run (on the event dispatch thread) once the window has closed and removed
      *                 its listeners from the Goal Manager
      * @throws HeadlessException when there is no display
+     * @throws IllegalStateException when RSyntaxTextArea (an optional dependency) is not on the class path
      */
     public static GoalManagerEditor open(GoalManagerImpl gm, Runnable onClosed) {
+        if (!rSyntaxTextAreaPresent(GoalManagerEditor.class.getClassLoader())) {
+            throw new IllegalStateException(RSYNTAXTEXTAREA_MISSING);
+        }
         if (GraphicsEnvironment.isHeadless()) {
             throw new HeadlessException("the Goal Manager editor needs a display (is DISPLAY set?)");
         }
@@ -44,6 +52,16 @@ public final class GoalManagerEditor {
             return win;
         });
         return new GoalManagerEditor(w);
+    }
+
+    /** True when RSyntaxTextArea, an optional dependency of the library, can be loaded. */
+    static boolean rSyntaxTextAreaPresent(ClassLoader loader) {
+        try {
+            Class.forName("org.fife.ui.rsyntaxtextarea.RSyntaxTextArea", false, loader);
+            return true;
+        } catch (ClassNotFoundException | LinkageError e) {
+            return false;
+        }
     }
 
     /** The window (for embedding or screenshots); use it on the event dispatch thread. */

@@ -373,6 +373,9 @@ public final class ActionInterpreter {
                     env.locks.release(ctx, held.get(i));
                 }
             }
+            if (env.recordBindings) {
+                rec.setBindings(BoundVariables.of(ctx));
+            }
             rec.end(status, condition);
             if (TRACE.isDebugEnabled()) {
                 TRACE.debug("goal {} {} -> {}{} {}", goalId, rec.getText(), status,

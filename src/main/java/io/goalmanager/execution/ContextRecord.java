@@ -5,6 +5,7 @@ import io.goalmanager.goal.ActionStatus;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Map;
 
 /**
  * One node of a goal's context tree: the goal itself, an action call (with its bound arguments),
@@ -26,6 +27,7 @@ public final class ContextRecord {
     private volatile long ended;
     private volatile ActionStatus status = ActionStatus.INITIALIZED;
     private volatile Term failCondition;
+    private volatile Map<String, String> bindings = Map.of();
     private final List<ContextRecord> children = new ArrayList<>(0);
     private int dropped;
 
@@ -56,6 +58,10 @@ public final class ContextRecord {
         status = s;
     }
 
+    void setBindings(Map<String, String> b) {
+        bindings = b;
+    }
+
     void end(ActionStatus s, Term condition) {
         failCondition = condition;
         status = s;
@@ -82,6 +88,15 @@ public final class ContextRecord {
 
     public Term getFailCondition() {
         return failCondition;
+    }
+
+    /**
+     * The action's variables with a value when it ended ({@code ?to=kitchen}, {@code !start=hall}),
+     * in name order, {@code ?actor} left out; empty unless the Goal Manager records them
+     * ({@code GoalManagerImpl.Builder.recordBindings}, on in the test kit) and for other kinds of node.
+     */
+    public Map<String, String> getBindings() {
+        return bindings;
     }
 
     /** Epoch milliseconds. */

@@ -50,6 +50,8 @@ public final class ExecutionEnvironment implements AutoCloseable {
     private final List<ScriptLogListener> logListeners = new CopyOnWriteArrayList<>();
     private final Logger scriptLogger = LogManager.getLogger("asl");
     private volatile GoalSolver goalSolver;
+    /** Whether every action's context record keeps its bound variables (off: it costs a print per value). */
+    volatile boolean recordBindings;
     private volatile boolean closed;
 
     public ExecutionEnvironment(String name, ActionDatabase db, OperatorDatabase ops, StateMachine state,
@@ -102,6 +104,18 @@ public final class ExecutionEnvironment implements AutoCloseable {
     /** The pool goals run on. */
     public GoalExecutor getExecutor() {
         return executor;
+    }
+
+    /**
+     * Whether each action's {@link ContextRecord} keeps the action's bound variables when it ends
+     * ({@link ContextRecord#getBindings()}); off by default.
+     */
+    public void setRecordBindings(boolean on) {
+        recordBindings = on;
+    }
+
+    public boolean isRecordingBindings() {
+        return recordBindings;
     }
 
     public void setGoalSolver(GoalSolver solver) {

@@ -326,7 +326,10 @@ public final class PlanningGoalSolver implements GoalPlanner {
             }
             if (!plan.found()) {
                 ActionContext node = interp.openScope(ctx, ContextRecord.Kind.PLAN,
-                        "plan " + p.number + " for " + goal + ": " + plan.outcome());
+                        "plan " + p.number + " for " + goal + ": " + plan.outcome()
+                                // a planner that failed says why (PDDL4J missing, a translation it could not read)
+                                + (plan.outcome() == Plan.Outcome.FAILED && plan.message() != null
+                                        ? " (" + plan.message() + ")" : ""));
                 interp.closeScope(node, noPlanStatus, new Predicate(
                         plan.outcome() == Plan.Outcome.TIMEOUT ? "timeout" : "not", new Predicate("plan", goal)));
             }

@@ -2,9 +2,9 @@ package io.goalmanager.execution;
 
 import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.GoalStatus;
-import io.goalmanager.testing.ScriptRun;
-import io.goalmanager.testing.ScriptRun.Outcome;
-import io.goalmanager.testing.TestRobot;
+import io.goalmanager.testsupport.ScriptRun;
+import io.goalmanager.testsupport.ScriptRun.Outcome;
+import io.goalmanager.testsupport.TestRobot;
 import org.junit.jupiter.api.Disabled;
 import org.junit.jupiter.api.Test;
 
@@ -448,7 +448,7 @@ class ActionLifecycleTest {
 
     @Test
     void aBadStateReachedByASideEffectIsForbidden() {
-        io.goalmanager.testing.Sensors sensors = new io.goalmanager.testing.Sensors();
+        io.goalmanager.testsupport.Sensors sensors = new io.goalmanager.testsupport.Sensors();
         try (ScriptRun run = ScriptRun.with().component(sensors).configure(b -> b.badState("wet(floor)")).start()) {
             run.failed("mop(floor)", ActionStatus.FAIL_FORBIDDEN);
             assertThat(sensors.calls).isEmpty();

@@ -3,8 +3,8 @@ package io.goalmanager.execution;
 import io.goalmanager.asl.LoadResult;
 import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.GoalStatus;
-import io.goalmanager.testing.ScriptRun;
-import io.goalmanager.testing.ScriptRun.Outcome;
+import io.goalmanager.testsupport.ScriptRun;
+import io.goalmanager.testsupport.ScriptRun.Outcome;
 import org.junit.jupiter.api.Disabled;
 import org.junit.jupiter.api.Test;
 

@@ -4,11 +4,11 @@ import io.goalmanager.db.ActionEntry;
 import io.goalmanager.fol.Term;
 import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.GoalStatus;
-import io.goalmanager.testing.Arm;
-import io.goalmanager.testing.ScriptRun;
-import io.goalmanager.testing.ScriptRun.Outcome;
-import io.goalmanager.testing.Sensors;
-import io.goalmanager.testing.TestRobot;
+import io.goalmanager.testsupport.Arm;
+import io.goalmanager.testsupport.ScriptRun;
+import io.goalmanager.testsupport.ScriptRun.Outcome;
+import io.goalmanager.testsupport.Sensors;
+import io.goalmanager.testsupport.TestRobot;
 import org.junit.jupiter.api.Test;
 
 import java.util.List;
@@ -250,7 +250,7 @@ class PrimitivesTest {
 
     @Test
     void theActionStatusIsVerifyingEffectsWhileAnObserverChecksThem() throws Exception {
-        io.goalmanager.testing.SlowEyes eyes = new io.goalmanager.testing.SlowEyes();
+        io.goalmanager.testsupport.SlowEyes eyes = new io.goalmanager.testsupport.SlowEyes();
         try (ScriptRun run = ScriptRun.with().resource("asl/execution/primitives.asl").component(eyes).start()) {
             long id = run.submit("inspectThing()");
             assertThat(eyes.looking.await(5, java.util.concurrent.TimeUnit.SECONDS)).isTrue();
@@ -266,7 +266,7 @@ class PrimitivesTest {
 
     @Test
     void anObserverThatThrowsMakesTheConditionFailWithoutHarm() {
-        io.goalmanager.testing.SlowEyes eyes = new io.goalmanager.testing.SlowEyes();
+        io.goalmanager.testsupport.SlowEyes eyes = new io.goalmanager.testsupport.SlowEyes();
         try (ScriptRun run = ScriptRun.with().resource("asl/execution/primitives.asl").component(eyes).start()) {
             Outcome o = run.failed("handleFragile()", ActionStatus.FAIL_PRECONDITIONS);
             assertThat(o.messages()).isEmpty();

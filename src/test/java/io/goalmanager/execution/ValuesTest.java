@@ -2,9 +2,9 @@ package io.goalmanager.execution;
 
 import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.GoalStatus;
-import io.goalmanager.testing.ScriptRun;
-import io.goalmanager.testing.ScriptRun.Outcome;
-import io.goalmanager.testing.TestRobot;
+import io.goalmanager.testsupport.ScriptRun;
+import io.goalmanager.testsupport.ScriptRun.Outcome;
+import io.goalmanager.testsupport.TestRobot;
 import org.junit.jupiter.api.Test;
 
 import java.util.List;

@@ -1,7 +1,7 @@
 package io.goalmanager.goal;
 
-import io.goalmanager.testing.ScriptRun;
-import io.goalmanager.testing.TestRobot;
+import io.goalmanager.testsupport.ScriptRun;
+import io.goalmanager.testsupport.TestRobot;
 import org.junit.jupiter.api.Test;
 
 import java.util.ArrayList;

@@ -3,9 +3,9 @@ package io.goalmanager.goal;
 import io.goalmanager.db.ActionDatabase;
 import io.goalmanager.execution.ContextRecord;
 import io.goalmanager.selector.ActionSelector;
-import io.goalmanager.testing.Gate;
-import io.goalmanager.testing.ScriptRun;
-import io.goalmanager.testing.ScriptRun.Outcome;
+import io.goalmanager.testsupport.Gate;
+import io.goalmanager.testsupport.ScriptRun;
+import io.goalmanager.testsupport.ScriptRun.Outcome;
 import org.junit.jupiter.api.Disabled;
 import org.junit.jupiter.api.Test;
 
@@ -371,7 +371,7 @@ class GoalSubmissionTest {
     @Test
     void aStateGoalUsesTheActorsOwnPrimitives() {
         List<String> record = new CopyOnWriteArrayList<>();
-        try (ScriptRun run = ScriptRun.with().component(new io.goalmanager.testing.Arm("arm1", record), "agent:robot1")
+        try (ScriptRun run = ScriptRun.with().component(new io.goalmanager.testsupport.Arm("arm1", record), "agent:robot1")
                 .start()) {
             run.succeeded("waved(robot1)");
             assertThat(record).containsExactly("arm1:wave(robot1)");
@@ -384,7 +384,7 @@ class GoalSubmissionTest {
     @Test
     void anotherAgentsPrimitiveIsNoCandidate() {
         List<String> record = new CopyOnWriteArrayList<>();
-        try (ScriptRun run = ScriptRun.with().component(new io.goalmanager.testing.Arm("arm1", record), "agent:robot1")
+        try (ScriptRun run = ScriptRun.with().component(new io.goalmanager.testsupport.Arm("arm1", record), "agent:robot1")
                 .start()) {
             Outcome o = run.goal("waved(robot2)");
             assertThat(o.status()).isEqualTo(GoalStatus.FAILED);

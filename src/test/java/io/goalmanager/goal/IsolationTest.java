@@ -1,8 +1,8 @@
 package io.goalmanager.goal;
 
-import io.goalmanager.testing.Gate;
-import io.goalmanager.testing.ScriptRun;
-import io.goalmanager.testing.ScriptRun.Outcome;
+import io.goalmanager.testsupport.Gate;
+import io.goalmanager.testsupport.ScriptRun;
+import io.goalmanager.testsupport.ScriptRun.Outcome;
 import org.junit.jupiter.api.Test;
 
 import static org.assertj.core.api.Assertions.assertThat;

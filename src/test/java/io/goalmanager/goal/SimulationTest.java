@@ -1,9 +1,9 @@
 package io.goalmanager.goal;
 
 import io.goalmanager.state.StateMachine;
-import io.goalmanager.testing.ScriptRun;
-import io.goalmanager.testing.ScriptRun.Outcome;
-import io.goalmanager.testing.TestRobot;
+import io.goalmanager.testsupport.ScriptRun;
+import io.goalmanager.testsupport.ScriptRun.Outcome;
+import io.goalmanager.testsupport.TestRobot;
 import org.junit.jupiter.api.Test;
 
 import static org.assertj.core.api.Assertions.assertThat;

@@ -2,7 +2,7 @@ package io.goalmanager.goal;
 
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Variable;
-import io.goalmanager.testing.ScriptRun;
+import io.goalmanager.testsupport.ScriptRun;
 import org.junit.jupiter.api.Disabled;
 import org.junit.jupiter.api.Tag;
 import org.junit.jupiter.api.Test;

@@ -1,4 +1,4 @@
-package io.goalmanager.testing;
+package io.goalmanager.testsupport;
 
 import io.goalmanager.annotations.Action;
 import io.goalmanager.annotations.Observes;

@@ -1,4 +1,4 @@
-package io.goalmanager.testing;
+package io.goalmanager.testsupport;
 
 import io.goalmanager.GoalManagerImpl;
 import io.goalmanager.asl.LoadResult;

@@ -1,0 +1,6 @@
+// does not load: the second action lacks its closing parenthesis
+() = testNothing() {
+}
+
+() = testBroken( {
+}

@@ -1,0 +1,3 @@
+// no test actions here: no container for this file
+() = tidy() {
+}

@@ -1,0 +1,3 @@
+on(table, mug).
+on(table, glass).
+on(table, plate).
