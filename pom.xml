@@ -214,6 +214,8 @@
           <systemPropertyVariables>
             <!-- what LibraryArtifactTest builds and installs: this project's version -->
             <goalmanager.version>${project.version}</goalmanager.version>
+            <!-- what it seeds its own local repository from -->
+            <goalmanager.localRepository>${settings.localRepository}</goalmanager.localRepository>
           </systemPropertyVariables>
         </configuration>
       </plugin>
@@ -252,6 +254,8 @@
         <configuration>
           <release>17</release>
           <quiet>true</quiet>
+          <!-- a plain class-path javadoc (Automatic-Module-Name would make it a module page) -->
+          <legacyMode>true</legacyMode>
           <!-- broken references, HTML and syntax are errors; a public member without a comment is not -->
           <doclint>all,-missing</doclint>
           <failOnWarnings>false</failOnWarnings>

@@ -98,7 +98,12 @@ record ScriptSource(String name, String text, URI uri) {
         try {
             URI uri = url.toURI();
             if ("file".equals(uri.getScheme())) {
-                return fromPath(Path.of(uri), suffix);
+                List<ScriptSource> out = new ArrayList<>();
+                for (ScriptSource s : fromPath(Path.of(uri), suffix)) {
+                    Path src = sourceOf(Path.of(s.uri()));
+                    out.add(new ScriptSource(src.toString(), s.text(), src.toUri()));
+                }
+                return out;
             }
             if ("jar".equals(uri.getScheme())) {
                 return fromJar(uri, suffix);
@@ -111,6 +116,25 @@ record ScriptSource(String name, String text, URI uri) {
         } catch (IOException e) {
             throw new UncheckedIOException("cannot read the resource " + url + ": " + e.getMessage(), e);
         }
+    }
+
+    /**
+     * The file that a Maven build copied to the class path, when it is still there: messages then name
+     * {@code src/test/resources/x.asl}, which an IDE opens, rather than its copy under {@code target}.
+     */
+    static Path sourceOf(Path onClassPath) {
+        String s = onClassPath.toString().replace('\\', '/');
+        for (String[] pair : new String[][] {{"/target/test-classes/", "/src/test/resources/"},
+                {"/target/classes/", "/src/main/resources/"}}) {
+            int i = s.lastIndexOf(pair[0]);
+            if (i >= 0) {
+                Path src = Path.of(s.substring(0, i) + pair[1] + s.substring(i + pair[0].length()));
+                if (Files.isRegularFile(src)) {
+                    return src;
+                }
+            }
+        }
+        return onClassPath;
     }
 
     private static List<ScriptSource> fromJar(URI uri, String suffix) throws IOException {

@@ -17,6 +17,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 /** ASL test actions as JUnit dynamic tests: which become tests, which pass, and what a failure says. */
 class AslTestsTest {
     /** Run through {@link JUnitRun} only: some of its tests fail on purpose. */
+    @JUnitRun.Only
     static class KitchenScripts {
         @TestFactory
         Stream<DynamicNode> asl() {

@@ -36,7 +36,8 @@ class GoalManagerExtensionTest {
     }
 
     /** Run through {@link JUnitRun} only: one of its tests fails on purpose. */
-    static class PerTest {
+    @JUnitRun.Only
+    static class PerTestCase {
         static final List<TestGoalManager> SEEN = new CopyOnWriteArrayList<>();
 
         @RegisterExtension
@@ -65,16 +66,16 @@ class GoalManagerExtensionTest {
 
     @Test
     void eachTestGetsAFreshGoalManagerThatIsClosedAfterItEvenWhenItFailed() {
-        PerTest.SEEN.clear();
-        List<JUnitRun.Result> results = JUnitRun.run(PerTest.class);
+        PerTestCase.SEEN.clear();
+        List<JUnitRun.Result> results = JUnitRun.run(PerTestCase.class);
 
         assertThat(results).hasSize(2);
         assertThat(results).filteredOn(r -> r.displayName().equals("leavesAGoalRunning()")).allMatch(JUnitRun.Result::passed);
         assertThat(results).filteredOn(r -> r.displayName().equals("failsAnAssertion()")).singleElement()
                 .satisfies(r -> assertThat(r.message()).startsWith("expected goal 1 fetch(pertest,glass) to succeed")
                         .contains("grasp(pertest,glass)  FAIL"));
-        assertThat(PerTest.SEEN).hasSize(2).doesNotHaveDuplicates();
-        for (TestGoalManager t : PerTest.SEEN) {
+        assertThat(PerTestCase.SEEN).hasSize(2).doesNotHaveDuplicates();
+        for (TestGoalManager t : PerTestCase.SEEN) {
             assertThat(t.goalManager().getGoals()).allMatch(g -> g.status().isTerminated());
         }
         // closing stopped every thread the Goal Managers started
@@ -83,6 +84,7 @@ class GoalManagerExtensionTest {
 
     /** Run through {@link JUnitRun} only. */
     @TestMethodOrder(MethodOrderer.OrderAnnotation.class)
+    @JUnitRun.Only
     static class PerClass {
         static final List<TestGoalManager> SEEN = new CopyOnWriteArrayList<>();
 

@@ -1,5 +1,9 @@
 package io.goalmanager.testsupport;
 
+import org.junit.jupiter.api.extension.ConditionEvaluationResult;
+import org.junit.jupiter.api.extension.ExecutionCondition;
+import org.junit.jupiter.api.extension.ExtendWith;
+import org.junit.jupiter.api.extension.ExtensionContext;
 import org.junit.platform.engine.TestExecutionResult;
 import org.junit.platform.launcher.Launcher;
 import org.junit.platform.launcher.LauncherDiscoveryRequest;
@@ -7,6 +11,10 @@ import org.junit.platform.launcher.TestExecutionListener;
 import org.junit.platform.launcher.TestIdentifier;
 import org.junit.platform.launcher.core.LauncherFactory;
 
+import java.lang.annotation.ElementType;
+import java.lang.annotation.Retention;
+import java.lang.annotation.RetentionPolicy;
+import java.lang.annotation.Target;
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
 
@@ -16,9 +24,28 @@ import static org.junit.platform.launcher.core.LauncherDiscoveryRequestBuilder.r
 /**
  * Runs a test class with the JUnit Platform inside a test, to check what a kit's tests report:
  * which passed, which failed and with which message. The classes run this way are nested classes,
- * which Surefire does not run on its own.
+ * marked {@link Only}, so that neither Surefire nor a {@code -Dtest=} pattern runs them on their own.
  */
 public final class JUnitRun {
+    private static final String KEY = "io.goalmanager.testsupport.JUnitRun";
+
+    /** The class runs inside {@link #run(Class)} only (it fails on purpose): elsewhere it is skipped. */
+    @Target(ElementType.TYPE)
+    @Retention(RetentionPolicy.RUNTIME)
+    @ExtendWith(OnlyCondition.class)
+    public @interface Only {
+    }
+
+    /** Enables {@link Only} classes inside {@link #run(Class)}. */
+    public static final class OnlyCondition implements ExecutionCondition {
+        @Override
+        public ConditionEvaluationResult evaluateExecutionCondition(ExtensionContext context) {
+            return context.getConfigurationParameter(KEY).isPresent()
+                    ? ConditionEvaluationResult.enabled("run by JUnitRun")
+                    : ConditionEvaluationResult.disabled("runs inside JUnitRun only (some of its tests fail on purpose)");
+        }
+    }
+
     /** How one test (a method or a dynamic test) ended. */
     public record Result(String displayName, String path, TestExecutionResult.Status status, Throwable error) {
         public boolean passed() {
@@ -40,7 +67,7 @@ public final class JUnitRun {
 
     /** Every test of the class and every container that failed, in the order they ended. */
     public static List<Result> run(Class<?> testClass) {
-        LauncherDiscoveryRequest req = request().selectors(selectClass(testClass)).build();
+        LauncherDiscoveryRequest req = request().selectors(selectClass(testClass)).configurationParameter(KEY, "true").build();
         Launcher launcher = LauncherFactory.create();
         List<Result> out = new CopyOnWriteArrayList<>();
         launcher.execute(req, new TestExecutionListener() {

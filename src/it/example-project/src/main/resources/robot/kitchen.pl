@@ -1,0 +1,2 @@
+on(table, mug).
+on(table, plate).
