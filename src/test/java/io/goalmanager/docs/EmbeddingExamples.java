@@ -107,7 +107,7 @@ final class EmbeddingExamples {
         try (GoalManagerImpl gm = GoalManagerImpl.builder().build()) {
             LoadResult r = gm.loadScriptText("() = broken( {\n}\n", "broken.asl");
             if (!r.ok()) {
-                r.errors().forEach(System.out::println);   // broken.asl:1:14: ...
+                r.errors().forEach(System.out::println);   // broken.asl:1:13: ...
             }
             return r.errors().get(0).toString();
         }
