@@ -26,12 +26,20 @@
          logging API (log4j-api), JSON (Jackson, for the HTTP/JSON API), the command-line options
          (picocli, also behind GoalManagerImpl.fromArgs).
        * optional: what one feature needs; a user who wants the feature declares the dependency.
-         Without it the feature fails with a message naming the dependency (OptionalFeature).
-         The command line's jar (classifier "all", target/goal-manager.jar) holds all of them.
-       Adding a dependency (e.g. Jetty, gRPC/protobuf): put it in <dependencies> below, versions in
-       <properties>. When the dependencyConvergence check of the enforcer (in <build>) fails, pin the
-       version that wins in <dependencyManagement> (a line per artifact, with the reason) rather
-       than excluding: exclusions belong only to jars that bundle or duplicate classes. -->
+         Without it the feature fails with a message naming the dependency (planner.Planners,
+         editor.GoalManagerEditor; OptionalDependenciesTest checks both).
+       The command line's jar (classifier "all", target/goal-manager.jar) holds all of them.
+
+       Adding a dependency (e.g. Jetty, gRPC/protobuf): put it in <dependencies> below, its version
+       in <properties>. When the enforcer's dependencyConvergence rule (in <build>) then fails, pin
+       the version that should win in <dependencyManagement>: a BOM for a family of modules, one
+       entry per single artifact, each with the reason. Exclusions only for jars that bundle or
+       duplicate classes (PDDL4J below). Tried on a scratch copy of this pom: Jetty 12.1
+       (jetty-server) converges as it is; gRPC 1.85 (grpc-netty-shaded, grpc-stub, grpc-protobuf)
+       with protobuf-java 4.x needs the grpc-bom and protobuf-bom imports (grpc-protobuf and
+       proto-google-common-protos ask for protobuf-java 3.25.x) and two pins:
+       com.google.errorprone:error_prone_annotations 2.50.0 (guava asks for 2.47.0) and
+       com.google.code.gson:gson 2.14.0 (tuProlog asks for 2.6.2, grpc-core for 2.14.0). -->
   <dependencyManagement>
     <dependencies>
       <!-- Whole families that must move together: each BOM pins every module of its family. -->

@@ -40,7 +40,8 @@ import java.util.stream.Stream;
  * file loaded too, as the goal {@code NAME(AGENT)}; the test passes when that goal succeeds, and
  * fails with the goal's report (context tree, {@code op:log} lines) otherwise, or when it does not
  * end within the setup's timeout. A file that does not load is a failing test that lists its errors;
- * a test action with inputs that need values is a failing test that says so.
+ * a test action with inputs that need values is a failing test that says so, and so is a folder
+ * without any test action.
  */
 public final class AslTests {
     private AslTests() {
@@ -97,6 +98,14 @@ public final class AslTests {
             if (!tests.isEmpty()) {
                 out.add(DynamicContainer.dynamicContainer(fileName, file.uri(), tests.stream()));
             }
+        }
+        if (out.isEmpty()) {
+            // a misspelt folder or test name would otherwise pass with nothing run
+            String where = files.isEmpty() ? "no .asl file" : files.size() + " .asl file(s) but no test action";
+            out.add(DynamicTest.dynamicTest("no test actions", () -> {
+                throw new AssertionError(where + " found (test actions are named test, testX..., test0... or test_...: "
+                        + files.stream().map(ScriptSource::name).collect(Collectors.joining(", ")) + ")");
+            }));
         }
         return out.stream();
     }

@@ -19,10 +19,26 @@ final class ContextTreeText {
     }
 
     static String render(ContextRecord root, String indent) {
+        return render(root, null, indent);
+    }
+
+    /**
+     * The tree; {@code rootLine}, when given, replaces the root's own line (a goal's root record
+     * is ended a moment after the goal is: a run read right after its end says how it ended).
+     */
+    static String render(ContextRecord root, String rootLine, String indent) {
         StringBuilder sb = new StringBuilder();
         int[] written = {0};
         int[] skipped = {0};
-        node(sb, root, indent, written, skipped);
+        if (rootLine == null) {
+            node(sb, root, indent, written, skipped);
+        } else {
+            written[0]++;
+            sb.append(indent).append(rootLine).append('\n');
+            for (ContextRecord c : root.getChildren()) {
+                node(sb, c, indent + "  ", written, skipped);
+            }
+        }
         if (skipped[0] > 0) {
             sb.append(indent).append("... ").append(skipped[0]).append(" more nodes not shown\n");
         }
@@ -84,13 +100,20 @@ final class ContextTreeText {
         return sb.toString();
     }
 
+    /** Log lines shown at most: the last ones, which lead to the failure. */
+    static final int MAX_LOG_LINES = 200;
+
     /** The log lines as a block, or a line saying there were none. */
     static String logs(List<LogLine> lines, String indent) {
         if (lines.isEmpty()) {
             return indent + "(none)\n";
         }
         StringBuilder sb = new StringBuilder();
-        for (LogLine l : lines) {
+        int skip = Math.max(0, lines.size() - MAX_LOG_LINES);
+        if (skip > 0) {
+            sb.append(indent).append("... ").append(skip).append(" earlier lines not shown\n");
+        }
+        for (LogLine l : lines.subList(skip, lines.size())) {
             sb.append(indent).append(String.format(Locale.ROOT, "%-5s ", l.level())).append(l.message()).append('\n');
         }
         return sb.toString();

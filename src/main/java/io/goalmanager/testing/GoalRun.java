@@ -114,7 +114,12 @@ public final class GoalRun {
      * variables) and the goal's {@code op:log} lines.
      */
     public String report() {
-        return summary() + "\ncontext tree:\n" + ContextTreeText.render(contextTree, "  ")
+        String rootLine = null;
+        if (ended()) {
+            rootLine = "goal " + contextTree.getText() + "  " + actionStatus
+                    + (failCondition == null ? "" : "  " + failCondition) + "  " + millis + " ms";
+        }
+        return summary() + "\ncontext tree:\n" + ContextTreeText.render(contextTree, rootLine, "  ")
                 + "op:log lines of goal " + id + ":\n" + ContextTreeText.logs(logs, "  ");
     }
 

@@ -15,9 +15,10 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.Objects;
+import java.util.Queue;
 import java.util.Set;
 import java.util.concurrent.ConcurrentHashMap;
-import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.ConcurrentLinkedQueue;
 import java.util.function.Consumer;
 import java.util.function.Supplier;
 
@@ -50,7 +51,8 @@ public final class TestGoalManager implements AutoCloseable {
 
     private final GoalManagerImpl gm;
     private final Duration timeout;
-    private final List<LogLine> lines = new CopyOnWriteArrayList<>();
+    // appended from goal threads; a queue, since a script may log in a loop
+    private final Queue<LogLine> lines = new ConcurrentLinkedQueue<>();
     private final Map<Long, Long> submitted = new ConcurrentHashMap<>();
     private final Set<String> loadedSources = ConcurrentHashMap.newKeySet();
     private final ClassLoader classLoader;

@@ -2,6 +2,7 @@ package io.goalmanager.testing;
 
 import io.goalmanager.testsupport.JUnitRun;
 import org.junit.jupiter.api.DynamicNode;
+import org.junit.jupiter.api.DynamicTest;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestFactory;
 
@@ -13,6 +14,7 @@ import java.util.stream.Collectors;
 import java.util.stream.Stream;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 /** ASL test actions as JUnit dynamic tests: which become tests, which pass, and what a failure says. */
 class AslTestsTest {
@@ -71,6 +73,19 @@ class AslTestsTest {
         assertThat(find("testWaitsForever").message())
                 .startsWith("goal 1 testWaitsForever(self) did not end within 1000 ms (it was ACTIVE); it has been cancelled")
                 .contains("hang(self)  PROGRESS");
+    }
+
+    @Test
+    void aFolderWithoutTestActionsIsAFailureNotAnEmptyPass() throws Exception {
+        List<DynamicNode> nodes = AslTests.fromPath(java.nio.file.Path.of("src/test/resources/testing/asl-tests/helpers.asl"),
+                TestGoalManager.builder()).toList();
+
+        assertThat(nodes).singleElement().isInstanceOf(DynamicTest.class);
+        DynamicTest only = (DynamicTest) nodes.get(0);
+        assertThat(only.getDisplayName()).isEqualTo("no test actions");
+        assertThatThrownBy(() -> only.getExecutable().execute()).isInstanceOf(AssertionError.class)
+                .hasMessageStartingWith("1 .asl file(s) but no test action found (test actions are named test, testX..., ")
+                .hasMessageEndingWith("helpers.asl)");
     }
 
     @Test

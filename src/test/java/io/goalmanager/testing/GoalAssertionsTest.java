@@ -147,4 +147,28 @@ class GoalAssertionsTest {
             assertThat(b.believes("holding(self,cup)")).isFalse();
         }
     }
+
+    @Test
+    void longLogsAndLongLoopsAreCutShortInTheReport() {
+        try (TestGoalManager t = TestGoalManager.builder().scriptText("chatty.asl", """
+                () = chatty() {
+                    for (!i = 0; !i lt 250; !i++) {
+                        op:log("info", "line !i");
+                        act:nothing();
+                    }
+                    exit(FAIL, tooChatty());
+                }
+                () = nothing() {
+                }
+                """).build()) {
+            GoalRun run = t.run("chatty(self)");
+
+            GoalAssertions.assertThat(run).failCondition("tooChatty()");
+            assertThat(run.logs()).hasSize(250);
+            assertThat(run.report())
+                    .contains("\n  ... 50 earlier lines not shown\n  INFO  line 50\n")
+                    .endsWith("  INFO  line 249\n")
+                    .contains("(50 earlier steps not kept)");
+        }
+    }
 }
