@@ -77,6 +77,20 @@
       </exclusions>
     </dependency>
 
+    <!-- HTTP server of the service (io.goalmanager.service): Jetty 12 core, no servlets. Jetty logs
+         through SLF4J; log4j's SLF4J 2 provider sends those lines to log4j2 (no "no SLF4J provider"
+         warning, and log4j2.xml sets their level). -->
+    <dependency>
+      <groupId>org.eclipse.jetty</groupId>
+      <artifactId>jetty-server</artifactId>
+      <version>12.1.15</version>
+    </dependency>
+    <dependency>
+      <groupId>org.apache.logging.log4j</groupId>
+      <artifactId>log4j-slf4j2-impl</artifactId>
+      <version>${log4j.version}</version>
+    </dependency>
+
     <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>

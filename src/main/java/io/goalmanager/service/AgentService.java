@@ -4,25 +4,29 @@ import com.fasterxml.jackson.core.StreamReadFeature;
 import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.json.JsonMapper;
-import com.sun.net.httpserver.HttpServer;
 import io.goalmanager.GoalManagerImpl;
 import io.goalmanager.goal.GoalListener;
 import org.apache.logging.log4j.LogManager;
 import org.apache.logging.log4j.Logger;
+import org.eclipse.jetty.server.HttpConfiguration;
+import org.eclipse.jetty.server.HttpConnectionFactory;
+import org.eclipse.jetty.server.NetworkConnectionLimit;
+import org.eclipse.jetty.server.Server;
+import org.eclipse.jetty.server.ServerConnector;
+import org.eclipse.jetty.util.thread.QueuedThreadPool;
+import org.eclipse.jetty.util.thread.ScheduledExecutorScheduler;
 
 import java.io.IOException;
 import java.net.InetAddress;
 import java.net.InetSocketAddress;
-import java.util.HashSet;
-import java.util.Set;
-import java.util.concurrent.ScheduledThreadPoolExecutor;
-import java.util.concurrent.TimeUnit;
+import java.net.StandardSocketOptions;
+import java.nio.channels.ServerSocketChannel;
 import java.util.concurrent.atomic.AtomicBoolean;
-import java.util.concurrent.atomic.AtomicInteger;
 
 /**
- * The HTTP/JSON API of a Goal Manager (SPEC.md section 7, docs/service.md): goals, actions, scripts,
- * beliefs and a server-sent event stream, on the JDK's HTTP server.
+ * The HTTP/JSON API of a Goal Manager (docs/service.md): goals, actions, scripts, beliefs and a
+ * server-sent event stream, on Jetty. Reads and writes never block a thread: a slow or stalled
+ * client costs its connection, a parked long poll or an idle event stream no thread at all.
  *
  * <pre>{@code
  * try (AgentService api = AgentService.start(gm, ServiceConfig.builder().port(8080).build())) {
@@ -38,74 +42,94 @@ public final class AgentService implements AutoCloseable {
     private static final Logger LOG = LogManager.getLogger(AgentService.class);
     /** Name of the logger of the access log (one line per request, stderr by default). */
     public static final String ACCESS_LOGGER = "io.goalmanager.service.access";
+    /** Connections closed while the connection limit is reached are idle this long at most. */
+    private static final long IDLE_WHEN_LIMITED_MILLIS = 5_000;
 
     private final GoalManagerImpl gm;
     private final ServiceConfig config;
-    private final HttpServer server;
-    private final ScheduledThreadPoolExecutor timer;
-    private final WorkerPool pool;
+    private final Server server;
+    private final ServerConnector connector;
+    private final InetSocketAddress address;
     private final InFlight inFlight = new InFlight();
     private final GoalWaiters waiters;
     private final EventHub events;
+    private final HeaderDeadlines headerDeadlines;
     private final ApiHandler handler;
     private final GoalListener goalListener;
     private final AtomicBoolean closed = new AtomicBoolean();
-    private final int port;
 
-    private AgentService(GoalManagerImpl gm, ServiceConfig config, HttpServer server) {
+    private AgentService(GoalManagerImpl gm, ServiceConfig config, ServerSocketChannel channel) throws IOException {
         this.gm = gm;
         this.config = config;
-        this.server = server;
-        this.port = server.getAddress().getPort();
-        String name = threadPrefix(gm, port);
-        AtomicInteger timers = new AtomicInteger();
-        this.timer = new ScheduledThreadPoolExecutor(1, r -> {
-            Thread t = new Thread(r, name + "-timer-" + timers.incrementAndGet());
-            t.setDaemon(true);
-            return t;
-        });
-        this.timer.setRemoveOnCancelPolicy(true); // cancelled long-poll timeouts must not pile up
-        this.pool = new WorkerPool(name + "-worker", config.workerThreads(), config.requestTimeoutMillis(), timer);
+        InetSocketAddress local = (InetSocketAddress) channel.getLocalAddress();
+        this.address = local;
+        String name = threadPrefix(gm, local.getPort());
+
+        // the handlers' threads; acceptor and selector run on two more, and one more waits, when there
+        // are several, to take over the selector's work (Jetty's reserved thread: less latency)
+        int reserved = config.workerThreads() >= 4 ? 1 : 0;
+        int threads = config.workerThreads() + 2 + reserved;
+        QueuedThreadPool pool = new QueuedThreadPool(threads, Math.min(4, threads));
+        pool.setReservedThreads(reserved);
+        pool.setName(name + "-worker");
+        pool.setDaemon(true);
+        pool.setStopTimeout(1_000);
+        ScheduledExecutorScheduler scheduler = new ScheduledExecutorScheduler(name + "-timer", true);
+        this.server = new Server(pool, scheduler, null);
+
+        HttpConfiguration http = new HttpConfiguration();
+        http.setSendServerVersion(false);
+        http.setSendXPoweredBy(false);
+        this.connector = new ServerConnector(server, 1, 1, new HttpConnectionFactory(http));
+        connector.setHost(OriginPolicy.literal(local.getAddress()));
+        connector.setIdleTimeout(config.idleTimeoutMillis());
+        connector.setAcceptQueueSize(config.backlog());
+        NetworkConnectionLimit limit = new NetworkConnectionLimit(config.maxConnections(), connector);
+        limit.setEndPointIdleTimeout(Math.min(config.idleTimeoutMillis(), IDLE_WHEN_LIMITED_MILLIS));
+        server.addBean(limit);
+        server.addConnector(connector);
+
         ObjectMapper json = JsonMapper.builder()
                 .enable(StreamReadFeature.STRICT_DUPLICATE_DETECTION)
                 .enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS)
                 .build();
-        ServiceContext ctx = new ServiceContext(gm, config, json, pool, timer, LogManager.getLogger(ACCESS_LOGGER), inFlight);
+        ServiceContext ctx = new ServiceContext(gm, config, json, pool, scheduler, LogManager.getLogger(ACCESS_LOGGER), inFlight);
         JsonViews views = new JsonViews(json);
         this.waiters = new GoalWaiters(ctx);
         this.events = new EventHub(ctx, views);
-        this.handler = new ApiHandler(ctx, new GoalEndpoints(ctx, views, waiters), new BeliefEndpoints(ctx, views),
-                new DatabaseEndpoints(ctx, views), events);
+        this.headerDeadlines = new HeaderDeadlines(ctx);
+        connector.addEventListener(headerDeadlines);
+        this.handler = new ApiHandler(ctx, new OriginPolicy(config, local), new GoalEndpoints(ctx, views, waiters),
+                new BeliefEndpoints(ctx, views), new DatabaseEndpoints(ctx, views), events);
+        server.setHandler(handler);
+        server.setErrorHandler(new JsonErrorHandler(json));
         this.goalListener = info -> {
             waiters.goalChanged(info);
             events.goalChanged(info);
         };
+        connector.open(channel);
     }
 
     /**
      * Binds {@code config.host():config.port()} and starts serving {@code gm}.
      *
-     * @throws IOException when the address cannot be bound (in use, or not an address of this host)
+     * @throws IOException when the address cannot be bound (in use: {@link java.net.BindException}, or
+     *                     not an address of this host)
      */
     public static AgentService start(GoalManagerImpl gm, ServiceConfig config) throws IOException {
-        // The JDK server writes headers and body of a response separately; without TCP_NODELAY, Nagle's
-        // algorithm and delayed ACKs add ~40 ms to every answer. The JDK reads this once per process,
-        // so it is set only when the user did not choose.
-        if (System.getProperty("sun.net.httpserver.nodelay") == null) {
-            System.setProperty("sun.net.httpserver.nodelay", "true");
-        }
         InetSocketAddress addr = new InetSocketAddress(InetAddress.getByName(config.host()), config.port());
-        Set<Thread> before = new HashSet<>(Thread.getAllStackTraces().keySet());
-        HttpServer server = HttpServer.create(addr, config.backlog());
+        // bound here, not by Jetty: the port (chosen when 0) names the threads, and a port in use is a plain BindException
+        ServerSocketChannel channel = ServerSocketChannel.open();
         AgentService s;
         try {
-            s = new AgentService(gm, config, server);
-        } catch (RuntimeException e) {
-            server.stop(0);
+            channel.setOption(StandardSocketOptions.SO_REUSEADDR, true);
+            channel.bind(addr, config.backlog());
+            s = new AgentService(gm, config, channel);
+        } catch (IOException | RuntimeException e) {
+            channel.close();
             throw e;
         }
         s.begin();
-        s.nameServerThreads(before);
         return s;
     }
 
@@ -114,55 +138,34 @@ public final class AgentService implements AutoCloseable {
         return "gm-" + gm.getAgentName() + "-http-" + port;
     }
 
-    /**
-     * The JDK server starts its dispatcher and timer threads with fixed names ({@code HTTP-Dispatcher},
-     * {@code idle-timeout-task}); they get this service's prefix so that a thread dump tells whose they
-     * are. Only threads that appeared while this server started are renamed.
-     */
-    private void nameServerThreads(Set<Thread> before) {
-        String prefix = threadPrefix(gm, port);
-        for (Thread t : Thread.getAllStackTraces().keySet()) {
-            if (before.contains(t)) {
-                continue;
-            }
-            switch (t.getName()) {
-                case "HTTP-Dispatcher" -> t.setName(prefix + "-dispatcher");
-                case "idle-timeout-task" -> t.setName(prefix + "-idle-timer");
-                case "req-rsp-timeout-task" -> t.setName(prefix + "-timeout-timer");
-                default -> {
-                }
-            }
-        }
-    }
-
-    private void begin() {
+    private void begin() throws IOException {
         gm.addGoalListener(goalListener);
         gm.getEnvironment().addListener(events);
         gm.getStateMachine().addListener(events);
-        server.createContext("/", handler);
-        server.setExecutor(pool);
-        server.start();
+        try {
+            server.start();
+        } catch (Exception e) {
+            close();
+            throw e instanceof IOException io ? io : new IOException("the HTTP server did not start: " + e, e);
+        }
+        events.start();
+        headerDeadlines.start();
         LOG.debug("serving {} on {}", gm.getAgentName(), getUrl());
     }
 
     /** The port the service listens on (the chosen one when started with port 0). */
     public int getPort() {
-        return port;
+        return address.getPort();
     }
 
     /** The bound address. */
     public InetSocketAddress getAddress() {
-        return server.getAddress();
+        return address;
     }
 
     /** {@code http://HOST:PORT}, for clients. */
     public String getUrl() {
-        InetAddress a = server.getAddress().getAddress();
-        String host = a.getHostAddress();
-        if (host.contains(":")) {
-            host = "[" + host + "]";
-        }
-        return "http://" + host + ":" + port;
+        return "http://" + OriginPolicy.literal(address.getAddress()) + ":" + getPort();
     }
 
     public ServiceConfig getConfig() {
@@ -177,6 +180,11 @@ public final class AgentService implements AutoCloseable {
     /** Long polls parked until their goal ends (for tests). */
     int getParkedRequests() {
         return waiters.size();
+    }
+
+    /** Open connections (for tests). */
+    int getConnections() {
+        return headerDeadlines.connections();
     }
 
     /** Open {@code /events} streams. */
@@ -217,13 +225,11 @@ public final class AgentService implements AutoCloseable {
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
         }
-        server.stop(0);
-        pool.shutdown(1_000);
-        timer.shutdownNow();
+        headerDeadlines.stop();
         try {
-            timer.awaitTermination(1, TimeUnit.SECONDS);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
+            server.stop();
+        } catch (Exception e) {
+            LOG.warn("{}: stopping the HTTP server: {}", getUrl(), e.toString());
         }
         LOG.debug("stopped {}", getUrl());
     }

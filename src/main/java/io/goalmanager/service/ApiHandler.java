@@ -2,14 +2,14 @@ package io.goalmanager.service;
 
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
-import com.sun.net.httpserver.HttpExchange;
-import com.sun.net.httpserver.HttpHandler;
 import org.apache.logging.log4j.LogManager;
 import org.apache.logging.log4j.Logger;
 import org.apache.logging.log4j.ThreadContext;
+import org.eclipse.jetty.server.Handler;
+import org.eclipse.jetty.server.Response;
+import org.eclipse.jetty.util.Callback;
 
 import java.io.IOException;
-import java.nio.channels.ClosedByInterruptException;
 import java.nio.charset.StandardCharsets;
 import java.security.MessageDigest;
 import java.util.ArrayList;
@@ -18,12 +18,17 @@ import java.util.List;
 import java.util.Map;
 
 /**
- * The one handler of the server: checks the token, finds the route (404 for an unknown path, 405 with
- * {@code Allow} for a known path and the wrong method), runs the endpoint and turns failures into
- * {@code {"error": "..."}} answers.
+ * The one handler of the server. In order: 503 while stopping; 403 for a foreign {@code Host} or
+ * {@code Origin} ({@link OriginPolicy}); CORS preflights of allowed origins; the token (401); the
+ * route (404, or 405 with {@code Allow}); the body's media type (415); the body, read without holding
+ * a thread (413, 408); then the endpoint, whose failures become {@code {"error": "..."}} answers.
  */
-final class ApiHandler implements HttpHandler {
+final class ApiHandler extends Handler.Abstract {
     private static final Logger LOG = LogManager.getLogger(ApiHandler.class);
+    /** Media type of JSON bodies. */
+    static final String JSON_TYPE = "application/json";
+    /** Media type of {@code POST /scripts} bodies: ASL text. Not one a web page may send without asking first. */
+    static final String ASL_TYPE = "text/x-asl";
 
     /** An endpoint: the request and the path segments matched by {@code *}. */
     @FunctionalInterface
@@ -31,7 +36,13 @@ final class ApiHandler implements HttpHandler {
         void handle(Request r, List<String> args) throws IOException;
     }
 
-    private record Route(String pattern, String[] segments, Map<String, Endpoint> methods) {
+    /** What a route checks before its body is read ({@code POST /scripts} without -allowscripts: 403). */
+    @FunctionalInterface
+    interface Gate {
+        void check();
+    }
+
+    private record Route(String pattern, String[] segments, Map<String, Endpoint> methods, String bodyType, Gate gate) {
         String allow() {
             List<String> m = new ArrayList<>(methods.keySet());
             m.add("OPTIONS");
@@ -40,12 +51,15 @@ final class ApiHandler implements HttpHandler {
     }
 
     private final ServiceContext ctx;
+    private final OriginPolicy origins;
     private final List<Route> routes = new ArrayList<>();
     private final byte[] token;
     private volatile boolean draining;
 
-    ApiHandler(ServiceContext ctx, GoalEndpoints goals, BeliefEndpoints beliefs, DatabaseEndpoints db, EventHub events) {
+    ApiHandler(ServiceContext ctx, OriginPolicy origins, GoalEndpoints goals, BeliefEndpoints beliefs,
+               DatabaseEndpoints db, EventHub events) {
         this.ctx = ctx;
+        this.origins = origins;
         String t = ctx.config().token();
         this.token = t == null ? null : ("Bearer " + t).getBytes(StandardCharsets.UTF_8);
         route("/", "GET", this::index);
@@ -56,7 +70,9 @@ final class ApiHandler implements HttpHandler {
         route("/goals/*/suspend", "POST", (r, a) -> goals.control(r, a, "suspend"));
         route("/goals/*/resume", "POST", (r, a) -> goals.control(r, a, "resume"));
         route("/actions", "GET", db::actions);
-        route("/scripts", "POST", db::load);
+        Map<String, Endpoint> scripts = new LinkedHashMap<>();
+        scripts.put("POST", db::load);
+        routes.add(new Route("/scripts", split("/scripts"), scripts, ASL_TYPE, db::checkScriptsAllowed));
         route("/beliefs", "GET", beliefs::query, "POST", beliefs::change);
         route("/beliefs/facts", "GET", beliefs::facts);
         route("/events", "GET", (r, a) -> events.subscribe(r));
@@ -65,14 +81,14 @@ final class ApiHandler implements HttpHandler {
     private void route(String pattern, String method, Endpoint e) {
         Map<String, Endpoint> m = new LinkedHashMap<>();
         m.put(method, e);
-        routes.add(new Route(pattern, split(pattern), m));
+        routes.add(new Route(pattern, split(pattern), m, JSON_TYPE, null));
     }
 
     private void route(String pattern, String method1, Endpoint e1, String method2, Endpoint e2) {
         Map<String, Endpoint> m = new LinkedHashMap<>();
         m.put(method1, e1);
         m.put(method2, e2);
-        routes.add(new Route(pattern, split(pattern), m));
+        routes.add(new Route(pattern, split(pattern), m, JSON_TYPE, null));
     }
 
     private static String[] split(String path) {
@@ -85,19 +101,33 @@ final class ApiHandler implements HttpHandler {
     }
 
     @Override
-    public void handle(HttpExchange ex) {
-        Request r = new Request(ex, ctx);
-        if (!r.hasBody()) {
-            ctx.pool().clearDeadline(); // the whole request is in: no more reading to time out
-        }
+    public boolean handle(org.eclipse.jetty.server.Request request, Response response, Callback callback) {
+        Request r = new Request(request, response, callback, ctx);
         try {
             if (draining) {
                 throw new ApiError(503, "the service is stopping", Map.of("Connection", "close"));
             }
-            authorize(r);
-            r.checkQuery();
+            String refused = origins.checkHost(r.header("Host"));
+            if (refused == null) {
+                refused = origins.checkOrigin(r.header("Origin"));
+            }
+            if (refused != null) {
+                throw new ApiError(403, refused);
+            }
+            String origin = r.header("Origin");
+            boolean cors = origins.corsAllowed(origin);
+            if (cors) {
+                r.responseHeader("Access-Control-Allow-Origin", origin);
+                r.responseHeader("Vary", "Origin");
+            }
             List<String> args = new ArrayList<>();
             Route route = match(r.path(), args);
+            if (cors && route != null && r.method().equals("OPTIONS") && r.header("Access-Control-Request-Method") != null) {
+                preflight(r, route); // a browser asks before it sends: no token in the question
+                return true;
+            }
+            authorize(r);
+            r.checkQuery();
             if (route == null) {
                 throw ApiError.notFound("no such path: " + r.path());
             }
@@ -105,31 +135,85 @@ final class ApiHandler implements HttpHandler {
             if (e == null) {
                 if (r.method().equals("OPTIONS")) {
                     r.send(204, null, new byte[0], Map.of("Allow", route.allow()));
-                    return;
+                    return true;
                 }
                 throw new ApiError(405, r.method() + " is not allowed on " + route.pattern().replace("*", "{id}")
                         + " (allowed: " + route.allow() + ")", Map.of("Allow", route.allow()));
             }
+            if (route.gate() != null) {
+                route.gate().check();
+            }
+            checkMediaType(r, route);
+            if (r.hasBody()) {
+                r.readBody(() -> run(r, e, args));
+            } else {
+                run(r, e, args);
+            }
+        } catch (ApiError x) {
+            r.error(x);
+        } catch (RuntimeException | StackOverflowError x) {
+            internalError(r, x);
+        }
+        return true;
+    }
+
+    /** Runs an endpoint (on a Jetty thread; after its body arrived) and answers its failures. */
+    private void run(Request r, Endpoint e, List<String> args) {
+        try {
             e.handle(r, args);
-        } catch (ApiError e) {
-            r.error(e);
-        } catch (ClosedByInterruptException e) {
-            r.abort(408, "client too slow: request not received within " + ctx.config().requestTimeoutMillis() + " ms");
-        } catch (IOException e) {
-            r.abort(400, "reading the request failed: " + e);
-        } catch (RuntimeException | StackOverflowError e) {
-            LOG.error("{} {} failed", r.method(), ex.getRequestURI(), e);
-            r.error(new ApiError(500, "internal error: " + e));
+        } catch (ApiError x) {
+            r.error(x);
+        } catch (IOException x) {
+            r.abort(400, "reading the request failed: " + x);
+        } catch (RuntimeException | StackOverflowError x) {
+            internalError(r, x);
         } finally {
             ThreadContext.remove("goal");
         }
+    }
+
+    private static void internalError(Request r, Throwable x) {
+        LOG.error("{} {} failed", r.method(), r.path(), x);
+        r.error(new ApiError(500, "internal error: " + x));
+    }
+
+    /**
+     * Bodies are JSON ({@code /scripts}: ASL text) and say so. A web page can send {@code text/plain},
+     * forms and multipart to any address without asking; a JSON body it can send only after a CORS
+     * preflight, which this service answers only for allowed origins. A bodiless POST (cancel) needs
+     * no type, but one that names another type is refused as well.
+     */
+    private static void checkMediaType(Request r, Route route) {
+        if (!r.method().equals("POST") && !r.method().equals("PUT")) {
+            return;
+        }
+        String type = r.mediaType();
+        if (type == null && !r.hasBody()) {
+            return;
+        }
+        if (route.bodyType().equals(type)) {
+            return;
+        }
+        String want = route.bodyType().equals(ASL_TYPE) ? "ASL text as " + ASL_TYPE : route.bodyType();
+        throw new ApiError(415, type == null
+                ? "the request body has no Content-Type: send it as " + want
+                : "unsupported Content-Type " + type + ": " + route.pattern() + " takes " + want,
+                Map.of("Accept-Post", route.bodyType()));
+    }
+
+    /** Answers a CORS preflight of an allowed origin: which methods and headers it may use. */
+    private static void preflight(Request r, Route route) {
+        r.send(204, null, new byte[0], Map.of("Allow", route.allow(),
+                "Access-Control-Allow-Methods", route.allow(),
+                "Access-Control-Allow-Headers", "Authorization, Content-Type, Last-Event-ID",
+                "Access-Control-Max-Age", "600"));
     }
 
     private void authorize(Request r) {
         if (token == null) {
             return;
         }
-        String h = r.exchange().getRequestHeaders().getFirst("Authorization");
+        String h = r.header("Authorization");
         Map<String, String> challenge = Map.of("WWW-Authenticate", "Bearer realm=\"goal-manager\"");
         if (h == null) {
             throw new ApiError(401, "missing Authorization: Bearer token", challenge);

@@ -40,9 +40,7 @@ final class DatabaseEndpoints {
      * source again replaces what that source loaded before. 403 unless the service allows scripts.
      */
     void load(Request r, List<String> args) throws IOException {
-        if (!ctx.config().allowScripts()) {
-            throw new ApiError(403, "loading scripts over HTTP is disabled: start the Goal Manager with -allowscripts");
-        }
+        checkScriptsAllowed();
         String source = r.param("source");
         if (source == null || source.isBlank()) {
             source = "http-script-" + scripts.incrementAndGet() + ".asl";
@@ -67,6 +65,13 @@ final class DatabaseEndpoints {
         }
         problems(out.putArray("warnings"), result.warnings());
         r.json(200, out);
+    }
+
+    /** 403 unless the service loads scripts; checked before the body is read. */
+    void checkScriptsAllowed() {
+        if (!ctx.config().allowScripts()) {
+            throw new ApiError(403, "loading scripts over HTTP is disabled: start the Goal Manager with -allowscripts");
+        }
     }
 
     private static void problems(ArrayNode into, List<AslProblem> problems) {

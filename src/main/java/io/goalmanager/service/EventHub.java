@@ -11,26 +11,28 @@ import io.goalmanager.state.StateChange;
 import io.goalmanager.state.StateListener;
 import org.apache.logging.log4j.LogManager;
 import org.apache.logging.log4j.Logger;
+import org.eclipse.jetty.util.thread.Scheduler;
 
 import java.nio.charset.StandardCharsets;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Set;
 import java.util.concurrent.CopyOnWriteArrayList;
-import java.util.concurrent.ScheduledFuture;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLong;
 
 /**
  * {@code GET /events}: a server-sent event stream of goal status changes, action starts and ends, and
  * belief changes. Publishing runs on the threads that make the changes (goal threads), so it only
- * formats the event and puts it in each subscriber's bounded queue; worker threads write the queues
- * out. A subscriber that falls a whole queue behind is disconnected, so a slow client never holds
- * back goals or other subscribers.
+ * formats the event and puts it in each subscriber's bounded queue; the server's threads write the
+ * queues out without blocking. A subscriber that falls a whole queue behind is disconnected, so a
+ * slow client never holds back goals or other subscribers, and an idle one holds no thread.
  */
 final class EventHub implements ExecutionListener, StateListener {
     /** The event types, as in the {@code event:} line and the {@code "type"} field. */
     static final List<String> TYPES = List.of("goal", "actionStarted", "actionEnded", "belief");
+    /** How often writes that clients do not take are looked for. */
+    private static final long WATCH_MILLIS = 250;
 
     private static final Logger LOG = LogManager.getLogger(EventHub.class);
     private static final byte[] HEARTBEAT = ": keep-alive\n\n".getBytes(StandardCharsets.US_ASCII);
@@ -38,15 +40,31 @@ final class EventHub implements ExecutionListener, StateListener {
     private final ServiceContext ctx;
     private final JsonViews views;
     private final CopyOnWriteArrayList<Subscriber> subscribers = new CopyOnWriteArrayList<>();
+    /** Subscribers dropped from publishing whose streams have not ended yet (an overflow still to write). */
+    private final Set<Subscriber> stalled = java.util.concurrent.ConcurrentHashMap.newKeySet();
     private final AtomicLong ids = new AtomicLong();
-    private final ScheduledFuture<?> heartbeat;
+    private volatile Scheduler.Task heartbeat;
+    private volatile Scheduler.Task watchdog;
     private volatile boolean closed;
 
     EventHub(ServiceContext ctx, JsonViews views) {
         this.ctx = ctx;
         this.views = views;
-        long every = ctx.config().heartbeatMillis();
-        this.heartbeat = ctx.timer().scheduleWithFixedDelay(this::heartbeat, every, every, TimeUnit.MILLISECONDS);
+    }
+
+    /** Starts the heartbeat and the watchdog (the scheduler runs once the server has started). */
+    void start() {
+        heartbeat = later(this::heartbeat, ctx.config().heartbeatMillis());
+        watchdog = later(this::watch, WATCH_MILLIS);
+    }
+
+    /** Schedules a task; null once the scheduler has stopped (the service is gone). */
+    private Scheduler.Task later(Runnable task, long millis) {
+        try {
+            return ctx.scheduler().schedule(task, millis, TimeUnit.MILLISECONDS);
+        } catch (RuntimeException e) {
+            return null;
+        }
     }
 
     /** Number of connected subscribers. */
@@ -141,9 +159,28 @@ final class EventHub implements ExecutionListener, StateListener {
     }
 
     private void heartbeat() {
+        if (closed) {
+            return;
+        }
         for (Subscriber s : subscribers) {
             s.offer(HEARTBEAT); // also finds clients that went away: the write fails
         }
+        heartbeat = later(this::heartbeat, ctx.config().heartbeatMillis());
+    }
+
+    /** Closes the connections of subscribers whose writes have waited too long (dropped ones included). */
+    private void watch() {
+        if (closed && stalled.isEmpty() && subscribers.isEmpty()) {
+            return;
+        }
+        long now = System.nanoTime();
+        for (Subscriber s : subscribers) {
+            s.checkStalled(now);
+        }
+        for (Subscriber s : stalled) {
+            s.checkStalled(now);
+        }
+        watchdog = later(this::watch, WATCH_MILLIS);
     }
 
     // ------------------------------------------------------------------ subscribing
@@ -160,6 +197,7 @@ final class EventHub implements ExecutionListener, StateListener {
         if (!r.startStream()) {
             return;
         }
+        r.keepOpen();
         Subscriber s = new Subscriber(this, ctx, r, types);
         subscribers.add(s);
         ObjectNode hello = ctx.json().createObjectNode().put("agent", ctx.gm().getAgentName());
@@ -187,14 +225,25 @@ final class EventHub implements ExecutionListener, StateListener {
         return out.isEmpty() ? null : out;
     }
 
+    /**
+     * Takes a subscriber off the publishing list (it overflowed, or its stream ended). One that still
+     * has its {@code overflow} event to write stays watched until its stream ends.
+     */
     void remove(Subscriber s) {
-        subscribers.remove(s);
+        if (subscribers.remove(s) && !s.isEnded()) {
+            stalled.add(s);
+        } else if (s.isEnded()) {
+            stalled.remove(s);
+        }
     }
 
     /** Ends every stream with a last {@code shutdown} event. */
     void close() {
         closed = true;
-        heartbeat.cancel(false);
+        Scheduler.Task h = heartbeat;
+        if (h != null) {
+            h.cancel();
+        }
         ObjectNode n = ctx.json().createObjectNode().put("message", "the service is stopping");
         byte[] last = frame("shutdown", n);
         for (Subscriber s : subscribers) {
@@ -205,13 +254,20 @@ final class EventHub implements ExecutionListener, StateListener {
     /** Closes streams that {@link #close()} could not end in time (their clients do not read). */
     void abort() {
         for (Subscriber s : subscribers) {
-            s.close();
+            s.close(new java.io.IOException("the service stopped"));
+        }
+        for (Subscriber s : stalled) {
+            s.close(new java.io.IOException("the service stopped"));
+        }
+        Scheduler.Task w = watchdog;
+        if (w != null) {
+            w.cancel();
         }
     }
 
-    byte[] overflowFrame(int capacity) {
-        ObjectNode n = ctx.json().createObjectNode()
-                .put("message", "more than " + capacity + " events were waiting for this client: disconnected");
+    byte[] overflowFrame() {
+        ObjectNode n = ctx.json().createObjectNode().put("message", "more than " + ctx.config().eventQueueCapacity()
+                + " events or " + ctx.config().eventQueueBytes() + " bytes were waiting for this client: disconnected");
         return frame("overflow", n);
     }
 

@@ -64,7 +64,7 @@ final class GoalEndpoints {
             throw new ApiError(503, "the goal manager is stopping: " + e.getMessage());
         }
         r.goal(id);
-        r.exchange().getResponseHeaders().set("Location", "/goals/" + id);
+        r.responseHeader("Location", "/goals/" + id);
         if (wait > 0) {
             answerWhenDone(r, gm().getGoal(id), wait, 201);
             return;
@@ -124,6 +124,7 @@ final class GoalEndpoints {
             return;
         }
         // parked without a thread; answered by the goal's end or the timer
+        r.keepOpen();
         waiters.await(g.getId(), wait, () -> g.getStatus().isTerminated(), () -> r.json(status, detail(g)));
     }
 

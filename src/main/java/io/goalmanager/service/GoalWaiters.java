@@ -1,20 +1,20 @@
 package io.goalmanager.service;
 
 import io.goalmanager.goal.GoalInfo;
+import org.eclipse.jetty.util.thread.Scheduler;
 
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
 import java.util.concurrent.ConcurrentHashMap;
-import java.util.concurrent.ScheduledFuture;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
 
 /**
  * Long polls ({@code ?wait=MS}) without a thread each: a waiting request is parked here and answered
  * when its goal ends (told by the goal listener) or its time is up (told by the timer), whichever
- * comes first. The answer is written on the worker pool, never on the goal thread that ended the goal.
+ * comes first. The answer is written on the server's threads, never on the goal thread that ended the goal.
  */
 final class GoalWaiters {
     private final ServiceContext ctx;
@@ -31,7 +31,7 @@ final class GoalWaiters {
     void await(long id, long millis, java.util.function.BooleanSupplier terminal, Runnable answer) {
         Waiter w = new Waiter(id, answer);
         byGoal.computeIfAbsent(id, k -> ConcurrentHashMap.newKeySet()).add(w);
-        w.timeout = ctx.timer().schedule(w::fire, millis, TimeUnit.MILLISECONDS);
+        w.timeout = ctx.scheduler().schedule(w::fire, millis, TimeUnit.MILLISECONDS);
         if (terminal.getAsBoolean()) {
             w.fire();
         }
@@ -74,7 +74,7 @@ final class GoalWaiters {
         private final long id;
         private final Runnable answer;
         private final AtomicBoolean done = new AtomicBoolean();
-        private volatile ScheduledFuture<?> timeout;
+        private volatile Scheduler.Task timeout;
 
         Waiter(long id, Runnable answer) {
             this.id = id;
@@ -85,15 +85,15 @@ final class GoalWaiters {
             if (!done.compareAndSet(false, true)) {
                 return;
             }
-            ScheduledFuture<?> t = timeout;
+            Scheduler.Task t = timeout;
             if (t != null) {
-                t.cancel(false);
+                t.cancel();
             }
             Set<Waiter> s = byGoal.get(id);
             if (s != null) {
                 s.remove(this); // an empty set stays until the goal ends: removing it could lose a newcomer
             }
-            if (!ctx.pool().dispatch(answer)) {
+            if (!ctx.dispatch(answer)) {
                 answer.run(); // the pool is gone (stopping): answer here, the connection is closing anyway
             }
         }

@@ -4,29 +4,39 @@ import com.fasterxml.jackson.core.JsonLocation;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
-import com.sun.net.httpserver.Headers;
-import com.sun.net.httpserver.HttpExchange;
 import org.apache.logging.log4j.ThreadContext;
+import org.eclipse.jetty.http.HttpFields;
+import org.eclipse.jetty.http.HttpHeader;
+import org.eclipse.jetty.io.Content;
+import org.eclipse.jetty.io.EndPoint;
+import org.eclipse.jetty.server.Response;
+import org.eclipse.jetty.util.Callback;
+import org.eclipse.jetty.util.thread.Scheduler;
 
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
-import java.io.InputStream;
-import java.io.OutputStream;
 import java.net.URLDecoder;
+import java.nio.ByteBuffer;
 import java.nio.charset.StandardCharsets;
 import java.util.HashMap;
+import java.util.Locale;
 import java.util.Map;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.TimeoutException;
 import java.util.concurrent.atomic.AtomicBoolean;
 
 /**
- * One HTTP request and its answer: the parsed path and query, the body read within the size limit,
- * and the response written under the write deadline. A request is answered once; answering may
- * happen later on another thread (long polls), and is logged to the access log then.
+ * One HTTP request and its answer, over Jetty's request, response and completion callback: the
+ * parsed path and query, the body (read without blocking a thread, within the size limit and the
+ * request time), and the answer, written once without blocking. Answering may happen later on
+ * another thread (long polls); it is logged to the access log when the answer is out.
  */
 final class Request {
     static final String JSON = "application/json; charset=utf-8";
 
-    private final HttpExchange ex;
+    private final org.eclipse.jetty.server.Request req;
+    private final Response resp;
+    private final Callback done;
     private final ServiceContext ctx;
     private final String method;
     private final String path;
@@ -36,12 +46,15 @@ final class Request {
     private final AtomicBoolean finished = new AtomicBoolean();
     private final ApiError queryError;
     private volatile String goalId;
+    private byte[] body = new byte[0];
 
-    Request(HttpExchange ex, ServiceContext ctx) {
-        this.ex = ex;
+    Request(org.eclipse.jetty.server.Request req, Response resp, Callback done, ServiceContext ctx) {
+        this.req = req;
+        this.resp = resp;
+        this.done = done;
         this.ctx = ctx;
-        this.method = ex.getRequestMethod().toUpperCase(java.util.Locale.ROOT);
-        String p = ex.getRequestURI().getPath();
+        this.method = req.getMethod().toUpperCase(Locale.ROOT);
+        String p = req.getHttpURI().getDecodedPath();
         if (p == null || p.isEmpty()) {
             p = "/";
         }
@@ -52,7 +65,7 @@ final class Request {
         Map<String, String> q;
         ApiError bad = null;
         try {
-            q = parseQuery(ex.getRequestURI().getRawQuery());
+            q = parseQuery(req.getHttpURI().getQuery());
         } catch (ApiError e) {
             q = Map.of();
             bad = e;
@@ -90,10 +103,6 @@ final class Request {
         return out;
     }
 
-    HttpExchange exchange() {
-        return ex;
-    }
-
     String method() {
         return method;
     }
@@ -101,6 +110,16 @@ final class Request {
     /** The decoded path without a trailing slash ({@code /goals/7}). */
     String path() {
         return path;
+    }
+
+    /** A request header, or null. */
+    String header(String name) {
+        return req.getHeaders().get(name);
+    }
+
+    /** Sets a header of the answer (before it is sent). */
+    void responseHeader(String name, String value) {
+        resp.getHeaders().put(name, value);
     }
 
     /** A query parameter, or null. */
@@ -128,27 +147,41 @@ final class Request {
     /** Tags the access log line, and any line logged while handling this request, with its goal. */
     void goal(long id) {
         this.goalId = String.valueOf(id);
-        ThreadContext.put("goal", goalId); // removed by ApiHandler when the handler returns
+        ThreadContext.put("goal", goalId); // removed by ApiHandler when the endpoint returns
     }
 
     /** True when the request carries a body (a Content-Length above 0, or chunked). */
     boolean hasBody() {
-        Headers h = ex.getRequestHeaders();
-        String te = h.getFirst("Transfer-Encoding");
-        if (te != null) {
+        HttpFields h = req.getHeaders();
+        if (h.contains(HttpHeader.TRANSFER_ENCODING)) {
             return true;
         }
-        String cl = h.getFirst("Content-Length");
+        String cl = h.get(HttpHeader.CONTENT_LENGTH);
         return cl != null && !cl.trim().equals("0");
     }
 
+    /** The media type of the body, lower case without parameters ({@code application/json}), or null. */
+    String mediaType() {
+        String ct = req.getHeaders().get(HttpHeader.CONTENT_TYPE);
+        if (ct == null) {
+            return null;
+        }
+        int semi = ct.indexOf(';');
+        return (semi < 0 ? ct : ct.substring(0, semi)).trim().toLowerCase(Locale.ROOT);
+    }
+
+    // ------------------------------------------------------------------ the body
+
     /**
-     * The body: at most {@link ServiceConfig#maxBodyBytes()} bytes (413 beyond; only one byte more is
-     * ever read, so an oversized body is never buffered). Ends the request deadline.
+     * Reads the whole body without holding a thread while it arrives, then runs {@code then} (on the
+     * thread that read its last part). At most {@link ServiceConfig#maxBodyBytes()} bytes: a declared
+     * larger {@code Content-Length} is refused before a byte is read, a chunked body once it passes the
+     * limit (413). A body that does not arrive within the request time gets 408 and the connection is
+     * closed.
      */
-    byte[] body() throws IOException {
+    void readBody(Runnable then) {
         int max = ctx.config().maxBodyBytes();
-        String cl = ex.getRequestHeaders().getFirst("Content-Length");
+        String cl = req.getHeaders().get(HttpHeader.CONTENT_LENGTH);
         long declared = -1;
         if (cl != null) {
             try {
@@ -160,34 +193,97 @@ final class Request {
                 throw tooLarge(max); // known too large: not a byte of it is read
             }
         }
-        ByteArrayOutputStream buf = new ByteArrayOutputStream(declared < 0 ? 256 : (int) declared);
-        byte[] chunk = new byte[8192];
-        InputStream in = ex.getRequestBody();
-        int total = 0;
-        while (true) {
-            int want = Math.min(chunk.length, max + 1 - total);
-            int n = in.read(chunk, 0, want);
-            if (n < 0) {
-                break;
-            }
-            total += n;
-            if (total > max) {
-                throw tooLarge(max);
-            }
-            buf.write(chunk, 0, n);
-        }
-        ctx.pool().clearDeadline();
-        return buf.toByteArray();
+        new BodyReader(max, declared, then).start();
     }
 
     private static ApiError tooLarge(int max) {
         return new ApiError(413, "request body larger than " + max + " bytes", Map.of("Connection", "close"));
     }
 
-    /** Bytes of an oversized body read and thrown away after the 413, so that the client can read the answer. */
-    static final long DISCARD_LIMIT = 16L << 20;
-    /** Time allowed for that. */
-    static final long DISCARD_MILLIS = 2_000;
+    /** Reads chunks as they come; demands more when none is there, so no thread waits for the client. */
+    private final class BodyReader {
+        private final int max;
+        private final Runnable then;
+        private final ByteArrayOutputStream buf;
+        private final AtomicBoolean reading = new AtomicBoolean(true);
+        private Scheduler.Task deadline;
+
+        BodyReader(int max, long declared, Runnable then) {
+            this.max = max;
+            this.then = then;
+            this.buf = new ByteArrayOutputStream(declared < 0 ? 256 : (int) declared);
+        }
+
+        void start() {
+            long timeout = ctx.config().requestTimeoutMillis();
+            deadline = ctx.scheduler().schedule(this::expire, timeout, TimeUnit.MILLISECONDS);
+            read();
+        }
+
+        private void expire() {
+            if (reading.compareAndSet(true, false)) {
+                error(new ApiError(408, "client too slow: request body not received within "
+                        + ctx.config().requestTimeoutMillis() + " ms", Map.of("Connection", "close")));
+            }
+        }
+
+        private boolean stop() {
+            if (!reading.compareAndSet(true, false)) {
+                return false;
+            }
+            deadline.cancel();
+            return true;
+        }
+
+        private void read() {
+            while (reading.get()) {
+                Content.Chunk chunk = req.read();
+                if (chunk == null) {
+                    req.demand(this::read);
+                    return;
+                }
+                if (Content.Chunk.isFailure(chunk)) {
+                    Throwable x = chunk.getFailure();
+                    if (stop()) {
+                        if (x instanceof TimeoutException) {
+                            error(new ApiError(408, "client too slow: the request body stalled", Map.of("Connection", "close")));
+                        } else {
+                            abort(400, "reading the request failed: " + x);
+                        }
+                    }
+                    return;
+                }
+                ByteBuffer b = chunk.getByteBuffer();
+                int n = b.remaining();
+                boolean over = buf.size() + n > max;
+                if (!over && n > 0) {
+                    byte[] part = new byte[n];
+                    b.get(part);
+                    buf.write(part, 0, n);
+                }
+                boolean last = chunk.isLast();
+                chunk.release();
+                if (over) {
+                    if (stop()) {
+                        error(tooLarge(max)); // the rest is never stored; Jetty drops it or closes the connection
+                    }
+                    return;
+                }
+                if (last) {
+                    if (stop()) {
+                        body = buf.toByteArray();
+                        then.run();
+                    }
+                    return;
+                }
+            }
+        }
+    }
+
+    /** The body as read by {@link #readBody} (empty when the request has none). */
+    byte[] body() throws IOException {
+        return body;
+    }
 
     /** The body as UTF-8 text. */
     String text() throws IOException {
@@ -234,6 +330,8 @@ final class Request {
         return "an object";
     }
 
+    // ------------------------------------------------------------------ the answer
+
     boolean answered() {
         return answered.get();
     }
@@ -251,57 +349,108 @@ final class Request {
 
     /** Answers with {@code {"error": message}}. */
     void error(ApiError e) {
-        ObjectNode n = ctx.json().createObjectNode().put("error", e.getMessage());
-        byte[] b;
-        try {
-            b = ctx.json().writeValueAsBytes(n);
-        } catch (JsonProcessingException x) {
-            b = "{\"error\":\"internal error\"}".getBytes(StandardCharsets.UTF_8);
-        }
-        send(e.status(), JSON, b, e.headers());
+        send(e.status(), JSON, errorBody(ctx.json(), e.getMessage()), e.headers());
     }
 
-    /** Answers once; a client that went away meanwhile is not an error. */
-    void send(int status, String contentType, byte[] body, Map<String, String> headers) {
+    static byte[] errorBody(com.fasterxml.jackson.databind.ObjectMapper json, String message) {
+        try {
+            return json.writeValueAsBytes(json.createObjectNode().put("error", message));
+        } catch (JsonProcessingException x) {
+            return "{\"error\":\"internal error\"}".getBytes(StandardCharsets.UTF_8);
+        }
+    }
+
+    /**
+     * Answers once, without blocking: the write goes out when the client takes it. A client that does
+     * not take it within the write time has its connection closed; one that went away is not an error.
+     */
+    void send(int status, String contentType, byte[] bytes, Map<String, String> headers) {
         if (!answered.compareAndSet(false, true)) {
             return;
         }
-        Headers h = ex.getResponseHeaders();
+        resp.setStatus(status);
+        HttpFields.Mutable h = resp.getHeaders();
         if (contentType != null) {
-            h.set("Content-Type", contentType);
+            h.put(HttpHeader.CONTENT_TYPE, contentType);
         }
-        h.set("Cache-Control", "no-store");
-        headers.forEach(h::set);
-        ctx.pool().deadline(ctx.config().writeTimeoutMillis());
-        boolean ok = false;
-        try {
-            // HEAD: the status and headers only (the JDK server refuses a body length for HEAD)
-            boolean empty = body.length == 0 || status == 204 || status == 304 || method.equals("HEAD");
-            ex.sendResponseHeaders(status, empty ? -1 : body.length);
-            if (!empty) {
-                try (OutputStream out = ex.getResponseBody()) {
-                    out.write(body);
-                    if (status == 413) {
-                        out.flush();
-                        discardRest();
-                    }
-                }
+        h.put(HttpHeader.CACHE_CONTROL, "no-store");
+        headers.forEach(h::put);
+        boolean empty = bytes.length == 0 || status == 204 || status == 304;
+        if (!empty) {
+            h.put(HttpHeader.CONTENT_LENGTH, bytes.length);
+        }
+        Written w = new Written(status, empty ? 0 : bytes.length);
+        resp.write(true, empty ? ByteBuffer.allocate(0) : ByteBuffer.wrap(bytes), w);
+        w.watch();
+    }
+
+    /** The end of an answer's write: completes Jetty's callback, logs, counts the request done. */
+    private final class Written implements Callback {
+        private final int status;
+        private final long bytes;
+        private final AtomicBoolean over = new AtomicBoolean();
+        private volatile Scheduler.Task watchdog;
+
+        Written(int status, long bytes) {
+            this.status = status;
+            this.bytes = bytes;
+        }
+
+        /** Most answers are written at once; a pending one gets the write time. */
+        void watch() {
+            if (over.get()) {
+                return;
             }
-            ok = true;
-        } catch (IOException e) {
-            // the client closed the connection, or did not read in time: nothing left to tell it
-        } finally {
-            ex.close();
-            ctx.pool().clearDeadline();
-            log(status, ok ? body.length : -1, null);
-            finish();
+            watchdog = ctx.scheduler().schedule(() -> {
+                if (!over.get()) {
+                    endPoint().close(new TimeoutException("client did not read its answer within "
+                            + ctx.config().writeTimeoutMillis() + " ms"));
+                }
+            }, ctx.config().writeTimeoutMillis(), TimeUnit.MILLISECONDS);
+            if (over.get()) {
+                watchdog.cancel();
+            }
         }
+
+        @Override
+        public void succeeded() {
+            if (over.compareAndSet(false, true)) {
+                cancelWatchdog();
+                done.succeeded();
+                log(status, bytes, null);
+                finish();
+            }
+        }
+
+        @Override
+        public void failed(Throwable x) {
+            if (over.compareAndSet(false, true)) {
+                cancelWatchdog();
+                // the client closed the connection, or did not read in time: no error page, the connection ends
+                done.failed(new org.eclipse.jetty.server.Request.Handler.AbortException(x));
+                log(status, -1, null);
+                finish();
+            }
+        }
+
+        private void cancelWatchdog() {
+            Scheduler.Task t = watchdog;
+            if (t != null) {
+                t.cancel();
+            }
+        }
+    }
+
+    /** The connection's end point (to close it when a client stalls). */
+    EndPoint endPoint() {
+        return req.getConnectionMetaData().getConnection().getEndPoint();
     }
 
     /** Drops the connection without an answer (reading the request failed: the client is gone or too slow). */
     void abort(int loggedStatus, String why) {
         answered.set(true);
-        ex.close();
+        endPoint().close();
+        done.failed(new org.eclipse.jetty.server.Request.Handler.AbortException(why));
         log(loggedStatus, -1, why);
         finish();
     }
@@ -314,25 +463,11 @@ final class Request {
     }
 
     /**
-     * Reads and drops what is left of an oversized body (bounded, never stored). Closing a socket with
-     * unread input makes TCP reset the connection, and the client would lose the 413 it was sent: the
-     * "lingering close" of other HTTP servers.
+     * The request stays open without a thread (a long poll or an event stream): Jetty's idle timeout
+     * must not end it, the service's own timers do.
      */
-    private void discardRest() {
-        ctx.pool().deadline(DISCARD_MILLIS);
-        byte[] scratch = new byte[8192];
-        long total = 0;
-        try {
-            InputStream in = ex.getRequestBody();
-            int n;
-            while (total < DISCARD_LIMIT && (n = in.read(scratch)) >= 0) {
-                total += n;
-            }
-        } catch (IOException e) {
-            // the client gave up or stalled: the connection closes either way
-        } finally {
-            ctx.pool().deadline(ctx.config().writeTimeoutMillis());
-        }
+    void keepOpen() {
+        req.addIdleTimeoutListener(t -> false);
     }
 
     /** Marks the request answered by a stream (the event stream writes its own response). */
@@ -340,22 +475,36 @@ final class Request {
         return answered.compareAndSet(false, true);
     }
 
+    /** Jetty's response, for the event stream. */
+    Response response() {
+        return resp;
+    }
+
+    /** Jetty's completion callback, for the event stream. */
+    Callback completion() {
+        return done;
+    }
+
+    /** The client's address. */
+    String remote() {
+        return org.eclipse.jetty.server.Request.getRemoteAddr(req);
+    }
+
     /** Writes the access log line: who, what, the status, bytes sent (-1: the client was gone), time taken. */
     void log(int status, long bytes, String note) {
         if (!ctx.config().accessLog() || !ctx.accessLog().isInfoEnabled()) {
             return;
         }
-        String raw = ex.getRequestURI().getRawPath();
-        String q = ex.getRequestURI().getRawQuery();
+        String raw = req.getHttpURI().getPath();
+        String q = req.getHttpURI().getQuery();
         long ms = (System.nanoTime() - startNanos) / 1_000_000;
         String before = ThreadContext.get("goal");
         if (goalId != null) {
             ThreadContext.put("goal", goalId);
         }
         try {
-            ctx.accessLog().info("{} \"{} {}{}\" {} {} {}ms{}", ex.getRemoteAddress().getAddress().getHostAddress(),
-                    method, raw, q == null ? "" : "?" + q, status, bytes < 0 ? "-" : bytes, ms,
-                    note == null ? "" : " " + note);
+            ctx.accessLog().info("{} \"{} {}{}\" {} {} {}ms{}", remote(), method, raw, q == null ? "" : "?" + q, status,
+                    bytes < 0 ? "-" : bytes, ms, note == null ? "" : " " + note);
         } finally {
             if (goalId != null) {
                 if (before == null) {

@@ -1,5 +1,8 @@
 package io.goalmanager.service;
 
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
 import java.util.Objects;
 
 /**
@@ -14,13 +17,18 @@ public final class ServiceConfig {
     private final int port;
     private final String token;
     private final boolean allowScripts;
+    private final List<String> allowedHosts;
+    private final List<String> allowedOrigins;
     private final int workerThreads;
+    private final int maxConnections;
+    private final long idleTimeoutMillis;
     private final int backlog;
     private final int maxBodyBytes;
     private final long requestTimeoutMillis;
     private final long writeTimeoutMillis;
     private final long maxWaitMillis;
     private final int eventQueueCapacity;
+    private final int eventQueueBytes;
     private final int maxEventSubscribers;
     private final long heartbeatMillis;
     private final long stopGraceMillis;
@@ -31,13 +39,18 @@ public final class ServiceConfig {
         this.port = b.port;
         this.token = b.token;
         this.allowScripts = b.allowScripts;
+        this.allowedHosts = List.copyOf(b.allowedHosts);
+        this.allowedOrigins = List.copyOf(b.allowedOrigins);
         this.workerThreads = b.workerThreads;
+        this.maxConnections = b.maxConnections;
+        this.idleTimeoutMillis = b.idleTimeoutMillis;
         this.backlog = b.backlog;
         this.maxBodyBytes = b.maxBodyBytes;
         this.requestTimeoutMillis = b.requestTimeoutMillis;
         this.writeTimeoutMillis = b.writeTimeoutMillis;
         this.maxWaitMillis = b.maxWaitMillis;
         this.eventQueueCapacity = b.eventQueueCapacity;
+        this.eventQueueBytes = b.eventQueueBytes;
         this.maxEventSubscribers = b.maxEventSubscribers;
         this.heartbeatMillis = b.heartbeatMillis;
         this.stopGraceMillis = b.stopGraceMillis;
@@ -69,9 +82,38 @@ public final class ServiceConfig {
         return allowScripts;
     }
 
-    /** Threads serving requests (default 16). */
+    /**
+     * Host names (and {@code name:port}) accepted in the {@code Host} header besides the service's own
+     * address; {@code *} accepts any (docs/service.md, "Who can reach the API").
+     */
+    public List<String> allowedHosts() {
+        return allowedHosts;
+    }
+
+    /**
+     * Web origins ({@code http://ui.local:3000}) whose pages may call the API (they get CORS headers);
+     * {@code *} allows every page. Requests with another {@code Origin} than the service's own get 403.
+     */
+    public List<String> allowedOrigins() {
+        return allowedOrigins;
+    }
+
+    /**
+     * Threads running request handlers (default 16). Reading and writing is non-blocking, so slow
+     * clients, parked long polls and event streams hold none of them.
+     */
     public int workerThreads() {
         return workerThreads;
+    }
+
+    /** Open connections at most (default 1024); beyond, new connections wait in the backlog. */
+    public int maxConnections() {
+        return maxConnections;
+    }
+
+    /** A connection with no request and no traffic for this long is closed (default 30 s). */
+    public long idleTimeoutMillis() {
+        return idleTimeoutMillis;
     }
 
     /** Connections the operating system queues before the server accepts them. */
@@ -84,12 +126,12 @@ public final class ServiceConfig {
         return maxBodyBytes;
     }
 
-    /** Time a client has to send its request line, headers and body once it started (default 10 s). */
+    /** Time a client has to send its request line and headers, and then its body, once it started (default 10 s each). */
     public long requestTimeoutMillis() {
         return requestTimeoutMillis;
     }
 
-    /** Time one write of a response may block on a client that does not read (default 10 s). */
+    /** Time one write of a response may wait for a client that does not read (default 10 s); then the connection is closed. */
     public long writeTimeoutMillis() {
         return writeTimeoutMillis;
     }
@@ -104,7 +146,19 @@ public final class ServiceConfig {
         return eventQueueCapacity;
     }
 
-    /** Concurrent {@code /events} subscribers (default 64); more get 503. */
+    /**
+     * Bytes of events queued for one {@code /events} subscriber before it is disconnected as too slow
+     * (default 1 MiB; a single larger event is still queued when the queue is empty).
+     */
+    public int eventQueueBytes() {
+        return eventQueueBytes;
+    }
+
+    /**
+     * Concurrent {@code /events} subscribers (default 256); more get 503. An idle subscriber holds no
+     * thread, only its connection and its queue, so memory bounds this: at most
+     * {@code maxEventSubscribers * eventQueueBytes} of queued events.
+     */
     public int maxEventSubscribers() {
         return maxEventSubscribers;
     }
@@ -130,14 +184,19 @@ public final class ServiceConfig {
         private int port;
         private String token;
         private boolean allowScripts;
+        private final List<String> allowedHosts = new ArrayList<>();
+        private final List<String> allowedOrigins = new ArrayList<>();
         private int workerThreads = 16;
+        private int maxConnections = 1024;
+        private long idleTimeoutMillis = 30_000;
         private int backlog = 512;
         private int maxBodyBytes = DEFAULT_MAX_BODY_BYTES;
         private long requestTimeoutMillis = 10_000;
         private long writeTimeoutMillis = 10_000;
         private long maxWaitMillis = 300_000;
         private int eventQueueCapacity = 10_000;
-        private int maxEventSubscribers = 64;
+        private int eventQueueBytes = 1 << 20;
+        private int maxEventSubscribers = 256;
         private long heartbeatMillis = 15_000;
         private long stopGraceMillis = 1_000;
         private boolean accessLog = true;
@@ -160,12 +219,47 @@ public final class ServiceConfig {
             return this;
         }
 
-        /** Null or empty: no token needed. */
+        /**
+         * The bearer token every request must carry; null: none. An empty or blank token is refused:
+         * it would look like protection and be none.
+         */
         public Builder token(String token) {
-            this.token = token == null || token.isEmpty() ? null : token;
+            if (token != null && token.isBlank()) {
+                throw new IllegalArgumentException("the token must not be empty or blank (leave it out for no token)");
+            }
+            this.token = token;
             return this;
         }
 
+        /**
+         * Accepts this host name in the {@code Host} header ({@code robot1.local}, {@code robot1.local:8080}
+         * for that port only, or {@code *} for any host). Repeatable.
+         */
+        public Builder allowHost(String host) {
+            String h = Objects.requireNonNull(host, "host").trim().toLowerCase(Locale.ROOT);
+            if (h.isEmpty() || h.contains("/") || h.chars().anyMatch(c -> c <= ' ')) {
+                throw new IllegalArgumentException("allowed host '" + host + "' must be a host name, NAME:PORT or *");
+            }
+            allowedHosts.add(h);
+            return this;
+        }
+
+        /**
+         * Lets pages of this web origin call the API ({@code http://ui.local:3000}: scheme, host and
+         * port, no path; {@code null} for pages without an origin; {@code *} for every page). Repeatable.
+         */
+        public Builder allowOrigin(String origin) {
+            String o = Objects.requireNonNull(origin, "origin").trim().toLowerCase(Locale.ROOT);
+            while (o.endsWith("/")) {
+                o = o.substring(0, o.length() - 1);
+            }
+            if (!o.equals("*") && !o.equals("null") && !o.matches("[a-z][a-z0-9+.-]*://[^/\\s]+")) {
+                throw new IllegalArgumentException("allowed origin '" + origin
+                        + "' must be SCHEME://HOST[:PORT] (e.g. http://ui.local:3000), null or *");
+            }
+            allowedOrigins.add(o);
+            return this;
+        }
         /** Whether {@code POST /scripts} loads scripts (default false: 403). */
         public Builder allowScripts(boolean allow) {
             this.allowScripts = allow;
@@ -175,6 +269,18 @@ public final class ServiceConfig {
         /** Threads serving requests (default 16). */
         public Builder workerThreads(int n) {
             this.workerThreads = positive(n, "workerThreads");
+            return this;
+        }
+
+        /** Open connections at most (default 1024). */
+        public Builder maxConnections(int n) {
+            this.maxConnections = positive(n, "maxConnections");
+            return this;
+        }
+
+        /** Idle time after which a connection without a request is closed (default 30 s). */
+        public Builder idleTimeoutMillis(long ms) {
+            this.idleTimeoutMillis = positive(ms, "idleTimeoutMillis");
             return this;
         }
 
@@ -190,7 +296,7 @@ public final class ServiceConfig {
             return this;
         }
 
-        /** Time to receive a request once its first byte came (default 10 s). */
+        /** Time to receive a request's headers once its first byte came, and then its body (default 10 s). */
         public Builder requestTimeoutMillis(long ms) {
             this.requestTimeoutMillis = positive(ms, "requestTimeoutMillis");
             return this;
@@ -214,7 +320,13 @@ public final class ServiceConfig {
             return this;
         }
 
-        /** Concurrent event streams (default 64). */
+        /** Bytes of events queued per subscriber before it is disconnected (default 1 MiB). */
+        public Builder eventQueueBytes(int n) {
+            this.eventQueueBytes = positive(n, "eventQueueBytes");
+            return this;
+        }
+
+        /** Concurrent event streams (default 256). */
         public Builder maxEventSubscribers(int n) {
             this.maxEventSubscribers = positive(n, "maxEventSubscribers");
             return this;

@@ -1,178 +1,240 @@
 package io.goalmanager.service;
 
-import com.sun.net.httpserver.Headers;
-import com.sun.net.httpserver.HttpExchange;
+import org.eclipse.jetty.http.HttpFields;
+import org.eclipse.jetty.http.HttpHeader;
+import org.eclipse.jetty.server.Response;
+import org.eclipse.jetty.util.IteratingCallback;
 
-import java.io.IOException;
-import java.io.OutputStream;
+import java.nio.ByteBuffer;
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.Set;
-import java.util.concurrent.ArrayBlockingQueue;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.TimeoutException;
 import java.util.concurrent.atomic.AtomicBoolean;
 
 /**
- * One {@code /events} client: a bounded queue of formatted events, written out by at most one worker
- * task at a time. {@code scheduled} is true while a task owns the writing (and, at first, until the
- * response headers are out), so writes never interleave.
+ * One {@code /events} client: a queue of formatted events bounded in count and bytes, written out by
+ * non-blocking writes, one at a time, on the server's threads. Publishers only append to the queue,
+ * so a client that does not read costs its queue and one write in flight, never a thread. A full
+ * queue ends the stream with an {@code overflow} event; a write the client does not take in time
+ * closes the connection.
  */
-final class Subscriber {
-    /** Frames written in one go before the worker is handed back to other requests. */
-    private static final int BATCH = 512;
+final class Subscriber extends IteratingCallback {
+    /** Bytes written in one go at most (one larger event is written alone). */
+    private static final int BATCH_BYTES = 64 * 1024;
+    /** How long an {@code overflow} event may wait for a client that does not read before the connection is cut. */
+    static final long OVERFLOW_GRACE_MILLIS = 1_000;
 
     private final EventHub hub;
     private final ServiceContext ctx;
     private final Request request;
+    private final Response response;
     private final Set<String> types;
-    private final ArrayBlockingQueue<byte[]> queue;
-    private final AtomicBoolean scheduled = new AtomicBoolean(true);
-    private final AtomicBoolean overflowed = new AtomicBoolean();
-    private volatile boolean closing;
-    private volatile boolean closed;
-    private OutputStream out;
-    /** The drain task while it writes, so that an overflow can cut a write blocked on this client. */
-    private volatile WorkerPool.IoHandle writer;
-    private long events;
-    private long bytes;
+    private final ArrayDeque<byte[]> queue = new ArrayDeque<>(); // guarded by this
+    private int queuedBytes; // guarded by this
+    /** A last frame (shutdown, overflow) is queued: nothing more is taken. Guarded by this. */
+    private boolean closing;
+    private boolean lastWritten; // guarded by this
+    private volatile long overflowNanos;
+    /** When the write in flight started, 0 when none is. */
+    private volatile long writeStartNanos;
+    private final AtomicBoolean dispatched = new AtomicBoolean();
+    private final AtomicBoolean ended = new AtomicBoolean();
+    // touched only by process() and the write's completion, which IteratingCallback runs one at a time
+    private int batchFrames;
+    private int batchBytes;
+    private volatile long frames;
+    private volatile long bytes;
 
     Subscriber(EventHub hub, ServiceContext ctx, Request request, Set<String> types) {
         this.hub = hub;
         this.ctx = ctx;
         this.request = request;
+        this.response = request.response();
         this.types = types;
-        this.queue = new ArrayBlockingQueue<>(ctx.config().eventQueueCapacity() + 1);
     }
 
     boolean wants(String type) {
         return types == null || types.contains(type);
     }
 
-    /** Queues a frame before the stream starts. */
-    void enqueue(byte[] frame) {
-        queue.offer(frame);
+    /** True once the stream has ended. */
+    boolean isEnded() {
+        return ended.get();
     }
 
-    /** Sends the response headers, then lets queued events flow. */
+    /** Queues a frame before the stream starts (the {@code hello}). */
+    synchronized void enqueue(byte[] frame) {
+        queue.add(frame);
+        queuedBytes += frame.length;
+    }
+
+    /** Sets the response headers and lets the queued events flow. */
     void start() {
-        HttpExchange ex = request.exchange();
-        Headers h = ex.getResponseHeaders();
-        h.set("Content-Type", "text/event-stream; charset=utf-8");
-        h.set("Cache-Control", "no-cache");
-        h.set("X-Accel-Buffering", "no");
-        ctx.pool().deadline(ctx.config().writeTimeoutMillis());
-        try {
-            ex.sendResponseHeaders(200, 0);
-            out = ex.getResponseBody();
-        } catch (IOException e) {
-            close();
-            return;
-        } finally {
-            ctx.pool().clearDeadline();
-        }
-        scheduled.set(false);
-        schedule();
+        response.setStatus(200);
+        HttpFields.Mutable h = response.getHeaders();
+        h.put(HttpHeader.CONTENT_TYPE, "text/event-stream; charset=utf-8");
+        h.put(HttpHeader.CACHE_CONTROL, "no-cache");
+        h.put("X-Accel-Buffering", "no");
+        wake();
     }
 
-    /** Queues a frame; a full queue disconnects this subscriber. Never blocks. */
+    /** Queues a frame; a full queue ends this subscriber with {@code overflow}. Never blocks. */
     void offer(byte[] frame) {
-        if (closing || closed) {
-            return;
+        boolean full;
+        synchronized (this) {
+            if (closing) {
+                return;
+            }
+            full = queue.size() >= ctx.config().eventQueueCapacity()
+                    || (!queue.isEmpty() && queuedBytes + frame.length > ctx.config().eventQueueBytes());
+            if (!full) {
+                queue.add(frame);
+                queuedBytes += frame.length;
+            }
         }
-        if (!queue.offer(frame)) {
+        if (full) {
             overflow();
-            return;
+        } else {
+            wake();
         }
-        schedule();
     }
 
     private void overflow() {
-        if (!overflowed.compareAndSet(false, true)) {
-            return; // several publishers found the queue full at once
+        synchronized (this) {
+            if (closing) {
+                return; // several publishers found the queue full at once
+            }
+            closing = true;
+            queue.clear();
+            queuedBytes = 0;
+            queue.add(hub.overflowFrame());
         }
-        closing = true;
+        overflowNanos = System.nanoTime();
         hub.remove(this);
-        queue.clear();
-        queue.offer(hub.overflowFrame(ctx.config().eventQueueCapacity()));
-        EventHub.log().warn("event subscriber {} is too slow: more than {} events waiting, disconnected",
-                request.exchange().getRemoteAddress(), ctx.config().eventQueueCapacity());
-        WorkerPool.IoHandle w = writer;
-        if (w != null) {
-            w.interruptIo(); // a write blocked on this client would hold a worker until the write timeout
-        }
-        schedule();
+        EventHub.log().warn("event subscriber {} is too slow: more than {} events or {} bytes waiting, disconnected",
+                request.remote(), ctx.config().eventQueueCapacity(), ctx.config().eventQueueBytes());
+        wake();
     }
 
     /** Queues a last frame and ends the stream after it. */
     void finish(byte[] last) {
-        if (closed) {
-            return;
+        synchronized (this) {
+            if (closing) {
+                return;
+            }
+            closing = true;
+            queue.add(last);
+            queuedBytes += last.length;
         }
-        closing = true;
-        if (!queue.offer(last)) {
-            queue.clear();
-            queue.offer(last);
-        }
-        schedule();
+        wake();
     }
 
-    private void schedule() {
-        if ((queue.isEmpty() && !closing) || !scheduled.compareAndSet(false, true)) {
-            return;
-        }
-        if (!ctx.pool().dispatch(this::drain)) {
-            close();
+    /** Has the queue written out on the server's threads (never on the publisher's). */
+    private void wake() {
+        if (dispatched.compareAndSet(false, true) && !ctx.dispatch(this::drain)) {
+            dispatched.set(false);
+            close(new IllegalStateException("the server has stopped"));
         }
     }
 
     private void drain() {
-        writer = ctx.pool().currentIo();
-        try {
-            int n = 0;
-            byte[] f;
-            while (n < BATCH && (f = queue.poll()) != null) {
-                ctx.pool().deadline(ctx.config().writeTimeoutMillis());
-                out.write(f);
-                events++;
-                bytes += f.length;
-                n++;
-            }
-            ctx.pool().deadline(ctx.config().writeTimeoutMillis());
-            out.flush();
-            ctx.pool().clearDeadline();
-            if (closing && queue.isEmpty()) {
-                close();
-                return;
-            }
-        } catch (IOException e) {
-            writer = null;
-            close(); // the client went away, or did not read within the write timeout
-            return;
-        }
-        writer = null;
-        scheduled.set(false);
-        schedule(); // events that came meanwhile (or the rest of a long batch), as a new task
+        dispatched.set(false);
+        iterate();
     }
 
-    /** Ends the stream (idempotent). */
-    void close() {
+    @Override
+    protected Action process() {
+        List<byte[]> batch = new ArrayList<>();
+        int total = 0;
+        boolean last;
         synchronized (this) {
-            if (closed) {
-                return;
+            if (lastWritten) {
+                return Action.SUCCEEDED;
             }
-            closed = true;
+            while (!queue.isEmpty() && (total == 0 || total + queue.peek().length <= BATCH_BYTES)) {
+                byte[] f = queue.poll();
+                total += f.length;
+                batch.add(f);
+            }
+            queuedBytes -= total;
+            last = closing && queue.isEmpty();
+            if (batch.isEmpty() && !last) {
+                return Action.IDLE;
+            }
+            lastWritten = last;
+        }
+        ByteBuffer buf = ByteBuffer.allocate(total);
+        for (byte[] f : batch) {
+            buf.put(f);
+        }
+        buf.flip();
+        batchFrames = batch.size();
+        batchBytes = total;
+        writeStartNanos = System.nanoTime();
+        response.write(last, buf, this);
+        return Action.SCHEDULED;
+    }
+
+    @Override
+    protected void onSuccess() {
+        writeStartNanos = 0;
+        frames += batchFrames;
+        bytes += batchBytes;
+    }
+
+    @Override
+    protected void onCompleteSuccess() {
+        end(null);
+    }
+
+    @Override
+    protected void onCompleteFailure(Throwable cause) {
+        end(cause); // the client went away, or did not read in time
+    }
+
+    /**
+     * Called by the hub's watchdog: a write the client has not taken within the write time, or an
+     * {@code overflow} it has not taken within {@link #OVERFLOW_GRACE_MILLIS}, closes the connection.
+     */
+    void checkStalled(long now) {
+        long started = writeStartNanos;
+        if (started == 0 || ended.get()) {
+            return;
+        }
+        long over = overflowNanos;
+        if (over != 0 && now - Math.max(started, over) > TimeUnit.MILLISECONDS.toNanos(
+                Math.min(OVERFLOW_GRACE_MILLIS, ctx.config().writeTimeoutMillis()))) {
+            close(new TimeoutException("too slow a subscriber: the overflow event was not read"));
+        } else if (now - started > TimeUnit.MILLISECONDS.toNanos(ctx.config().writeTimeoutMillis())) {
+            close(new TimeoutException("the client did not read for " + ctx.config().writeTimeoutMillis() + " ms"));
+        }
+    }
+
+    /** Ends the stream at once by closing the connection (idempotent). */
+    void close(Throwable why) {
+        request.endPoint().close(why); // a write in flight fails...
+        abort(why); // ...and then, or at once when none is, onCompleteFailure ends the stream
+    }
+
+    private void end(Throwable failure) {
+        if (!ended.compareAndSet(false, true)) {
+            return;
         }
         hub.remove(this);
-        queue.clear();
-        ctx.pool().deadline(ctx.config().writeTimeoutMillis());
-        try {
-            if (out != null) {
-                out.close(); // the last chunk: the client sees the stream end
-            }
-        } catch (IOException e) {
-            // already broken: nothing to end
-        } finally {
-            request.exchange().close();
-            ctx.pool().clearDeadline();
+        synchronized (this) {
+            closing = true;
+            queue.clear();
+            queuedBytes = 0;
         }
-        request.log(200, bytes, "stream closed after " + events + " events");
+        if (failure == null) {
+            request.completion().succeeded();
+        } else {
+            request.completion().failed(new org.eclipse.jetty.server.Request.Handler.AbortException(failure));
+        }
+        request.log(200, bytes, "stream closed after " + frames + " events");
         request.finish();
     }
 }

@@ -43,7 +43,7 @@ class ActionAndScriptApiTest {
     @Test
     void scriptsAreForbiddenWithoutAllowScripts() {
         try (ServiceFixture f = ServiceFixture.start()) {
-            HttpResponse<String> r = f.post("/scripts", "() = hello() { !x = op:+(1, 1); }");
+            HttpResponse<String> r = f.postAsl("/scripts", "() = hello() { !x = op:+(1, 1); }");
             assertThat(r.statusCode()).isEqualTo(403);
             assertThat(json(r).get("error").asText()).contains("-allowscripts");
             assertThat(f.gm.getActionDatabase().hasName("hello")).isFalse();
@@ -53,14 +53,14 @@ class ActionAndScriptApiTest {
     @Test
     void aLoadedScriptCanBeRunAtOnce() {
         try (ServiceFixture f = ServiceFixture.start(c -> c.allowScripts(true))) {
-            HttpResponse<String> r = f.post("/scripts?source=greet.asl",
+            HttpResponse<String> r = f.postAsl("/scripts?source=greet.asl",
                     "() = hello() { !x = op:+(1, 1); }\n() = bye() { !y = op:+(2, 2); }\n");
             assertThat(r.statusCode()).as(r.body()).isEqualTo(200);
             assertThat(json(r).get("loaded").toString()).isEqualTo("[\"hello\",\"bye\"]");
             assertThat(json(r).get("source").asText()).isEqualTo("greet.asl");
             assertThat(f.awaitGoal(f.submit("hello()")).get("status").asText()).isEqualTo("SUCCEEDED");
             // the same source again replaces what it loaded
-            HttpResponse<String> again = f.post("/scripts?source=greet.asl", "() = hello() { !x = op:+(1, 1); }\n");
+            HttpResponse<String> again = f.postAsl("/scripts?source=greet.asl", "() = hello() { !x = op:+(1, 1); }\n");
             assertThat(again.statusCode()).isEqualTo(200);
             assertThat(f.gm.getActionDatabase().hasName("bye")).isFalse();
         }
@@ -69,7 +69,7 @@ class ActionAndScriptApiTest {
     @Test
     void aScriptWithErrorsLoadsNothingAndSaysWhere() {
         try (ServiceFixture f = ServiceFixture.start(c -> c.allowScripts(true))) {
-            HttpResponse<String> r = f.post("/scripts", "() = fine() { !x = op:+(1, 1); }\n() = bad( {\n}\n");
+            HttpResponse<String> r = f.postAsl("/scripts", "() = fine() { !x = op:+(1, 1); }\n() = bad( {\n}\n");
             assertThat(r.statusCode()).isEqualTo(400);
             JsonNode e = json(r).get("errors").get(0);
             assertThat(e.get("line").asInt()).isEqualTo(2);

@@ -43,7 +43,7 @@ class ConcurrentClientsTest {
                                 case 1 -> "sleepy(20)";
                                 default -> "at(self,room" + client + ")";
                             };
-                            HttpResponse<String> s = http.send(HttpRequest.newBuilder(f.uri("/goals"))
+                            HttpResponse<String> s = http.send(HttpRequest.newBuilder(f.uri("/goals")).header("Content-Type", "application/json")
                                     .POST(HttpRequest.BodyPublishers.ofString("{\"goal\": \"" + goal + "\"}")).build(),
                                     HttpResponse.BodyHandlers.ofString());
                             assertThat(s.statusCode()).isEqualTo(201);

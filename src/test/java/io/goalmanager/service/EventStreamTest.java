@@ -162,7 +162,7 @@ class EventStreamTest {
             stalled.setReceiveBufferSize(4096);
             stalled.connect(f.service.getAddress(), 2_000);
             OutputStream out = stalled.getOutputStream();
-            out.write("GET /events HTTP/1.1\r\nHost: x\r\n\r\n".getBytes(StandardCharsets.US_ASCII));
+            out.write("GET /events HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n".getBytes(StandardCharsets.US_ASCII));
             out.flush();
             long deadline = System.currentTimeMillis() + 5_000;
             while (f.service.getEventSubscribers() < 2 && System.currentTimeMillis() < deadline) {

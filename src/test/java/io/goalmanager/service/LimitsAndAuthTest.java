@@ -35,7 +35,7 @@ class LimitsAndAuthTest {
             assertThat(f.get("/nowhere").statusCode()).isEqualTo(401);
             HttpResponse<String> right = f.send(f.request("/goals").header("Authorization", "Bearer s3cret"));
             assertThat(right.statusCode()).isEqualTo(200);
-            HttpResponse<String> post = f.send(f.request("/goals").header("Authorization", "Bearer s3cret")
+            HttpResponse<String> post = f.send(f.request("/goals").header("Authorization", "Bearer s3cret").header("Content-Type", "application/json")
                     .POST(HttpRequest.BodyPublishers.ofString("{\"goal\": \"quick()\"}")));
             assertThat(post.statusCode()).isEqualTo(201);
         }
@@ -46,11 +46,11 @@ class LimitsAndAuthTest {
         try (ServiceFixture f = ServiceFixture.start()) {
             byte[] big = new byte[2 << 20];
             Arrays.fill(big, (byte) ' ');
-            HttpResponse<String> r = f.send(f.request("/goals").POST(HttpRequest.BodyPublishers.ofByteArray(big)));
+            HttpResponse<String> r = f.send(f.request("/goals").header("Content-Type", "application/json").POST(HttpRequest.BodyPublishers.ofByteArray(big)));
             assertThat(r.statusCode()).isEqualTo(413);
             assertThat(json(r).get("error").asText()).contains("larger than 1048576 bytes");
             // without a length (chunked): read up to the limit, then refused
-            HttpResponse<String> chunked = f.send(f.request("/goals").POST(HttpRequest.BodyPublishers.ofInputStream(
+            HttpResponse<String> chunked = f.send(f.request("/goals").header("Content-Type", "application/json").POST(HttpRequest.BodyPublishers.ofInputStream(
                     () -> new java.io.ByteArrayInputStream(big))));
             assertThat(chunked.statusCode()).isEqualTo(413);
             // the server is fine afterwards
@@ -66,7 +66,7 @@ class LimitsAndAuthTest {
             Arrays.fill(body, (byte) ' ');
             byte[] j = json.getBytes(StandardCharsets.UTF_8);
             System.arraycopy(j, 0, body, 0, j.length);
-            HttpResponse<String> r = f.send(f.request("/goals").POST(HttpRequest.BodyPublishers.ofByteArray(body)));
+            HttpResponse<String> r = f.send(f.request("/goals").header("Content-Type", "application/json").POST(HttpRequest.BodyPublishers.ofByteArray(body)));
             assertThat(r.statusCode()).isEqualTo(201);
         }
     }
@@ -79,8 +79,8 @@ class LimitsAndAuthTest {
             List<Socket> slow = new ArrayList<>();
             try {
                 // more stalled clients than worker threads: half a request line, half a header, half a body
-                String[] partial = {"GET /goa", "GET /goals HTTP/1.1\r\nHost: x\r\nX-Wait",
-                    "POST /goals HTTP/1.1\r\nHost: x\r\nContent-Length: 100\r\n\r\n{\"goal\"", "P"};
+                String[] partial = {"GET /goa", "GET /goals HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Wait",
+                    "POST /goals HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\nContent-Length: 100\r\n\r\n{\"goal\"", "P"};
                 for (String p : partial) {
                     Socket s = new Socket();
                     s.connect(addr, 2_000);

@@ -71,8 +71,16 @@ final class ServiceFixture implements AutoCloseable {
         return send(request(path).GET());
     }
 
+    /** POSTs a JSON body ({@code Content-Type: application/json}; the service refuses bodies of other types). */
     HttpResponse<String> post(String path, String body) {
-        return send(request(path).POST(HttpRequest.BodyPublishers.ofString(body)));
+        return send(request(path).header("Content-Type", "application/json")
+                .POST(HttpRequest.BodyPublishers.ofString(body)));
+    }
+
+    /** POSTs ASL text ({@code Content-Type: text/x-asl}), as {@code POST /scripts} takes it. */
+    HttpResponse<String> postAsl(String path, String asl) {
+        return send(request(path).header("Content-Type", "text/x-asl; charset=utf-8")
+                .POST(HttpRequest.BodyPublishers.ofString(asl)));
     }
 
     HttpResponse<String> send(HttpRequest.Builder r) {

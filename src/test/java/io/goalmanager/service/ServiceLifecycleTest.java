@@ -38,8 +38,9 @@ class ServiceLifecycleTest {
         try {
             f.awaitGoal(f.submit("quick()"));
             assertThat(f.get("/goals").statusCode()).isEqualTo(200);
-            assertThat(threadsNamed(prefix)).anyMatch(n -> n.contains("-worker-")).anyMatch(n -> n.contains("-timer-"))
-                    .contains(prefix + "dispatcher", prefix + "idle-timer");
+            // Jetty's threads: the pool (acceptor and selector included) and the scheduler
+            assertThat(threadsNamed(prefix)).anyMatch(n -> n.startsWith(prefix + "worker-"))
+                    .anyMatch(n -> n.startsWith(prefix + "timer-")).anyMatch(n -> n.contains("-acceptor-"));
             // the goal manager's threads are "gm-self-..." too; the HTTP client's are the test's own
             assertThat(Thread.getAllStackTraces().keySet().stream().filter(t -> !before.contains(t) && t.isAlive())
                     .map(Thread::getName).filter(n -> !n.startsWith("gm-self-") && !n.startsWith("HttpClient-")))

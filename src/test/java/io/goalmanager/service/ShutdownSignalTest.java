@@ -49,7 +49,7 @@ class ShutdownSignalTest {
             String base = awaitUrl(err);
             HttpClient http = HttpClient.newBuilder().version(HttpClient.Version.HTTP_1_1).build();
             for (int i = 0; i < GOALS; i++) {
-                HttpResponse<String> r = http.send(HttpRequest.newBuilder(URI.create(base + "/goals"))
+                HttpResponse<String> r = http.send(HttpRequest.newBuilder(URI.create(base + "/goals")).header("Content-Type", "application/json")
                         .POST(HttpRequest.BodyPublishers.ofString("{\"goal\": \"guarded(60000)\"}")).build(),
                         HttpResponse.BodyHandlers.ofString());
                 assertThat(r.statusCode()).isEqualTo(201);
