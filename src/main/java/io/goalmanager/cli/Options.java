@@ -3,6 +3,7 @@ package io.goalmanager.cli;
 import io.goalmanager.GoalManagerImpl;
 import io.goalmanager.planner.PlannerSettings;
 import io.goalmanager.selector.ActionSelector;
+import io.goalmanager.service.ServiceConfig;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -97,6 +98,16 @@ public final class Options {
             description = "Allow POST /scripts to load action scripts over HTTP (otherwise it answers 403).")
     boolean allowScripts;
 
+    @Option(names = {"-allowhost", "--allowhost"}, paramLabel = "NAME[:PORT]",
+            description = "Also answer requests whose Host header names NAME (a name the service is reached by through"
+                    + " DNS or a proxy; * for any). Repeatable. Others than the bound address get 403.")
+    List<String> allowHosts = new ArrayList<>();
+
+    @Option(names = {"-alloworigin", "--alloworigin"}, paramLabel = "ORIGIN",
+            description = "Let web pages of ORIGIN (http://ui.local:3000) call the HTTP API, with CORS headers."
+                    + " Repeatable. Requests from other web pages get 403.")
+    List<String> allowOrigins = new ArrayList<>();
+
     @Option(names = {"-maxdepth", "--maxdepth"}, paramLabel = "N", defaultValue = "1000",
             description = "Limit of nested action calls (default: ${DEFAULT-VALUE}).")
     int maxDepth;
@@ -132,10 +143,23 @@ public final class Options {
         CommandLine cl = commandLine(o);
         try {
             CommandLine.ParseResult r = cl.parseArgs(args);
-            for (String f : List.of("-host", "-token", "-allowscripts")) {
+            for (String f : List.of("-host", "-token", "-allowscripts", "-allowhost", "-alloworigin")) {
                 if (r.hasMatchedOption(f)) {
                     o.serviceFlags.add(f);
                 }
+            }
+            if (o.token != null && o.token.isBlank()) {
+                // an empty secret would silently turn authentication off
+                throw new UsageException("-token needs a secret: an empty token would leave the HTTP API open"
+                        + " (leave -token out for no token)");
+            }
+            ServiceConfig.Builder check = ServiceConfig.builder();
+            try {
+                o.allowHosts.forEach(check::allowHost);
+                o.allowOrigins.forEach(check::allowOrigin);
+            } catch (IllegalArgumentException e) {
+                throw new UsageException(e.getMessage().replace("allowed host", "-allowhost")
+                        .replace("allowed origin", "-alloworigin"));
             }
         } catch (CommandLine.UnmatchedArgumentException e) {
             List<String> unmatched = e.getUnmatched();
@@ -176,7 +200,7 @@ public final class Options {
         return goals;
     }
 
-    /** {@code -host}, {@code -token}, {@code -allowscripts} when given (they do nothing without {@code -port}). */
+    /** {@code -host}, {@code -token}, {@code -allowscripts}, {@code -allowhost}, {@code -alloworigin} when given (they do nothing without {@code -port}). */
     public List<String> serviceFlagsGiven() {
         return serviceFlags;
     }

@@ -22,12 +22,20 @@ final class ServiceLauncher {
             return null;
         }
         String token = o.token != null ? o.token : System.getenv(TOKEN_ENV);
-        ServiceConfig config;
+        if (token != null && token.isBlank()) {
+            // reported like a port that cannot be bound: a message and exit code 2
+            throw new IOException(TOKEN_ENV + " is set but empty: an empty token would leave the HTTP API open"
+                    + " (unset it for no token)");
+        }
+        ServiceConfig.Builder b;
         try {
-            config = ServiceConfig.builder().host(o.host).port(o.port).token(token).allowScripts(o.allowScripts).build();
+            b = ServiceConfig.builder().host(o.host).port(o.port).token(token).allowScripts(o.allowScripts);
         } catch (IllegalArgumentException e) {
             throw new IOException("-port " + o.port + ": " + e.getMessage(), e);
         }
+        o.allowHosts.forEach(b::allowHost); // checked by Options.parse
+        o.allowOrigins.forEach(b::allowOrigin);
+        ServiceConfig config = b.build();
         AgentService s;
         try {
             s = AgentService.start(gm, config);

@@ -37,6 +37,8 @@ final class Subscriber extends IteratingCallback {
     /** A last frame (shutdown, overflow) is queued: nothing more is taken. Guarded by this. */
     private boolean closing;
     private boolean lastWritten; // guarded by this
+    /** A write is in flight: its completion writes what was queued meanwhile. Guarded by this. */
+    private boolean writing;
     private volatile long overflowNanos;
     /** When the write in flight started, 0 when none is. */
     private volatile long writeStartNanos;
@@ -84,6 +86,7 @@ final class Subscriber extends IteratingCallback {
     /** Queues a frame; a full queue ends this subscriber with {@code overflow}. Never blocks. */
     void offer(byte[] frame) {
         boolean full;
+        boolean idle;
         synchronized (this) {
             if (closing) {
                 return;
@@ -94,11 +97,12 @@ final class Subscriber extends IteratingCallback {
                 queue.add(frame);
                 queuedBytes += frame.length;
             }
+            idle = !writing;
         }
         if (full) {
             overflow();
-        } else {
-            wake();
+        } else if (idle) {
+            wake(); // else the write in flight, when done, takes this frame too: no thread is woken per event
         }
     }
 
@@ -162,8 +166,10 @@ final class Subscriber extends IteratingCallback {
             queuedBytes -= total;
             last = closing && queue.isEmpty();
             if (batch.isEmpty() && !last) {
+                writing = false;
                 return Action.IDLE;
             }
+            writing = true;
             lastWritten = last;
         }
         ByteBuffer buf = ByteBuffer.allocate(total);

@@ -186,7 +186,8 @@ class EventStreamTest {
                     got++;
                 }
             }
-            assertThat(publishing / 1_000_000).as("publishing never waits for a client").isLessThan(5_000);
+            // waiting for the stalled client would take the write time (60 s); the rest is CPU shared with the readers
+            assertThat(publishing / 1_000_000).as("publishing never waits for a client").isLessThan(20_000);
             deadline = System.currentTimeMillis() + 10_000;
             while (f.service.getEventSubscribers() > 1 && System.currentTimeMillis() < deadline) {
                 Thread.sleep(10);
