@@ -27,6 +27,8 @@
     <!-- PDDL4J (the planner) logs an ERROR on every search because it measures memory with a Java
          agent that is not installed; nothing is wrong, so that logger is off. -->
     <Logger name="fr.uga.pddl4j.util.MemoryAgent" level="off"/>
+    <!-- Jetty (the HTTP server) logs through SLF4J, which log4j-slf4j2-impl hands to log4j2: warnings only. -->
+    <Logger name="org.eclipse.jetty" level="warn"/>
     <Root level="warn">
       <AppenderRef ref="stderr"/>
     </Root>

@@ -19,6 +19,8 @@
     <Logger name="io.goalmanager.service.access" level="info" additivity="false">
       <AppenderRef ref="stderr"/>
     </Logger>
+    <!-- Jetty (the HTTP server) logs through SLF4J, which log4j-slf4j2-impl hands to log4j2: warnings only. -->
+    <Logger name="org.eclipse.jetty" level="warn"/>
     <Root level="warn">
       <AppenderRef ref="stderr"/>
     </Root>

@@ -27,8 +27,10 @@ final class BenchHttp implements AutoCloseable {
     private final InputStream in;
     private final ByteArrayOutputStream request = new ByteArrayOutputStream(256);
     private final StringBuilder line = new StringBuilder(128);
+    private final String hostHeader;
 
     BenchHttp(String host, int port) throws IOException {
+        hostHeader = host + ":" + port; // the service answers only to its own names
         socket = new Socket();
         socket.setTcpNoDelay(true);
         socket.connect(new InetSocketAddress(host, port), 5_000);
@@ -47,8 +49,9 @@ final class BenchHttp implements AutoCloseable {
 
     private Answer send(String method, String path, byte[] body) throws IOException {
         request.reset();
-        String head = method + " " + path + " HTTP/1.1\r\nHost: bench\r\nContent-Length: "
-                + (body == null ? 0 : body.length) + "\r\n\r\n";
+        String head = method + " " + path + " HTTP/1.1\r\nHost: " + hostHeader
+                + (body == null ? "" : "\r\nContent-Type: application/json")
+                + "\r\nContent-Length: " + (body == null ? 0 : body.length) + "\r\n\r\n";
         request.write(head.getBytes(StandardCharsets.US_ASCII));
         if (body != null) {
             request.write(body);

@@ -30,12 +30,16 @@ import java.util.concurrent.atomic.AtomicLong;
  * trip per goal) as {@code service.submit_wait.*}.
  *
  * <pre>
- * bin/bench service [--clients 16] [--seconds 10] [--warmup 5] [--client socket|jdk]
+ * bin/bench service [--clients 16] [--rounds 3] [--seconds 4] [--warmup 5] [--client socket|jdk] [--server both|jetty|jdk]
  * </pre>
  *
- * <p>Two reference figures follow (skip them with {@code --no-reference}): the same goals submitted
- * in-process without HTTP, and the JDK's HTTP server with an empty handler under the same clients,
- * the ceiling of any service on it on this machine at this moment.
+ * <p>The service (on Jetty) is measured beside {@link JdkGoalApi}, the same two requests on the JDK's
+ * HTTP server as the service ran before, each with a Goal Manager of its own ({@code service.jdk.*},
+ * and {@code service.ratio_vs_jdk}): in rounds that alternate the two, each figure the median of the
+ * rounds. Reference figures follow (skip them
+ * with {@code --no-reference}): the same goals submitted in-process without HTTP, and both servers
+ * with an empty handler under the same clients, the ceiling of any service on them on this machine
+ * at this moment.
  *
  * <p>{@code --client socket} (the default) is a minimal keep-alive HTTP/1.1 client, {@code jdk} the
  * JDK's {@code java.net.http.HttpClient}. Clients run in the same process as the server and share its
@@ -64,22 +68,33 @@ public final class ServiceBench {
         void close() throws IOException;
     }
 
+    /** Figures of one flow: goals done, time, latencies (sorted), failures. */
+    record Result(long goals, double seconds, long[] latencyNanos, long errors) {
+        double perSecond() {
+            return goals / seconds;
+        }
+    }
+
     public static void main(String[] args) throws Exception {
         int clients = 16;
-        double seconds = 10;
+        double seconds = 4;
+        int rounds = 3;
         double warmup = 5;
         String kind = "socket";
+        String servers = "both";
         boolean reference = true;
         for (int i = 0; i < args.length; i++) {
             switch (args[i]) {
                 case "--no-reference" -> reference = false;
                 case "--clients" -> clients = Integer.parseInt(args[++i]);
                 case "--seconds" -> seconds = Double.parseDouble(args[++i]);
+                case "--rounds" -> rounds = Integer.parseInt(args[++i]);
                 case "--warmup" -> warmup = Double.parseDouble(args[++i]);
                 case "--client" -> kind = args[++i];
+                case "--server" -> servers = args[++i];
                 default -> {
-                    System.err.println("usage: bin/bench service [--clients N] [--seconds S] [--warmup S] [--client socket|jdk]"
-                            + " [--no-reference]");
+                    System.err.println("usage: bin/bench service [--clients N] [--rounds R] [--seconds S] [--warmup S]"
+                            + " [--client socket|jdk] [--server both|jetty|jdk] [--no-reference]");
                     System.exit(2);
                 }
             }
@@ -88,34 +103,87 @@ public final class ServiceBench {
             System.err.println("bin/bench service: --client is socket or jdk");
             System.exit(2);
         }
-        try (GoalManagerImpl gm = GoalManagerImpl.builder().build()) {
-            LoadResult r = gm.loadScriptText(SCRIPT, "bench.asl");
-            if (!r.ok()) {
-                throw new IllegalStateException("bench script: " + r.problems());
+        if (!List.of("both", "jetty", "jdk").contains(servers)) {
+            System.err.println("bin/bench service: --server is both, jetty or jdk");
+            System.exit(2);
+        }
+        boolean withJetty = !servers.equals("jdk");
+        boolean withJdk = !servers.equals("jetty");
+        try (GoalManagerImpl jettyGm = goalManager(); GoalManagerImpl jdkGm = goalManager();
+             AgentService service = withJetty ? AgentService.start(jettyGm,
+                     ServiceConfig.builder().port(0).accessLog(false).build()) : null;
+             JdkGoalApi jdk = withJdk ? new JdkGoalApi(jdkGm) : null) {
+            System.out.printf(Locale.ROOT, "service: %d clients (%s), %.0f s warm-up, %d rounds of %.0f s per figure, %d cores;"
+                            + " Jetty %s, JDK server (bench/JdkGoalApi) %s%n", clients, kind, warmup, rounds, seconds,
+                    Runtime.getRuntime().availableProcessors(), service == null ? "-" : service.getUrl(),
+                    jdk == null ? "-" : "http://127.0.0.1:" + jdk.port());
+            List<String> names = new ArrayList<>();
+            List<Integer> ports = new ArrayList<>();
+            if (service != null) {
+                names.add("service");
+                ports.add(service.getPort());
             }
-            ServiceConfig config = ServiceConfig.builder().port(0).accessLog(false).build();
-            try (AgentService service = AgentService.start(gm, config)) {
-                System.out.printf(Locale.ROOT, "service: %d clients (%s), %.0f s warm-up, %.0f s measured, %d cores, %s%n",
-                        clients, kind, warmup, seconds, Runtime.getRuntime().availableProcessors(), service.getUrl());
-                run(service, kind, clients, warmup, false);
-                // the flow of SPEC.md section 7: submit, then long-poll the goal
-                report("service", run(service, kind, clients, seconds, false), true);
-                // the same with POST /goals?wait=: one round trip per goal
-                report("service.submit_wait", run(service, kind, clients, seconds, true), false);
+            if (jdk != null) {
+                names.add("service.jdk");
+                ports.add(jdk.port());
+            }
+            for (int v = 0; v < names.size(); v++) {
+                run(ports.get(v), kind, clients, warmup, false);
+                run(ports.get(v), kind, clients, warmup / 2, true);
+            }
+            // rounds alternate the servers (and which goes first), so that the machine's load, which
+            // changes by the second here, falls on both alike
+            List<List<Result>> flow = new ArrayList<>();
+            List<List<Result>> one = new ArrayList<>();
+            for (int v = 0; v < names.size(); v++) {
+                flow.add(new ArrayList<>());
+                one.add(new ArrayList<>());
+            }
+            for (int round = 0; round < rounds; round++) {
+                for (int i = 0; i < names.size(); i++) {
+                    int v = (round + i) % names.size();
+                    // the flow of the API's reference: submit, then long-poll the goal
+                    flow.get(v).add(run(ports.get(v), kind, clients, seconds, false));
+                    // the same with POST /goals?wait=: one round trip per goal
+                    one.get(v).add(run(ports.get(v), kind, clients, seconds, true));
+                }
+            }
+            double[] flowRate = new double[names.size()];
+            double[] oneRate = new double[names.size()];
+            for (int v = 0; v < names.size(); v++) {
+                flowRate[v] = report(names.get(v), flow.get(v), v == 0 && service != null);
+                oneRate[v] = report(names.get(v) + ".submit_wait", one.get(v), false);
+            }
+            if (names.size() == 2) {
+                System.out.printf(Locale.ROOT, "service.ratio_vs_jdk: %.2f (goals/s on Jetty over the JDK server's, POST then"
+                        + " long poll; above 1: Jetty is faster)%n", flowRate[0] / flowRate[1]);
+                System.out.printf(Locale.ROOT, "service.submit_wait.ratio_vs_jdk: %.2f (the same for POST /goals?wait=)%n",
+                        oneRate[0] / oneRate[1]);
             }
             if (reference) {
-                References.goalsInProcess(gm, clients, Math.min(seconds, 5));
+                References.goalsInProcess(withJetty ? jettyGm : jdkGm, clients, 5);
             }
         }
         if (reference) {
-            References.bareHttp(clients, Math.min(seconds, 5));
+            References.bareJetty(clients, 5);
+            References.bareHttp(clients, 5);
         }
     }
 
-    private static Client client(AgentService service, String kind) throws IOException {
+    private static GoalManagerImpl goalManager() {
+        GoalManagerImpl gm = GoalManagerImpl.builder().build();
+        LoadResult r = gm.loadScriptText(SCRIPT, "bench.asl");
+        if (!r.ok()) {
+            gm.close();
+            throw new IllegalStateException("bench script: " + r.problems());
+        }
+        return gm;
+    }
+
+    private static Client client(int port, String kind) throws IOException {
         ObjectMapper json = new ObjectMapper();
         if (kind.equals("socket")) {
-            BenchHttp http = new BenchHttp(service.getAddress().getHostString(), service.getPort());
+            BenchHttp http = new BenchHttp("127.0.0.1", port);
             return new Client() {
                 @Override
                 public long submit() throws IOException {
@@ -146,13 +214,13 @@ public final class ServiceBench {
                 }
             };
         }
-        String base = service.getUrl();
+        String base = "http://127.0.0.1:" + port;
         HttpClient http = HttpClient.newBuilder().version(HttpClient.Version.HTTP_1_1)
                 .connectTimeout(Duration.ofSeconds(5)).build();
-        HttpRequest submit = HttpRequest.newBuilder(URI.create(base + "/goals"))
+        HttpRequest submit = HttpRequest.newBuilder(URI.create(base + "/goals")).header("Content-Type", "application/json")
                 .POST(HttpRequest.BodyPublishers.ofByteArray(SUBMIT)).build();
         HttpRequest submitWait = HttpRequest.newBuilder(URI.create(base + "/goals?wait=10000"))
-                .POST(HttpRequest.BodyPublishers.ofByteArray(SUBMIT)).build();
+                .header("Content-Type", "application/json").POST(HttpRequest.BodyPublishers.ofByteArray(SUBMIT)).build();
         return new Client() {
             @Override
             public long submit() throws IOException, InterruptedException {
@@ -185,11 +253,7 @@ public final class ServiceBench {
         };
     }
 
-    private record Result(long goals, double seconds, long[] latencyNanos, long errors) {
-    }
-
-    private static Result run(AgentService service, String kind, int clients, double seconds, boolean oneRequest)
-            throws Exception {
+    private static Result run(int port, String kind, int clients, double seconds, boolean oneRequest) throws Exception {
         AtomicBoolean stop = new AtomicBoolean();
         AtomicLong errors = new AtomicLong();
         List<long[]> latencies = new ArrayList<>();
@@ -200,7 +264,7 @@ public final class ServiceBench {
             long[] lat = new long[1 << 20];
             latencies.add(lat);
             int me = c;
-            Client client = client(service, kind); // one client = one connection, as a controller or UI holds it
+            Client client = client(port, kind); // one client = one connection, as a controller or UI holds it
             Thread t = new Thread(() -> {
                 try (client) {
                     go.await();
@@ -260,11 +324,33 @@ public final class ServiceBench {
         return new Result(total, elapsed, all, errors.get());
     }
 
-    private static void report(String name, Result r, boolean ratios) {
-        double gps = r.goals() / r.seconds();
-        double median = percentile(r.latencyNanos(), 0.50) / 1e6;
-        double p99 = percentile(r.latencyNanos(), 0.99) / 1e6;
-        System.out.printf(Locale.ROOT, "%s.goals: %d goals in %.1f s, %d errors%n", name, r.goals(), r.seconds(), r.errors());
+    /**
+     * Prints a figure measured in several rounds: goals/s, the latency median and p99 are the medians of
+     * the rounds' figures. Returns the goals/s.
+     */
+    private static double report(String name, List<Result> rounds, boolean ratios) {
+        int n = rounds.size();
+        double[] gpsR = new double[n];
+        double[] medR = new double[n];
+        double[] p99R = new double[n];
+        long goals = 0;
+        long errors = 0;
+        double time = 0;
+        for (int i = 0; i < n; i++) {
+            Result r = rounds.get(i);
+            gpsR[i] = r.perSecond();
+            medR[i] = percentile(r.latencyNanos(), 0.50) / 1e6;
+            p99R[i] = percentile(r.latencyNanos(), 0.99) / 1e6;
+            goals += r.goals();
+            errors += r.errors();
+            time += r.seconds();
+        }
+        String each = Arrays.toString(Arrays.stream(gpsR).map(Math::round).toArray());
+        double gps = Report.median(gpsR);
+        double median = Report.median(medR);
+        double p99 = Report.median(p99R);
+        System.out.printf(Locale.ROOT, "%s.goals: %d goals in %.1f s (%d rounds: %s goals/s), %d errors%n", name, goals, time, n,
+                each, errors);
         System.out.printf(Locale.ROOT, "%s.goals_per_second: %.0f goals/s%n", name, gps);
         System.out.printf(Locale.ROOT, "%s.latency_median: %.2f ms%n", name, median);
         System.out.printf(Locale.ROOT, "%s.latency_p99: %.2f ms%n", name, p99);
@@ -274,9 +360,10 @@ public final class ServiceBench {
             System.out.printf(Locale.ROOT, "%s.ratio_vs_target_latency: %.2f (target median <= %.0f ms; 1 or more meets it)%n",
                     name, median == 0 ? 0 : TARGET_MEDIAN_MS / median, TARGET_MEDIAN_MS);
         }
+        return gps;
     }
 
-    private static double percentile(long[] sorted, double p) {
+    static double percentile(long[] sorted, double p) {
         if (sorted.length == 0) {
             return 0;
         }

@@ -49,6 +49,10 @@ final class ServiceLauncher {
             err.println("goal-manager: warning: " + s.getUrl() + " is reachable from other hosts and needs no token:"
                     + " anyone who can connect can run goals (give -token)");
         }
+        if (config.allowedHosts().contains("*") || config.allowedOrigins().contains("*")) {
+            err.println("goal-manager: warning: -allowhost '*' or -alloworigin '*' lets web pages in any browser that"
+                    + " reaches " + s.getUrl() + " use the API (DNS rebinding, cross-site requests)");
+        }
         err.flush();
         return s;
     }

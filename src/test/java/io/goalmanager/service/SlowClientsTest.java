@@ -151,6 +151,27 @@ class SlowClientsTest {
     }
 
     @Test
+    void parkedLongPollsAndQuietStreamsOutlastTheIdleTimeout() throws Exception {
+        try (ServiceFixture f = ServiceFixture.start(c -> c.idleTimeoutMillis(300).heartbeatMillis(60_000));
+             EventStreamTest.Reader events = EventStreamTest.subscribe(f, "?types=belief")) {
+            long id = f.submit("sleepy(1500)");
+            HttpResponse<String> r = f.get("/goals/" + id + "?wait=20000");
+            assertThat(r.statusCode()).isEqualTo(200);
+            assertThat(ServiceFixture.json(r).get("status").asText()).as("answered when the goal ended, not cut").isEqualTo("SUCCEEDED");
+            // the stream was quiet all that time, without heartbeats
+            f.gm.getStateMachine().assertFact("still(open)");
+            assertThat(events.next().data().get("fact").asText()).isEqualTo("still(open)");
+            // an idle keep-alive connection without a request is closed after the idle time
+            try (Socket idle = connect(f, 0)) {
+                idle.setSoTimeout(10_000);
+                long t0 = System.nanoTime();
+                assertThat(idle.getInputStream().read()).isEqualTo(-1);
+                assertThat((System.nanoTime() - t0) / 1_000_000).isLessThan(8_000);
+            }
+        }
+    }
+
+    @Test
     void theSubscriberLimitIsStillA503() throws Exception {
         try (ServiceFixture f = ServiceFixture.start(c -> c.maxEventSubscribers(3))) {
             List<Socket> subscribers = new ArrayList<>();
