@@ -156,7 +156,8 @@ class EventStreamTest {
 
     @Test
     void aSubscriberThatDoesNotReadIsDisconnectedWithoutSlowingGoals() throws Exception {
-        try (ServiceFixture f = ServiceFixture.start(c -> c.eventQueueCapacity(200).writeTimeoutMillis(60_000));
+        try (LogCapture log = new LogCapture(EventHub.class);
+             ServiceFixture f = ServiceFixture.start(c -> c.eventQueueCapacity(200).writeTimeoutMillis(60_000));
              Reader reading = subscribe(f, "?types=belief");
              Socket stalled = new Socket()) {
             stalled.setReceiveBufferSize(4096);
@@ -193,6 +194,7 @@ class EventStreamTest {
                 Thread.sleep(10);
             }
             assertThat(f.service.getEventSubscribers()).as("the stalled subscriber is dropped").isEqualTo(1);
+            assertThat(log.text()).contains("WARN  event subscriber 127.0.0.1 is too slow: more than 200 events");
         }
     }
 

@@ -196,7 +196,8 @@ class SlowClientsTest {
     @Test
     void aFullSubscriberGetsOverflowAndOnlyItIsDropped() throws Exception {
         int events = 1_500;
-        try (ServiceFixture f = ServiceFixture.start(c -> c.eventQueueBytes(128 * 1024).writeTimeoutMillis(120_000));
+        try (LogCapture log = new LogCapture(EventHub.class);
+             ServiceFixture f = ServiceFixture.start(c -> c.eventQueueBytes(128 * 1024).writeTimeoutMillis(120_000));
              EventStreamTest.Reader reading = EventStreamTest.subscribe(f, "?types=belief");
              Socket paused = connect(f, 4096)) {
             write(paused, "GET /events?types=belief HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");
@@ -236,6 +237,7 @@ class SlowClientsTest {
             EventStreamTest.Event e = reading.next();
             assertThat(e.data().get("fact").asText()).isEqualTo("after(overflow)");
             assertThat(f.service.getEventSubscribers()).isEqualTo(1);
+            assertThat(log.text()).containsOnlyOnce("is too slow: more than 10000 events or 131072 bytes waiting, disconnected");
         }
     }
 
