@@ -15,6 +15,9 @@ import java.util.concurrent.TimeoutException;
  * the idle timeout, so it could keep that connection for ever. A sweep over the open connections
  * closes those whose request has been in its headers longer than
  * {@link ServiceConfig#requestTimeoutMillis()} (seen at one sweep, still there a timeout later).
+ * Jetty has no such deadline of its own; the parser's state is read from its HTTP/1.1 connection
+ * class ({@code org.eclipse.jetty.server.internal.HttpConnection}, public but internal: a Jetty
+ * upgrade may move it, and the service tests of slow headers then fail).
  */
 final class HeaderDeadlines implements Connection.Listener {
     private final ServiceContext ctx;
