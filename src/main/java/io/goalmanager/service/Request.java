@@ -206,7 +206,7 @@ final class Request {
         private final Runnable then;
         private final ByteArrayOutputStream buf;
         private final AtomicBoolean reading = new AtomicBoolean(true);
-        private Scheduler.Task deadline;
+        private volatile Scheduler.Task deadline;
 
         BodyReader(int max, long declared, Runnable then) {
             this.max = max;
@@ -215,9 +215,14 @@ final class Request {
         }
 
         void start() {
-            long timeout = ctx.config().requestTimeoutMillis();
-            deadline = ctx.scheduler().schedule(this::expire, timeout, TimeUnit.MILLISECONDS);
             read();
+        }
+
+        /** The body is not all there: from now it has the request time (a body that came with the headers needs no timer). */
+        private void armDeadline() {
+            if (deadline == null) {
+                deadline = ctx.scheduler().schedule(this::expire, ctx.config().requestTimeoutMillis(), TimeUnit.MILLISECONDS);
+            }
         }
 
         private void expire() {
@@ -231,7 +236,10 @@ final class Request {
             if (!reading.compareAndSet(true, false)) {
                 return false;
             }
-            deadline.cancel();
+            Scheduler.Task t = deadline;
+            if (t != null) {
+                t.cancel();
+            }
             return true;
         }
 
@@ -239,6 +247,7 @@ final class Request {
             while (reading.get()) {
                 Content.Chunk chunk = req.read();
                 if (chunk == null) {
+                    armDeadline(); // demand callbacks run one at a time: no race on the field
                     req.demand(this::read);
                     return;
                 }

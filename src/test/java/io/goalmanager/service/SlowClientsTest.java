@@ -172,6 +172,37 @@ class SlowClientsTest {
     }
 
     @Test
+    void connectionsAreCappedAndAClosedOneMakesRoom() throws Exception {
+        try (ServiceFixture f = ServiceFixture.start(c -> c.maxConnections(4))) {
+            List<Socket> idle = new ArrayList<>();
+            try {
+                for (int i = 0; i < 4; i++) {
+                    idle.add(connect(f, 0));
+                }
+                long deadline = System.currentTimeMillis() + 10_000;
+                while (f.service.getConnections() < 4 && System.currentTimeMillis() < deadline) {
+                    Thread.sleep(10);
+                }
+                CompletableFuture<RawHttp.Answer> fifth = CompletableFuture.supplyAsync(() -> {
+                    try {
+                        return RawHttp.send(f.service.getAddress(), "GET", "/goals", java.util.Map.of("Host", "127.0.0.1"), null);
+                    } catch (IOException e) {
+                        throw new IllegalStateException(e);
+                    }
+                });
+                Thread.sleep(500);
+                assertThat(fifth).as("not accepted while 4 connections are open").isNotDone();
+                idle.remove(0).close();
+                assertThat(fifth.get(10, TimeUnit.SECONDS).status()).isEqualTo(200);
+            } finally {
+                for (Socket s : idle) {
+                    s.close();
+                }
+            }
+        }
+    }
+
+    @Test
     void theSubscriberLimitIsStillA503() throws Exception {
         try (ServiceFixture f = ServiceFixture.start(c -> c.maxEventSubscribers(3))) {
             List<Socket> subscribers = new ArrayList<>();
