@@ -22,12 +22,20 @@ final class ServiceLauncher {
             return null;
         }
         String token = o.token != null ? o.token : System.getenv(TOKEN_ENV);
-        ServiceConfig config;
+        if (token != null && token.isBlank()) {
+            // reported like a port that cannot be bound: a message and exit code 2
+            throw new IOException(TOKEN_ENV + " is set but empty: an empty token would leave the HTTP API open"
+                    + " (unset it for no token)");
+        }
+        ServiceConfig.Builder b;
         try {
-            config = ServiceConfig.builder().host(o.host).port(o.port).token(token).allowScripts(o.allowScripts).build();
+            b = ServiceConfig.builder().host(o.host).port(o.port).token(token).allowScripts(o.allowScripts);
         } catch (IllegalArgumentException e) {
             throw new IOException("-port " + o.port + ": " + e.getMessage(), e);
         }
+        o.allowHosts.forEach(b::allowHost); // checked by Options.parse
+        o.allowOrigins.forEach(b::allowOrigin);
+        ServiceConfig config = b.build();
         AgentService s;
         try {
             s = AgentService.start(gm, config);
@@ -40,6 +48,10 @@ final class ServiceLauncher {
         if (config.token() == null && !s.getAddress().getAddress().isLoopbackAddress()) {
             err.println("goal-manager: warning: " + s.getUrl() + " is reachable from other hosts and needs no token:"
                     + " anyone who can connect can run goals (give -token)");
+        }
+        if (config.allowedHosts().contains("*") || config.allowedOrigins().contains("*")) {
+            err.println("goal-manager: warning: -allowhost '*' or -alloworigin '*' lets web pages in any browser that"
+                    + " reaches " + s.getUrl() + " use the API (DNS rebinding, cross-site requests)");
         }
         err.flush();
         return s;

@@ -156,13 +156,14 @@ class EventStreamTest {
 
     @Test
     void aSubscriberThatDoesNotReadIsDisconnectedWithoutSlowingGoals() throws Exception {
-        try (ServiceFixture f = ServiceFixture.start(c -> c.eventQueueCapacity(200).writeTimeoutMillis(60_000));
+        try (LogCapture log = new LogCapture(EventHub.class);
+             ServiceFixture f = ServiceFixture.start(c -> c.eventQueueCapacity(200).writeTimeoutMillis(60_000));
              Reader reading = subscribe(f, "?types=belief");
              Socket stalled = new Socket()) {
             stalled.setReceiveBufferSize(4096);
             stalled.connect(f.service.getAddress(), 2_000);
             OutputStream out = stalled.getOutputStream();
-            out.write("GET /events HTTP/1.1\r\nHost: x\r\n\r\n".getBytes(StandardCharsets.US_ASCII));
+            out.write("GET /events HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n".getBytes(StandardCharsets.US_ASCII));
             out.flush();
             long deadline = System.currentTimeMillis() + 5_000;
             while (f.service.getEventSubscribers() < 2 && System.currentTimeMillis() < deadline) {
@@ -186,12 +187,14 @@ class EventStreamTest {
                     got++;
                 }
             }
-            assertThat(publishing / 1_000_000).as("publishing never waits for a client").isLessThan(5_000);
+            // waiting for the stalled client would take the write time (60 s); the rest is CPU shared with the readers
+            assertThat(publishing / 1_000_000).as("publishing never waits for a client").isLessThan(20_000);
             deadline = System.currentTimeMillis() + 10_000;
             while (f.service.getEventSubscribers() > 1 && System.currentTimeMillis() < deadline) {
                 Thread.sleep(10);
             }
             assertThat(f.service.getEventSubscribers()).as("the stalled subscriber is dropped").isEqualTo(1);
+            assertThat(log.text()).contains("WARN  event subscriber 127.0.0.1 is too slow: more than 200 events");
         }
     }
 
