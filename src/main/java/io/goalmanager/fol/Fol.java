@@ -12,8 +12,16 @@ import java.util.List;
  * <p>Malformed text throws {@link FolParseException} with the column and what was expected.
  */
 public final class Fol {
+    /**
+     * Deepest nesting of terms accepted. Far beyond any real predicate; it keeps every recursive
+     * walk over terms (printing, hashing, unification, the Prolog conversion) within a thread's
+     * stack whatever a client sends.
+     */
+    public static final int MAX_DEPTH = 1000;
+
     private final String text;
     private int pos;
+    private int depth;
 
     private Fol(String text) {
         this.text = text;
@@ -64,7 +72,9 @@ public final class Fol {
         if (c == '~') {
             pos++;
             skipSpace();
+            enter();
             Symbol inner = symbol(false);
+            depth--;
             return new Predicate("not", inner);
         }
         if (c == '?' || c == '!') {
@@ -112,6 +122,21 @@ public final class Fol {
 
     /** The arguments of {@code name(...)}; {@code pos} is at the opening parenthesis. */
     private Predicate compound(String name) {
+        enter();
+        try {
+            return arguments(name);
+        } finally {
+            depth--;
+        }
+    }
+
+    private void enter() {
+        if (++depth > MAX_DEPTH) {
+            throw error("the predicate is nested too deeply (more than " + MAX_DEPTH + " levels)");
+        }
+    }
+
+    private Predicate arguments(String name) {
         pos++;
         List<Symbol> args = new ArrayList<>();
         skipSpace();

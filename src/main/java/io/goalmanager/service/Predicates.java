@@ -15,9 +15,6 @@ final class Predicates {
             return Fol.parsePredicate(text);
         } catch (FolParseException e) {
             throw ApiError.badRequest(what + ": " + e.getMessage());
-        } catch (StackOverflowError e) {
-            // the parser is recursive: a term nested tens of thousands deep is refused, not a crash
-            throw ApiError.badRequest(what + ": the predicate is nested too deeply");
         }
     }
 }

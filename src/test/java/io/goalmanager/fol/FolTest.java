@@ -69,4 +69,17 @@ class FolTest {
         assertThat(Predicate.parse("at(cup:physobj,?x:place)").untyped().toString()).isEqualTo("at(cup,?x)");
         assertThatThrownBy(() -> t.getArgs().add(new Symbol("c"))).isInstanceOf(UnsupportedOperationException.class);
     }
+
+    @Test
+    void nestingIsBoundedSoThatNoWalkOverATermCanOverflowTheStack() {
+        int n = Fol.MAX_DEPTH;
+        String deepest = "p(".repeat(n) + "a" + ")".repeat(n);
+        assertThat(Fol.parse(deepest).toString()).isEqualTo(deepest);
+        assertThatThrownBy(() -> Fol.parse("p(" + deepest + ")"))
+                .isInstanceOf(FolParseException.class).hasMessageContaining("nested too deeply");
+        assertThatThrownBy(() -> Fol.parse("~".repeat(n + 1) + "a"))
+                .isInstanceOf(FolParseException.class).hasMessageContaining("nested too deeply");
+        String wide = "p(" + "a,".repeat(100_000) + "a)";
+        assertThat(((Term) Fol.parse(wide)).getArgs()).hasSize(100_001);
+    }
 }
