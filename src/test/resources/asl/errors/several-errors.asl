@@ -9,7 +9,7 @@
     exit(WRONG_STATUS);
 }
 () = third() {
-    Foo !f;
+    benfit = 1;
     java.lang.Integer !n;
-    op:log(!nope, !n);
+    for (!i = 0; !j lt 3; !i++) { }
 }

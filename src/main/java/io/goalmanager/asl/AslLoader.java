@@ -109,10 +109,11 @@ public final class AslLoader {
     private LoadResult loadText(String text, String source) {
         SyntaxErrors syntax = new SyntaxErrors(source);
         ScriptContext tree = parse(text, source, syntax);
-        if (!syntax.problems().isEmpty()) {
+        if (syntax.hasErrors()) {
             return new LoadResult(source, List.of(), syntax.problems());
         }
         Builder b = new Builder(source);
+        b.problems.addAll(syntax.problems()); // warnings: a ';' taken as written before a '}'
         List<ActionDefinition> defs = b.script(tree);
         b.problems.sort(Comparator.comparingInt(AslProblem::line).thenComparingInt(AslProblem::column));
         boolean error = b.problems.stream().anyMatch(AslProblem::isError);
@@ -178,7 +179,8 @@ public final class AslLoader {
         final String source;
         final List<AslProblem> problems = new ArrayList<>();
         final TypeResolver types = new TypeResolver(classLoader, typeCache);
-        final Set<String> failedImports = new HashSet<>();
+        /** Names an import could not resolve (simple name or alias -> the full name). */
+        final Map<String, String> failedImports = new HashMap<>();
         // per action: names that are defined somewhere, and reads to check against them
         Set<String> defined;
         List<Object[]> reads;
@@ -214,9 +216,11 @@ public final class AslLoader {
                 String name = imp.qualifiedName().getText();
                 String alias = imp.ident() == null ? null : imp.ident().getText();
                 if (!types.addImport(name, alias)) {
-                    error(imp.qualifiedName(), "unknown class '" + name + "' in import");
-                    // uses of the name are not reported again: the import error says it all
-                    failedImports.add(alias != null ? alias : name.substring(name.lastIndexOf('.') + 1));
+                    // DIARC logs this and goes on; so does this loader: the warning says how to supply
+                    // the class, and the uses of the name are not reported again
+                    warning(imp.qualifiedName().getStart(), "unknown class '" + name + "' in import: "
+                            + TypeResolver.missingClassAdvice(name) + "; variables of this type hold any value");
+                    failedImports.put(alias != null ? alias : name.substring(name.lastIndexOf('.') + 1), name);
                 }
             }
             List<ActionDefinition> defs = new ArrayList<>();
@@ -299,9 +303,11 @@ public final class AslLoader {
             }
             for (Object[] read : reads) {
                 String var = (String) read[0];
-                if (!defined.contains(var)) {
-                    error((Token) read[1], "unknown variable " + var
-                            + " (not a role, and never declared, assigned or bound by a condition)");
+                if (defined.add(var)) {
+                    // DIARC creates a variable where it is first used; here too, with a warning at the
+                    // first use (an error with -check -strict): it is most often a misspelt name
+                    warning((Token) read[1], "unknown variable " + var + " (not a role, and never declared,"
+                            + " assigned or bound by a condition): it starts unbound, as in DIARC");
                 }
             }
             Double timeout = settings.get("timeout");
@@ -353,14 +359,23 @@ public final class AslLoader {
             return out;
         }
 
+        /**
+         * The type of a declaration. An unknown class is a warning, not an error (DIARC logs it and
+         * loads the script): the type is then Object, so the variable holds any value, and only a
+         * step that really needs the class (op:newObject of it) fails, when it runs.
+         */
         TypeRef type(JavaTypeContext ctx) {
             String name = ctx.qualifiedName().getText();
             Class<?> c = types.resolve(name);
+            String missing = null;
             if (c == null) {
-                if (!failedImports.contains(name)) {
-                    error(ctx, "unknown type '" + name + "'" + hintFor(name));
+                missing = failedImports.get(name);
+                if (missing == null) {
+                    missing = name;
+                    warning(ctx.getStart(), "unknown type '" + name + "'" + hintFor(name)
+                            + "; variables of this type hold any value");
                 }
-                return null;
+                c = Object.class;
             }
             if (ctx.typeArgs() != null) {
                 for (JavaTypeContext arg : ctx.typeArgs().javaType()) {
@@ -371,11 +386,14 @@ public final class AslLoader {
             for (int i = 0; i < dims; i++) {
                 c = c.arrayType();
             }
-            return new TypeRef(c, ctx.getText());
+            return missing == null ? new TypeRef(c, ctx.getText()) : new TypeRef(c, ctx.getText(), missing);
         }
 
         String hintFor(String name) {
-            if (name.indexOf('.') >= 0 || !Character.isUpperCase(name.charAt(0))) {
+            if (name.indexOf('.') >= 0) {
+                return ": " + TypeResolver.missingClassAdvice(name);
+            }
+            if (!Character.isUpperCase(name.charAt(0))) {
                 return "";
             }
             for (String pkg : HINT_PACKAGES) {
@@ -691,13 +709,18 @@ public final class AslLoader {
         Stmt.Catch catchClause(CatchClauseContext cc) {
             String status = null;
             if (cc.ident() != null) {
-                status = cc.ident().getText();
-                ActionStatus s = ActionStatus.byName(status);
+                String written = cc.ident().getText();
+                ActionStatus s = ActionStatus.byName(written); // any case: catch(fail_preconditions)
                 if (s == null) {
-                    error(cc.ident(), "unknown action status '" + status + "' in catch" + didYouMean(status, STATUS_NAMES)
-                            + " (expected FAIL, FAIL_PRECONDITIONS, ...)");
+                    // DIARC reads an unknown status as none and takes every failure here; so does
+                    // this loader, with a warning (an error with -check -strict)
+                    warning(cc.ident().getStart(), "unknown action status '" + written + "' in catch"
+                            + didYouMean(written, STATUS_NAMES) + " (expected FAIL, FAIL_PRECONDITIONS, ...);"
+                            + " this catch takes every failure, as in DIARC");
                 } else if (!s.isFailure() && s != ActionStatus.CANCEL) {
-                    error(cc.ident(), "catch(" + status + ") never runs: only failures (and CANCEL) are caught");
+                    error(cc.ident(), "catch(" + written + ") never runs: only failures (and CANCEL) are caught");
+                } else {
+                    status = s.name();
                 }
             }
             String var = null;
@@ -711,12 +734,13 @@ public final class AslLoader {
         Expr exitStatus(ValueContext v) {
             if (v instanceof NameValueContext) {
                 String s = v.getText();
-                ActionStatus status = ActionStatus.byName(s);
+                ActionStatus status = ActionStatus.byName(s); // any case: exit(fail)
                 if (status == null) {
                     error(v, "unknown action status '" + s + "' in exit" + didYouMean(s, STATUS_NAMES)
                             + " (expected SUCCESS, FAIL, FAIL_PRECONDITIONS, ...)");
+                    return new Expr.Literal(new Symbol(s));
                 }
-                return new Expr.Literal(new Symbol(s));
+                return new Expr.Literal(new Symbol(status.name()));
             }
             if (v instanceof VarValueContext) {
                 return value(v);

@@ -11,6 +11,7 @@ import io.goalmanager.asl.ast.Observability;
 import io.goalmanager.asl.ast.RecoveryField;
 import io.goalmanager.asl.ast.Role;
 import io.goalmanager.asl.ast.Stmt;
+import io.goalmanager.asl.ast.TypeRef;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
 import io.goalmanager.fol.Variable;
@@ -148,7 +149,7 @@ public final class AslWriter {
             if (i > 0) {
                 out.append(", ");
             }
-            out.append(typeName(r.type().type())).append(' ').append(variable(r.name(), "role"));
+            out.append(typeName(r.type())).append(' ').append(variable(r.name(), "role"));
             if (r.semanticType() != null) {
                 out.append(':').append(ident(r.semanticType(), "semantic type"));
             }
@@ -267,7 +268,7 @@ public final class AslWriter {
             assign((Stmt.Assign) s, depth);
         } else if (s instanceof Stmt.Declare) {
             Stmt.Declare d = (Stmt.Declare) s;
-            line(depth).append(typeName(d.type().type())).append(' ').append(variable(d.name(), "variable"));
+            line(depth).append(typeName(d.type())).append(' ').append(variable(d.name(), "variable"));
             if (d.init() instanceof Expr.Async) {
                 out.append(" = async ");
                 block(((Expr.Async) d.init()).body(), depth);
@@ -694,6 +695,18 @@ public final class AslWriter {
     }
 
     // ---------------------------------------------------------------- names and types
+
+    /** A type by its full name; one whose class was missing when loaded, by the name it had. */
+    private String typeName(TypeRef t) {
+        if (t.isMissing()) {
+            String dims = "";
+            for (Class<?> c = t.type(); c.isArray(); c = c.getComponentType()) {
+                dims += "[]";
+            }
+            return t.missing() + dims;
+        }
+        return typeName(t.type());
+    }
 
     private String typeName(Class<?> c) {
         if (c.isArray()) {

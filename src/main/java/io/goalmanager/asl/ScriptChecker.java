@@ -40,6 +40,16 @@ public final class ScriptChecker {
         return out;
     }
 
+    /** {@code -check -strict}: the same problems, every warning made an error. */
+    public static List<AslProblem> strict(List<AslProblem> problems) {
+        List<AslProblem> out = new ArrayList<>(problems.size());
+        for (AslProblem p : problems) {
+            out.add(p.isError() ? p : new AslProblem(p.source(), p.line(), p.column(), AslProblem.Severity.ERROR,
+                    p.message() + " [-strict]"));
+        }
+        return out;
+    }
+
     /** Every call in a block, nested ones included. */
     public static void calls(Block b, List<Expr.Call> out) {
         for (Stmt s : b.statements()) {

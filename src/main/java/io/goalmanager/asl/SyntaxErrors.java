@@ -76,7 +76,30 @@ final class SyntaxErrors extends BaseErrorListener {
         } else {
             text = msg;
         }
+        if (isMissingSemicolonBeforeBrace(offendingSymbol, msg, e)) {
+            // DIARC's parser puts the ';' in and loads the file (try { exit(FAIL) } finally ...);
+            // the tree is whole, so this one is a warning: every other syntax error loads nothing
+            problems.add(new AslProblem(source, line, column, AslProblem.Severity.WARNING,
+                    text + " (before '}'; taken as if it were there, as DIARC does)"));
+            return;
+        }
         problems.add(new AslProblem(source, line, column, AslProblem.Severity.ERROR, text));
+    }
+
+    /** ANTLR's single-token insertion of a ';' right before a '}': the only repair that is kept. */
+    private static boolean isMissingSemicolonBeforeBrace(Object offendingSymbol, String msg, RecognitionException e) {
+        return e == null && offendingSymbol instanceof Token && ((Token) offendingSymbol).getType() == ASLLexer.RBRACE
+                && msg.startsWith("missing ';'");
+    }
+
+    /** True when a syntax error (not only a repaired ';') was found. */
+    boolean hasErrors() {
+        for (AslProblem p : problems) {
+            if (p.isError()) {
+                return true;
+            }
+        }
+        return false;
     }
 
     private static String describe(Parser parser, Token token, Token previous, String msg, RecognitionException e) {

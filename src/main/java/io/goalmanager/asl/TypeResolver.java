@@ -26,6 +26,20 @@ public final class TypeResolver {
     private static final List<String> ALIASED_PREFIXES = List.of(
             "edu.tufts.hrilab.fol.", "edu.tufts.hrilab.action.", "com.fol.", "com.action.");
 
+    /**
+     * DIARC core classes whose counterpart here has another name (after the package prefix
+     * {@code edu.tufts.hrilab.} or {@code com.}); the others keep their simple names
+     * ({@code action.goal.GoalStatus} is {@code io.goalmanager.goal.GoalStatus}).
+     */
+    private static final Map<String, String> RENAMED = Map.of(
+            "action.justification.Justification", "io.goalmanager.fol.Justification",
+            "action.justification.ConditionJustification", "io.goalmanager.fol.Justification",
+            "action.justification.AndJustification", "io.goalmanager.fol.Justification",
+            "action.justification.OrJustification", "io.goalmanager.fol.Justification",
+            "fol.Constant", "io.goalmanager.fol.Symbol",
+            "action.db.ActionDBEntry", "io.goalmanager.db.ActionEntry",
+            "action.util.Utilities", "io.goalmanager.operators.ScriptVariables");
+
     private final ClassLoader classLoader;
     private final Map<String, Class<?>> imports = new HashMap<>();
     private final Map<String, Optional<Class<?>>> cache;
@@ -91,6 +105,11 @@ public final class TypeResolver {
         if (c != null) {
             return c;
         }
+        String renamed = RENAMED.get(name.startsWith("edu.tufts.hrilab.") ? name.substring("edu.tufts.hrilab.".length())
+                : name.startsWith("com.") ? name.substring("com.".length()) : name);
+        if (renamed != null) {
+            return load(renamed);
+        }
         for (String prefix : ALIASED_PREFIXES) {
             if (name.startsWith(prefix)) {
                 String rest = name.substring(prefix.length());
@@ -106,6 +125,31 @@ public final class TypeResolver {
             }
         }
         return null;
+    }
+
+    /** True for a name in DIARC's core packages (its FOL and Goal Manager), which this project mirrors. */
+    public static boolean isDiarcCoreName(String name) {
+        for (String prefix : ALIASED_PREFIXES) {
+            if (name.startsWith(prefix)) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /**
+     * Why a class named by a script cannot be had, and what to do: for a DIARC core class, that this
+     * Goal Manager has no counterpart; otherwise how to put it on the class path.
+     */
+    public static String missingClassAdvice(String name) {
+        if (isDiarcCoreName(name)) {
+            return "a DIARC class this Goal Manager has no counterpart for";
+        }
+        if (name.startsWith("java.")) {
+            return "the Java platform has no such class";
+        }
+        return "not on the class path: add its jar or folder to GOAL_MANAGER_CLASSPATH, where -component"
+                + " classes come from too";
     }
 
     /** Loads {@code a.b.C.D} also as the nested class {@code a.b.C$D}. */

@@ -207,12 +207,15 @@ public final class Main {
         for (LoadResult r : results) {
             List<AslProblem> problems = new ArrayList<>(r.problems());
             problems.addAll(ScriptChecker.undefinedActions(r, defined::contains));
+            if (o.strict) {
+                problems = ScriptChecker.strict(problems);
+            }
             problems.sort((a, b) -> a.line() != b.line() ? Integer.compare(a.line(), b.line())
                     : Integer.compare(a.column(), b.column()));
             for (AslProblem p : problems) {
                 out.println(p);
+                error |= p.isError();
             }
-            error |= !r.ok();
         }
         if (results.isEmpty()) {
             out.println("goal-manager: -check needs at least one -dbfile");

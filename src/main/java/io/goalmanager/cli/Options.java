@@ -80,6 +80,10 @@ public final class Options {
     @Option(names = {"-check", "--check"}, description = "Check the -dbfile scripts, print every problem, run nothing.")
     boolean check;
 
+    @Option(names = {"-strict", "--strict"},
+            description = "With -check: every warning is an error (exit 2), for libraries that must load cleanly.")
+    boolean strict;
+
     @Option(names = {"-port", "--port"}, paramLabel = "N",
             description = "Serve the HTTP API on this port (0: any free port, printed on stderr).")
     Integer port;

@@ -314,7 +314,7 @@ final class ScriptCompiler {
             Nodes.Catch[] cs = new Nodes.Catch[t.catches().size()];
             for (int i = 0; i < cs.length; i++) {
                 Stmt.Catch c = t.catches().get(i);
-                cs[i] = new Nodes.Catch(c.status() == null ? null : ActionStatus.valueOf(c.status()),
+                cs[i] = new Nodes.Catch(c.status() == null ? null : ActionStatus.byName(c.status()),
                         c.variable() == null ? -1 : slots.get(c.variable()), block(c.body(), c.pos()));
             }
             return new Nodes.Try(block(t.body(), p), cs, t.finallyBlock() == null ? null : block(t.finallyBlock(), p), p);

@@ -51,12 +51,26 @@ public enum ActionStatus {
         return this == SUCCESS || this == CANCEL || isFailure();
     }
 
-    /** Parses a status name; null when there is no such status. */
+    /**
+     * Parses a status name in any case ({@code FAIL_PRECONDITIONS}, {@code fail_preconditions}, as
+     * DIARC scripts write both); null when there is no such status.
+     */
     public static ActionStatus byName(String name) {
-        try {
-            return valueOf(name);
-        } catch (IllegalArgumentException e) {
+        if (name == null) {
             return null;
         }
+        for (ActionStatus s : VALUES) {
+            if (s.name().equals(name)) {
+                return s;
+            }
+        }
+        for (ActionStatus s : VALUES) {
+            if (s.name().equalsIgnoreCase(name)) {
+                return s;
+            }
+        }
+        return null;
     }
+
+    private static final ActionStatus[] VALUES = values();
 }

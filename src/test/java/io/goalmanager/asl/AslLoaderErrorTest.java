@@ -29,19 +29,48 @@ class AslLoaderErrorTest {
         return errors("() = a() {\n" + body + "\n}\n");
     }
 
+    /** The problems of {@code text}, which must load (warnings only). */
+    private static List<String> warnings(String text) {
+        LoadResult r = load(text);
+        assertThat(r.ok()).as("expected no error in\n%s\n%s", text, r.problems()).isTrue();
+        assertThat(r.definitions()).isNotEmpty();
+        assertThat(r.problems()).allSatisfy(p -> assertThat(p.isError()).isFalse());
+        return r.problems().stream().map(p -> p.line() + ":" + p.column() + ": " + p.message()).toList();
+    }
+
+    private static List<String> bodyWarnings(String body) {
+        return warnings("() = a() {\n" + body + "\n}\n");
+    }
+
+    private static final String HOLDS_ANY = "; variables of this type hold any value";
+    private static final String CLASS_PATH = ": not on the class path: add its jar or folder to GOAL_MANAGER_CLASSPATH,"
+            + " where -component classes come from too";
+
     @Test
-    void unknownTypeWithAHint() {
-        assertThat(errors("() = a(Foo ?x) { }"))
-                .containsExactly("1:8: unknown type 'Foo' (import it, or write its full name with the package)");
-        assertThat(errors("() = a(List ?x) { }"))
-                .containsExactly("1:8: unknown type 'List' (import java.util.List, or write the full name)");
-        assertThat(bodyErrors("  com.nowhere.Thing !t;")).containsExactly("2:3: unknown type 'com.nowhere.Thing'");
+    void anUnknownTypeIsAWarningWithAHintAndTheVariableHoldsAnyValue() {
+        assertThat(warnings("() = a(Foo ?x) { }"))
+                .containsExactly("1:8: unknown type 'Foo' (import it, or write its full name with the package)" + HOLDS_ANY);
+        assertThat(warnings("() = a(List ?x) { }"))
+                .containsExactly("1:8: unknown type 'List' (import java.util.List, or write the full name)" + HOLDS_ANY);
+        assertThat(bodyWarnings("  com.nowhere.Thing !t;")).containsExactly("2:3: unknown type 'com.nowhere.Thing'"
+                + CLASS_PATH + HOLDS_ANY);
+        assertThat(bodyWarnings("  java.util.Array !a;"))
+                .containsExactly("2:3: unknown type 'java.util.Array': the Java platform has no such class" + HOLDS_ANY);
+        assertThat(bodyWarnings("  edu.tufts.hrilab.action.goal.PriorityTier !p;")).containsExactly(
+                "2:3: unknown type 'edu.tufts.hrilab.action.goal.PriorityTier': a DIARC class this Goal Manager has"
+                        + " no counterpart for" + HOLDS_ANY);
+        io.goalmanager.asl.ast.Role x = AslTestSupport.single("() = a(javax.vecmath.Point3d[] ?x) { }").inputs().get(0);
+        assertThat(x.type().type()).isEqualTo(Object[].class);
+        assertThat(x.type().missing()).isEqualTo("javax.vecmath.Point3d");
     }
 
     @Test
-    void unknownImportIsReportedOnceNotAtEveryUse() {
-        assertThat(errors("import foo.Bar;\nimport foo.Baz as Q;\n() = a(Bar ?x, Q ?y) { Bar !b; }"))
-                .containsExactly("1:8: unknown class 'foo.Bar' in import", "2:8: unknown class 'foo.Baz' in import");
+    void anUnknownImportIsAWarningReportedOnceNotAtEveryUse() {
+        assertThat(warnings("import foo.Bar;\nimport foo.Baz as Q;\n() = a(Bar ?x, Q ?y) { Bar !b; }"))
+                .containsExactly("1:8: unknown class 'foo.Bar' in import" + CLASS_PATH + HOLDS_ANY,
+                        "2:8: unknown class 'foo.Baz' in import" + CLASS_PATH + HOLDS_ANY);
+        io.goalmanager.asl.ast.ActionDefinition d = AslTestSupport.single("import foo.Baz as Q;\n() = a(Q ?y) { }");
+        assertThat(d.inputs().get(0).type().missing()).as("the full name, for writing it back").isEqualTo("foo.Baz");
     }
 
     @Test
@@ -63,15 +92,28 @@ class AslLoaderErrorTest {
 
     @Test
     void unknownStatusesInCatchAndExitWithASuggestion() {
-        assertThat(bodyErrors("  try { act:x(); } catch (FAIL_PRECONDITONS, !e) { }")).containsExactly(
+        assertThat(bodyWarnings("  try { act:x(); } catch (FAIL_PRECONDITONS, !e) { }")).containsExactly(
                 "2:27: unknown action status 'FAIL_PRECONDITONS' in catch, did you mean FAIL_PRECONDITIONS?"
-                        + " (expected FAIL, FAIL_PRECONDITIONS, ...)");
+                        + " (expected FAIL, FAIL_PRECONDITIONS, ...); this catch takes every failure, as in DIARC");
         assertThat(bodyErrors("  exit(FAIL_NOPE);"))
                 .containsExactly("2:8: unknown action status 'FAIL_NOPE' in exit (expected SUCCESS, FAIL, FAIL_PRECONDITIONS, ...)");
+        assertThat(bodyErrors("  exit(FAIL_PRECONDITONS);")).containsExactly("2:8: unknown action status"
+                + " 'FAIL_PRECONDITONS' in exit, did you mean FAIL_PRECONDITIONS? (expected SUCCESS, FAIL, FAIL_PRECONDITIONS, ...)");
         assertThat(bodyErrors("  try { act:x(); } catch (SUCCESS) { }"))
                 .containsExactly("2:27: catch(SUCCESS) never runs: only failures (and CANCEL) are caught");
         assertThat(bodyErrors("  exit(\"FAIL\");"))
                 .containsExactly("2:8: exit takes an action status such as FAIL_PRECONDITIONS, or a variable holding one");
+    }
+
+    @Test
+    void statusNamesInAnyCaseAreTheStatus() {
+        List<io.goalmanager.asl.ast.Stmt> body = AslTestSupport.body(
+                "  try { act:x(); } catch (fail_preconditions, !e) { exit(fail); } catch (Fail_NotFound) { }");
+        io.goalmanager.asl.ast.Stmt.Try t = (io.goalmanager.asl.ast.Stmt.Try) body.get(0);
+        assertThat(t.catches()).extracting(io.goalmanager.asl.ast.Stmt.Catch::status)
+                .containsExactly("FAIL_PRECONDITIONS", "FAIL_NOTFOUND");
+        io.goalmanager.asl.ast.Stmt.Exit exit = (io.goalmanager.asl.ast.Stmt.Exit) t.catches().get(0).body().statements().get(0);
+        assertThat(exit.status()).isEqualTo(new io.goalmanager.asl.ast.Expr.Literal(new io.goalmanager.fol.Symbol("FAIL")));
     }
 
     @Test
@@ -108,11 +150,29 @@ class AslLoaderErrorTest {
     }
 
     @Test
-    void readingAnUnknownVariable() {
-        assertThat(bodyErrors("  op:log(\"info\", !nope);")).containsExactly(
-                "2:18: unknown variable !nope (not a role, and never declared, assigned or bound by a condition)");
-        assertThat(bodyErrors("  ?nope.act:x();")).containsExactly(
-                "2:3: unknown variable ?nope (not a role, and never declared, assigned or bound by a condition)");
+    void readingAVariableNeverDeclaredIsAWarningAtItsFirstUse() {
+        String why = " (not a role, and never declared, assigned or bound by a condition): it starts unbound, as in DIARC";
+        assertThat(bodyWarnings("  op:log(\"info\", !nope);\n  op:log(\"info\", !nope);"))
+                .containsExactly("2:18: unknown variable !nope" + why);
+        assertThat(bodyWarnings("  ?nope.act:x();")).containsExactly("2:3: unknown variable ?nope" + why);
+        assertThat(bodyWarnings("  while (op:lt(?i, ?target)) { op:++(?i, ?i); }"))
+                .containsExactly("2:16: unknown variable ?i" + why, "2:20: unknown variable ?target" + why);
+    }
+
+    @Test
+    void aMissingSemicolonRightBeforeABraceIsPutInWithAWarning() {
+        LoadResult r = load("() = a() {\n  try {\n    exit(FAIL)\n  } finally {\n    op:log(\"info\", \"f\")\n  }\n}\n");
+        assertThat(r.ok()).isTrue();
+        assertThat(r.problems()).extracting(p -> p.line() + ":" + p.column() + ": " + p.message()).containsExactly(
+                "3:15: missing ';' after ')' (before '}'; taken as if it were there, as DIARC does)",
+                "5:24: missing ';' after ')' (before '}'; taken as if it were there, as DIARC does)");
+        io.goalmanager.asl.ast.Stmt.Try t = (io.goalmanager.asl.ast.Stmt.Try) r.definitions().get(0).body().statements().get(0);
+        assertThat(t.body().statements()).hasSize(1);
+        assertThat(t.finallyBlock().statements()).hasSize(1);
+        // any other syntax error still loads nothing, and a repaired ';' beside it changes nothing
+        assertThat(errors("() = a() {\n  op:sleep(1)\n  op:sleep(2);\n}\n")).containsExactly("2:14: missing ';' after ')'");
+        assertThat(errors("() = a() {\n  op:sleep(1)\n}\n() = b( {\n}\n")).contains(
+                "2:14: warning: missing ';' after ')' (before '}'; taken as if it were there, as DIARC does)");
     }
 
     @Test
@@ -187,7 +247,7 @@ class AslLoaderErrorTest {
     void everyErrorOfAFileIsReportedInPositionOrder() {
         LoadResult r = new AslLoader().load(RESOURCES.resolve("errors").resolve("several-errors.asl"));
         assertThat(r.definitions()).isEmpty();
-        assertThat(r.errors()).extracting(p -> p.line() + ":" + p.column()).containsExactly("4:5", "9:10", "12:5", "14:12");
+        assertThat(r.errors()).extracting(p -> p.line() + ":" + p.column()).containsExactly("4:5", "9:10", "12:5", "14:18");
         assertThat(r.errors()).allSatisfy(p -> assertThat(p.toString()).startsWith(RESOURCES.resolve("errors")
                 .resolve("several-errors.asl") + ":" + p.line() + ":" + p.column() + ": "));
     }
@@ -200,13 +260,13 @@ class AslLoaderErrorTest {
         assertThat(r.definitions()).hasSize(1);
         assertThat(r.problems()).extracting(AslProblem::toString)
                 .containsExactly("w.asl:3:6: warning: unknown operator op:nope (the step will fail with FAIL_NOTFOUND)");
-        LoadResult both = loader.load("() = a() {\n  op:nope(1);\n  Foo !f;\n}\n", "w.asl");
+        LoadResult both = loader.load("() = a() {\n  op:nope(1);\n  cost = 1; cost = 2;\n}\n", "w.asl");
         assertThat(both.definitions()).isEmpty();
         assertThat(both.problems()).extracting(AslProblem::isError).containsExactly(false, true);
     }
 
     @Test
     void oneBadActionStopsTheWholeFile() {
-        assertThat(errors("() = good() { op:sleep(1); }\n() = bad(Foo ?x) { }\n() = alsoGood() { }")).hasSize(1);
+        assertThat(errors("() = good() { op:sleep(1); }\n() = bad(Symbol ?x, Symbol ?x) { }\n() = alsoGood() { }")).hasSize(1);
     }
 }

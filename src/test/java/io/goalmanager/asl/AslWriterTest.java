@@ -110,6 +110,15 @@ class AslWriterTest {
     }
 
     @Test
+    void aTypeWhoseClassIsMissingIsWrittenByTheNameItHad() {
+        ActionDefinition d = single("import javax.vecmath.Point3d;\n() = n(Point3d ?at) {\n  javax.vecmath.Quat4d[] !q;\n"
+                + "  List !l;\n}\n");
+        String text = AslWriter.write(d);
+        assertThat(text).contains("(javax.vecmath.Point3d ?at)", "javax.vecmath.Quat4d[] !q;", "List !l;");
+        assertThat(single(text)).isEqualTo(d);
+    }
+
+    @Test
     void numbersKeepTheirJavaType() {
         ActionDefinition d = single("() = n() { !a = 3; !b = 3l; !c = 2.5f; !d = 2.0; !e = 2d; !f = 1e3; !g = 2147483648; !h = -0.5; }");
         String text = AslWriter.write(d);

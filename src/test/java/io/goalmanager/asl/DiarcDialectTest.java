@@ -105,11 +105,22 @@ class DiarcDialectTest {
     }
 
     @Test
-    void diarcTypesThatDoNotExistHereAreSemanticErrorsNotSyntaxErrors() {
-        LoadResult r = load("import edu.tufts.hrilab.fol.Symbol;\n() = tell(Symbol ?who) {\n"
-                + "    edu.tufts.hrilab.action.justification.Justification !why;\n"
+    void diarcCoreTypesResolveToTheirCounterpartsHere() {
+        LoadResult r = load("import edu.tufts.hrilab.fol.Symbol;\n"
+                + "import edu.tufts.hrilab.action.justification.Justification;\n"
+                + "() = tell(Symbol ?who, edu.tufts.hrilab.action.goal.GoalStatus ?g) {\n"
+                + "    edu.tufts.hrilab.action.justification.ConditionJustification !why;\n"
+                + "    Justification !because;\n"
+                + "    edu.tufts.hrilab.action.ActionStatus !s;\n"
+                + "    edu.tufts.hrilab.action.db.ActionDBEntry !entry;\n"
+                + "    com.fol.Constant !c;\n"
                 + "    !why = act:explain(?who);\n}\n");
-        assertThat(r.errors()).extracting(p -> p.line() + ":" + p.column() + ": " + p.message())
-                .containsExactly("3:5: unknown type 'edu.tufts.hrilab.action.justification.Justification'");
+        assertThat(r.problems()).isEmpty();
+        ActionDefinition d = r.definitions().get(0);
+        assertThat(d.inputs()).extracting(role -> (Object) role.type().type())
+                .containsExactly(Symbol.class, io.goalmanager.goal.GoalStatus.class);
+        assertThat(d.body().statements().subList(0, 5)).extracting(st -> (Object) ((Stmt.Declare) st).type().type())
+                .containsExactly(io.goalmanager.fol.Justification.class, io.goalmanager.fol.Justification.class,
+                        io.goalmanager.goal.ActionStatus.class, io.goalmanager.db.ActionEntry.class, Symbol.class);
     }
 }

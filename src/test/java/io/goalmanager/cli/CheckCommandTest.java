@@ -32,8 +32,11 @@ class CheckCommandTest {
     }
 
     static Run check(Path... files) {
-        String[] args = Stream.concat(Stream.of("-check"),
-                Arrays.stream(files).flatMap(f -> Stream.of("-dbfile", f.toString()))).toArray(String[]::new);
+        return run(Stream.concat(Stream.of("-check"),
+                Arrays.stream(files).flatMap(f -> Stream.of("-dbfile", f.toString()))).toArray(String[]::new));
+    }
+
+    static Run run(String... args) {
         ByteArrayOutputStream out = new ByteArrayOutputStream();
         ByteArrayOutputStream err = new ByteArrayOutputStream();
         int code;
@@ -101,10 +104,25 @@ class CheckCommandTest {
         Run w = check(warn);
         assertThat(w.code()).isZero();
         assertThat(w.out()).containsExactly(warn + ":2:6: warning: unknown operator op:frobnicate (the step will fail with FAIL_NOTFOUND)");
-        Path bad = Files.writeString(dir.resolve("bad.asl"), "() = b() {\n  op:sleep(1);\n  Foo !f;\n}\n");
+        Path bad = Files.writeString(dir.resolve("bad.asl"), "() = b() {\n  op:sleep(1);\n  speed = 2;\n}\n");
         Run b = check(warn, bad);
         assertThat(b.code()).isEqualTo(2);
-        assertThat(b.out()).contains(bad + ":3:3: unknown type 'Foo' (import it, or write its full name with the package)");
+        assertThat(b.out()).contains(bad + ":3:3: unknown setting 'speed' (the settings are benefit, cost, minurg,"
+                + " maxurg and timeout)");
+    }
+
+    @Test
+    void strictMakesEveryWarningAnError() throws IOException {
+        Path f = Files.writeString(dir.resolve("lenient.asl"), "import javax.vecmath.Point3d;\n() = w() {\n"
+                + "  Point3d !p;\n  op:log(\"info\", !never);\n  op:frobnicate(1);\n}\n");
+        Run lenient = check(f);
+        assertThat(lenient.code()).isZero();
+        assertThat(lenient.out()).hasSize(3).allSatisfy(line -> assertThat(line).contains(": warning: "));
+        Run strict = run("-check", "-strict", "-dbfile", f.toString());
+        assertThat(strict.code()).isEqualTo(2);
+        assertThat(strict.out()).hasSize(3).allSatisfy(line -> assertThat(line).doesNotContain(": warning: ").endsWith(" [-strict]"));
+        assertThat(strict.out().get(0)).startsWith(f + ":1:8: unknown class 'javax.vecmath.Point3d' in import: not on"
+                + " the class path: add its jar or folder to GOAL_MANAGER_CLASSPATH");
     }
 
     @Test

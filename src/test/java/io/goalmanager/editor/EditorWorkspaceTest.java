@@ -108,7 +108,7 @@ class EditorWorkspaceTest {
     @Test
     void savingTextWithAnErrorWritesItButKeepsTheLoadedEntries() throws Exception {
         Path nav = root.resolve("navigation.asl");
-        String broken = Files.readString(nav).replace("op:sleep(100);", "op:sleep(100)");
+        String broken = Files.readString(nav).replace("op:sleep(100);", "op:sleep(100;");
         EditorWorkspace.SaveResult r = ws.saveFile(nav, broken);
         assertThat(r.written()).isTrue();
         assertThat(r.loaded()).isFalse();
