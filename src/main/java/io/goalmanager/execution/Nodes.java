@@ -4,6 +4,7 @@ import io.goalmanager.asl.ast.Pos;
 import io.goalmanager.db.ActionEntry;
 import io.goalmanager.db.Operator;
 import io.goalmanager.db.PrimitiveEntry;
+import io.goalmanager.fol.Justification;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
@@ -403,7 +404,9 @@ final class Nodes {
                     pending = f;
                 } else {
                     if (c.slot >= 0) {
-                        ctx.slots[c.slot] = f.getCondition();
+                        // the fail condition; a variable declared Justification gets it as one (DIARC)
+                        ctx.slots[c.slot] = ctx.code.slotTypes[c.slot] == Justification.class
+                                ? Justification.ofFailure(f.getCondition()) : f.getCondition();
                     }
                     try {
                         c.body.exec(ctx);
@@ -479,7 +482,9 @@ final class Nodes {
             Term cond = null;
             if (condition != null) {
                 Object c = single(condition.eval(ctx));
-                if (c != null) {
+                if (c instanceof Justification) {
+                    cond = ((Justification) c).toFailCondition(); // DIARC scripts exit with one
+                } else if (c != null) {
                     Symbol sym = Values.toSymbol(c);
                     cond = sym instanceof Term ? (Term) sym : new Predicate(sym.getName());
                 }

@@ -2,6 +2,7 @@ package io.goalmanager.execution;
 
 import io.goalmanager.fol.Fol;
 import io.goalmanager.fol.FolParseException;
+import io.goalmanager.fol.Justification;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
@@ -30,8 +31,14 @@ public final class Values {
         return b == null ? type : b;
     }
 
-    /** Truth of a statement's value: anything but {@code false} (SPEC.md section 3). */
+    /**
+     * Truth of a statement's value: anything but {@code false} (SPEC.md section 3); a
+     * {@link Justification} is its truth value.
+     */
     public static boolean truth(Object v) {
+        if (v instanceof Justification) {
+            return ((Justification) v).getValue();
+        }
         return !Boolean.FALSE.equals(v);
     }
 
@@ -130,6 +137,15 @@ public final class Values {
         }
         if (t == Symbol.class) {
             return v instanceof String ? parse((String) v) : toSymbol(v);
+        }
+        if (t == Justification.class) {
+            if (v instanceof Boolean) {
+                return new Justification((Boolean) v);
+            }
+            if (v instanceof Term) {
+                return Justification.ofFailure((Term) v); // a fail condition, as a catch gives it
+            }
+            throw cannot(v, type);
         }
         if (t == ActionStatus.class) {
             ActionStatus s = ActionStatus.byName(print(v));

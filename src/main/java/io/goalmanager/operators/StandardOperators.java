@@ -4,11 +4,14 @@ import io.goalmanager.db.Operator;
 import io.goalmanager.db.OperatorContext;
 import io.goalmanager.db.OperatorDatabase;
 import io.goalmanager.execution.Values;
+import io.goalmanager.fol.Factory;
 import io.goalmanager.fol.Symbol;
+import io.goalmanager.fol.Term;
 
 import java.lang.reflect.Constructor;
 import java.lang.reflect.InvocationTargetException;
 import java.lang.reflect.Method;
+import java.lang.reflect.Modifier;
 import java.util.ArrayList;
 import java.util.Collection;
 import java.util.HashMap;
@@ -32,9 +35,12 @@ public final class StandardOperators {
         comparison(db);
         logic(db);
         misc(db);
-        java(db);
-        collections(db);
+        ClassLookup classes = new ClassLookup();
+        java(db, classes);
+        collections(db, classes);
         strings(db);
+        fol(db);
+        factory(db);
     }
 
     // ------------------------------------------------------------------ helpers
@@ -89,6 +95,10 @@ public final class StandardOperators {
         }
         fn(db, "equals", (c, a) -> Objects.equals(a[0], a[1]), o, o);
         fn(db, "notEquals", (c, a) -> !Objects.equals(a[0], a[1]), o, o);
+        // DIARC's equalsValue(Symbol, Symbol): the same name and arguments, whatever the semantic
+        // types; other values are read as symbols, as DIARC converts any value to a Symbol parameter
+        fn(db, "equalsValue", (c, a) -> a[0] != null && a[1] != null
+                && Values.toSymbol(a[0]).untyped().equals(Values.toSymbol(a[1]).untyped()), o, o);
     }
 
     // ------------------------------------------------------------------ logic
@@ -147,28 +157,11 @@ public final class StandardOperators {
             return null;
         }, Object.class, Object.class);
         fn(db, "isNull", (c, a) -> a[0] == null, Object.class);
+        fn(db, "isVariable", (c, a) -> ((Symbol) a[0]).isVariable(), Symbol.class);
         fn(db, "setNull", (c, a) -> null);
     }
 
     // ------------------------------------------------------------------ java
-
-    private static Class<?> classOf(OperatorContext c, Object nameOrClass) throws ClassNotFoundException {
-        if (nameOrClass instanceof Class) {
-            return (Class<?>) nameOrClass;
-        }
-        String name = Values.print(nameOrClass);
-        try {
-            return Class.forName(name, true, c.classLoader());
-        } catch (ClassNotFoundException e) {
-            // as in declarations: java.lang and the project's own types (Symbol, Predicate, ...) by
-            // their simple names, and the DIARC package names as aliases
-            Class<?> k = new io.goalmanager.asl.TypeResolver(c.classLoader()).resolve(name);
-            if (k == null || k.isPrimitive()) {
-                throw e;
-            }
-            return k;
-        }
-    }
 
     private static Object unwrap(InvocationTargetException e) throws Exception {
         Throwable t = e.getCause();
@@ -181,9 +174,9 @@ public final class StandardOperators {
         throw e;
     }
 
-    private static void java(OperatorDatabase db) {
+    private static void java(OperatorDatabase db, ClassLookup classes) {
         varargs(db, "newObject", true, (c, a) -> {
-            Class<?> type = classOf(c, a[0]);
+            Class<?> type = classes.get(c.classLoader(), a[0]);
             Object[] args = (Object[]) a[1];
             Constructor<?> k = Overloads.choose(Overloads.constructors(type), args);
             if (k == null) {
@@ -214,7 +207,7 @@ public final class StandardOperators {
             }
         }, Object.class, Object.class, Object[].class);
         varargs(db, "invokeStaticMethod", true, (c, a) -> {
-            Class<?> type = classOf(c, a[0]);
+            Class<?> type = classes.get(c.classLoader(), a[0]);
             String name = Values.print(a[1]);
             Object[] args = (Object[]) a[2];
             Method m = Overloads.choose(Overloads.methods(type, name, true), args);
@@ -247,25 +240,25 @@ public final class StandardOperators {
     // ------------------------------------------------------------------ collections
 
     @SuppressWarnings({"unchecked", "rawtypes"})
-    private static void collections(OperatorDatabase db) {
+    private static void collections(OperatorDatabase db, ClassLookup classes) {
         Class<?> col = Collection.class;
         Class<?> list = List.class;
         Class<?> set = Set.class;
         Class<?> map = Map.class;
         Class<?> o = Object.class;
         fn(db, "newArrayList", (c, a) -> {
-            classOf(c, a[0]);
+            classes.get(c.classLoader(), a[0]);
             return new ArrayList<>();
         }, o);
         fn(db, "newArrayList", (c, a) -> new ArrayList<>());
         fn(db, "newHashSet", (c, a) -> {
-            classOf(c, a[0]);
+            classes.get(c.classLoader(), a[0]);
             return new HashSet<>();
         }, o);
         fn(db, "newHashSet", (c, a) -> new HashSet<>());
         fn(db, "newHashMap", (c, a) -> {
-            classOf(c, a[0]);
-            classOf(c, a[1]);
+            classes.get(c.classLoader(), a[0]);
+            classes.get(c.classLoader(), a[1]);
             return new HashMap<>();
         }, o, o);
         fn(db, "newHashMap", (c, a) -> new HashMap<>());
@@ -305,6 +298,31 @@ public final class StandardOperators {
         fn(db, "keySet", (c, a) -> ((Map) a[0]).keySet(), map);
         fn(db, "values", (c, a) -> ((Map) a[0]).values(), map);
         fn(db, "put", (c, a) -> ((Map) a[0]).put(a[1], a[2]), map, o, o);
+    }
+
+    // ------------------------------------------------------------------ FOL terms
+
+    private static void fol(OperatorDatabase db) {
+        fn(db, "getName", (c, a) -> ((Symbol) a[0]).getName(), Symbol.class);
+        fn(db, "size", (c, a) -> ((Term) a[0]).size(), Term.class);
+        fn(db, "getArg", (c, a) -> ((Term) a[0]).get((Integer) a[1]), Term.class, int.class);
+        fn(db, "getArgs", (c, a) -> ((Term) a[0]).getArgs(), Term.class);
+        fn(db, "getVars", (c, a) -> ((Term) a[0]).getVariables(), Term.class);
+    }
+
+    /** The public static methods of {@link Factory}, by their names: createPredicate, createSymbol, ... */
+    private static void factory(OperatorDatabase db) {
+        for (Method m : Factory.class.getMethods()) {
+            if (Modifier.isStatic(m.getModifiers()) && m.getDeclaringClass() == Factory.class) {
+                db.register(new Operator(m.getName(), m.getParameterTypes(), m.isVarArgs(), true, (c, a) -> {
+                    try {
+                        return m.invoke(null, a);
+                    } catch (InvocationTargetException e) {
+                        return unwrap(e);
+                    }
+                }));
+            }
+        }
     }
 
     // ------------------------------------------------------------------ strings
