@@ -669,6 +669,15 @@ public final class ActionInterpreter {
      * when the primitive ignores interrupts. Not invoked in a simulation.
      */
     Object callPrimitive(ActionContext ctx, PrimitiveEntry p, Object[] args, Symbol actor) {
+        return callPrimitive(ctx, p, args, actor, p.passesActor());
+    }
+
+    /**
+     * As {@link #callPrimitive(ActionContext, PrimitiveEntry, Object[], Symbol)}; {@code passActor}
+     * false gives the method exactly {@code args} (a {@code tsc:} call), even when its first
+     * parameter is named {@code actor}.
+     */
+    Object callPrimitive(ActionContext ctx, PrimitiveEntry p, Object[] args, Symbol actor, boolean passActor) {
         java.lang.reflect.Method m = p.getMethod();
         Class<?>[] types = m.getParameterTypes();
         Object[] javaArgs = new Object[types.length];
@@ -677,7 +686,7 @@ public final class ActionInterpreter {
             if (p.passesContext()) {
                 javaArgs[k++] = ctx;
             }
-            if (p.passesActor()) {
+            if (passActor) {
                 javaArgs[k] = Values.convert(actor, types[k]);
                 k++;
             }

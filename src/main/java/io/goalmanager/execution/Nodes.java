@@ -790,9 +790,7 @@ final class Nodes {
         final Expr actor;
         final Expr[] args;
         final Pos pos;
-        private long cachedVersion = -1;
-        private Symbol cachedActor;
-        private ActionEntry cachedEntry;
+        private volatile CachedLookup cached;
 
         ActCall(String name, Expr actor, Expr[] args, Pos pos) {
             this.name = name;
@@ -814,22 +812,27 @@ final class Nodes {
 
         private ActionEntry lookup(ActionContext ctx, Symbol who, int arity) {
             long v = ctx.interp.env.db.getVersion();
-            if (v == cachedVersion && who.equals(cachedActor)) {
-                return cachedEntry;
+            CachedLookup c = cached;
+            if (c != null && c.version == v && c.arity == arity && who.equals(c.actor)) {
+                return c.entry;
             }
             ActionEntry e = ctx.interp.env.db.lookup(name, arity, who.getName());
-            cachedVersion = v;
-            cachedActor = who;
-            cachedEntry = e;
+            cached = new CachedLookup(v, who, arity, e);
             return e;
         }
     }
 
-    /** {@code [actor.]tsc:method(args)}: a primitive called directly, no conditions or effects. */
+    /**
+     * {@code [actor.]tsc:method(args)}: a primitive called directly, no conditions or effects. The
+     * method gets exactly the arguments written ({@code tsc:tsc3(?actor, !arg)} calls
+     * {@code tsc3(Symbol actor, Symbol arg)} with both); the actor prefix only chooses whose
+     * primitives are looked at: the actor's agent's first, then generic ones.
+     */
     static final class TscCall extends Expr {
         final String name;
         final Expr actor;
         final Expr[] args;
+        private volatile CachedLookup cached;
 
         TscCall(String name, Expr actor, Expr[] args) {
             this.name = name;
@@ -841,11 +844,53 @@ final class Nodes {
         Object eval(ActionContext ctx) {
             Object[] a = evalArgs(args, ctx);
             Symbol who = actorOf(actor, ctx);
-            ActionEntry e = ctx.interp.env.db.lookup(name, a.length, who.getName());
-            if (!(e instanceof PrimitiveEntry)) {
+            PrimitiveEntry e = lookup(ctx, who, a.length);
+            if (e == null) {
                 throw ActionFailure.notFound(name);
             }
-            return ctx.interp.callPrimitive(ctx, (PrimitiveEntry) e, a, who);
+            return ctx.interp.callPrimitive(ctx, e, a, who, false);
+        }
+
+        private PrimitiveEntry lookup(ActionContext ctx, Symbol who, int arity) {
+            long v = ctx.interp.env.db.getVersion();
+            CachedLookup c = cached;
+            if (c != null && c.version == v && c.arity == arity && who.equals(c.actor)) {
+                return (PrimitiveEntry) c.entry;
+            }
+            PrimitiveEntry best = null;
+            for (ActionEntry e : ctx.interp.env.db.getEntries(name)) {
+                if (!(e instanceof PrimitiveEntry)) {
+                    continue;
+                }
+                PrimitiveEntry p = (PrimitiveEntry) e;
+                int params = p.getMethod().getParameterCount() - (p.passesContext() ? 1 : 0);
+                if (params != arity || (p.getAgent() != null && !p.getAgent().equals(who.getName()))) {
+                    continue; // another arity, or another agent's primitive
+                }
+                if (best == null || (best.getAgent() == null && p.getAgent() != null)) {
+                    best = p; // the agent's own before a generic one; else the first loaded
+                }
+            }
+            cached = new CachedLookup(v, who, arity, best);
+            return best;
+        }
+    }
+
+    /**
+     * A call site's last lookup, in one object so that async blocks running the same node never
+     * see one lookup's entry with another's actor.
+     */
+    private static final class CachedLookup {
+        final long version;
+        final Symbol actor;
+        final int arity;
+        final ActionEntry entry;
+
+        CachedLookup(long version, Symbol actor, int arity, ActionEntry entry) {
+            this.version = version;
+            this.actor = actor;
+            this.arity = arity;
+            this.entry = entry;
         }
     }
 
