@@ -231,6 +231,16 @@ public final class ActionInterpreter {
      * return value (a {@link Nodes.MultiValue} for several), throws {@link ActionFailure}.
      */
     Object invoke(ActionContext caller, ActionEntry entry, Object[] args, Symbol actor) {
+        return invoke(caller, entry, args, actor, null);
+    }
+
+    /**
+     * As {@link #invoke(ActionContext, ActionEntry, Object[], Symbol)}; {@code observed} (may be
+     * null) binds the variables of an observer script's {@code observes} predicate to what it is
+     * asked to observe, before its conditions are checked.
+     */
+    private Object invoke(ActionContext caller, ActionEntry entry, Object[] args, Symbol actor,
+                          Map<Variable, Symbol> observed) {
         caller.checkpoint();
         if (caller.depth + 1 > env.maxDepth) {
             throw ActionFailure.fail("stackDepthExceeded", new Symbol(String.valueOf(env.maxDepth)));
@@ -254,6 +264,9 @@ public final class ActionInterpreter {
         }
         try {
             bindInputs(ctx, code, args);
+            if (observed != null) {
+                bindObserved(ctx, code, observed);
+            }
             // 1. forbidden (bad action, or effects reaching a bad state: checked again once the
             //    conditions have bound the effects' free variables)
             Term why = forbidden(ctx, code);
@@ -469,6 +482,25 @@ public final class ActionInterpreter {
         }
     }
 
+    /**
+     * An observer script declared {@code observes : touching(!arg)} and is asked about
+     * {@code touching(mug)}: {@code !arg} is mug. Asked about {@code touching(!x)} with the caller's
+     * {@code !x} free, {@code !arg} holds that variable, so that the script can return a binding
+     * for it ({@code op:put(!bindings, !arg, mug)}).
+     */
+    private static void bindObserved(ActionContext ctx, CompiledAction code, Map<Variable, Symbol> observed) {
+        for (Map.Entry<Variable, Symbol> e : observed.entrySet()) {
+            Integer slot = code.slotIndex.get(e.getKey().getName());
+            if (slot != null && ctx.slots[slot] == null) {
+                try {
+                    ctx.slots[slot] = Values.convert(e.getValue(), code.slotTypes[slot]);
+                } catch (ClassCastException ignored) {
+                    ctx.slots[slot] = e.getValue();
+                }
+            }
+        }
+    }
+
     private static Object convertArg(CompiledAction code, String role, Object v, Class<?> type) {
         try {
             return Values.convert(v, type);
@@ -601,7 +633,7 @@ public final class ActionInterpreter {
             if (simulate && o.observer().isPrimitive()) {
                 continue;
             }
-            List<Map<Variable, Symbol>> r = callObserver(ctx, o.observer(), Predicate.of(q));
+            List<Map<Variable, Symbol>> r = callObserver(ctx, o.observer(), o.observes(), Predicate.of(q));
             if (!r.isEmpty()) {
                 result = r;
                 break;
@@ -623,14 +655,19 @@ public final class ActionInterpreter {
     }
 
     @SuppressWarnings("unchecked")
-    private List<Map<Variable, Symbol>> callObserver(ActionContext ctx, ActionEntry observer, Predicate q) {
+    private List<Map<Variable, Symbol>> callObserver(ActionContext ctx, ActionEntry observer, Predicate pattern,
+                                                     Predicate q) {
         ContextRecord rec = ctx.record.child(ContextRecord.Kind.OBSERVATION, observer.getName() + "(" + q + ")");
         Object r;
         try {
             if (observer instanceof PrimitiveEntry) {
                 r = callPrimitive(ctx, (PrimitiveEntry) observer, new Object[] {q}, ctx.actor);
             } else {
-                r = Nodes.single(invoke(ctx, observer, new Object[] {q}, ctx.actor));
+                Map<Variable, Symbol> observed = new HashMap<>();
+                if (!io.goalmanager.fol.Unifier.match(pattern.untyped(), q.untyped(), observed)) {
+                    observed.clear();
+                }
+                r = Nodes.single(invoke(ctx, observer, new Object[] {q}, ctx.actor, observed));
             }
         } catch (ActionFailure f) {
             rec.end(f.getStatus(), f.getCondition());
