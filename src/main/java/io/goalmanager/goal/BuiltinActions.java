@@ -18,6 +18,7 @@ import java.util.Map;
  *
  * <pre>
  * act:assertBelief(door(open));   !ok = act:querySupport(at(?actor, kitchen));
+ * act:assertRule(!head, !bodyList);
  * !answers = act:queryBelief(at(X, Y));   !id = act:submitGoal(at(robot2, hallway));
  * </pre>
  */
@@ -38,6 +39,32 @@ public final class BuiltinActions {
     @Action
     public void retractBelief(CallContext ctx, Term fact) {
         ctx.getState().retractFact(fact, new ChangeCause(ctx.getGoalId(), "retractBelief(" + fact + ")"));
+    }
+
+    /**
+     * Adds the rule {@code head :- body1, body2, ...} to the goal's state (DIARC's belief offers the
+     * same action): {@code act:assertRule(!head, !body)} with a list of terms. An empty body adds the
+     * head as a fact.
+     */
+    @Action
+    public void assertRule(CallContext ctx, Term head, List<Term> body) {
+        if (body == null || body.isEmpty()) {
+            assertBelief(ctx, head);
+            return;
+        }
+        List<Term> goals = new java.util.ArrayList<>(body);
+        Term conjunction = goals.get(goals.size() - 1);
+        for (int i = goals.size() - 2; i >= 0; i--) {
+            conjunction = new Predicate(",", goals.get(i), conjunction);
+        }
+        Predicate clause = new Predicate(":-", head, conjunction);
+        if (clause.isGround()) {
+            // the belief keeps a ground term as a fact, even a ":-" one; a goal that always holds
+            // and has a variable (V = V) makes it the rule it is
+            Variable v = new Variable("V");
+            clause = new Predicate(":-", head, new Predicate(",", conjunction, new Predicate("=", v, v)));
+        }
+        ctx.getState().assertFact(clause, new ChangeCause(ctx.getGoalId(), "assertRule(" + head + ")"));
     }
 
     /** True when the query holds in the goal's state. */
