@@ -12,8 +12,8 @@ import java.util.concurrent.CopyOnWriteArrayList;
  * A component with the primitive names DIARC's own ASL test suite calls (the helper of its
  * ActionScriptsComponentTest), written here for running that suite's goals: the {@code tsc*}
  * primitives, boolean and {@link Justification} results, and a string cache the {@code finally}
- * test writes to. Every call is recorded and printed, so that a run of {@code bin/goal-manager
- * -once} shows it.
+ * test writes to. Every call is recorded (and printed, so that a run of {@code bin/goal-manager
+ * -once} with {@code -Ddiarc.helper.print=true} shows it).
  */
 public class DiarcTestHelper {
     /** What {@link #cacheTestString} was given, in order. */
@@ -23,7 +23,9 @@ public class DiarcTestHelper {
 
     private void called(String call) {
         calls.add(call);
-        System.out.println("DiarcTestHelper " + call);
+        if (Boolean.getBoolean("diarc.helper.print")) {
+            System.out.println("DiarcTestHelper " + call); // for runs of bin/goal-manager
+        }
     }
 
     @Action
