@@ -3,8 +3,8 @@ package io.goalmanager.cli;
 import io.goalmanager.GoalManagerImpl;
 import io.goalmanager.goal.GoalStatus;
 import io.goalmanager.testing.DiarcTestHelper;
-import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.DynamicTest;
+import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.TestFactory;
 
 import java.io.IOException;
@@ -94,16 +94,25 @@ class DiarcCorpusTest {
 
     private static Path home;
 
-    @BeforeAll
-    static void diarcCheckout() {
+    /** Skips the calling test, with the reason, unless DIARC_HOME names a DIARC checkout. */
+    private static void diarcCheckout() {
         assumeTrue(HOME != null && !HOME.isBlank(), "DIARC_HOME is not set: set it to a DIARC checkout (a work tree)"
                 + " to check DIARC's scripts and run its ASL test suite");
         home = Path.of(HOME);
         assumeTrue(Files.isDirectory(home.resolve(TESTS)), "DIARC_HOME=" + HOME + " is not a DIARC checkout (no " + TESTS + ")");
     }
 
+    /** Reported as skipped, with the reason, when there is no checkout (the factories below then give no tests). */
+    @Test
+    void diarcHomeNamesADiarcCheckout() {
+        diarcCheckout();
+        assertThat(home.resolve(BELIEF + "demos.pl")).isRegularFile();
+        assertThat(home.resolve(BELIEF + "agents/agents.pl")).isRegularFile();
+    }
+
     @TestFactory
     Stream<DynamicTest> everyScriptOfDiarcsGrammarLoads() throws IOException {
+        diarcCheckout();
         List<Path> files;
         try (Stream<Path> s = Files.walk(home)) {
             files = s.filter(p -> p.toString().endsWith(".asl") && Files.isRegularFile(p)).sorted().toList();
@@ -130,6 +139,7 @@ class DiarcCorpusTest {
 
     @TestFactory
     Stream<DynamicTest> everyGoalOfDiarcsAslTestSuiteEndsAsItAsserts() {
+        diarcCheckout();
         List<DynamicTest> tests = new ArrayList<>();
         for (String[] g : GOALS) {
             tests.add(DynamicTest.dynamicTest(g[0] + " " + g[1], () -> runGoal(g)));
