@@ -47,8 +47,11 @@ import java.util.Set;
  * {@link ActionDefinition}s with resolved types, predicates and statement trees.
  *
  * <p>Every syntax and semantic error of a file is reported as {@code FILE:LINE:COLUMN: message};
- * a file with an error gives no definitions at all. Calls of {@code op:} names the operator
- * library does not know are warnings.
+ * a file with an error gives no definitions at all. What DIARC's loader only logs is a warning
+ * here, and the file loads: an {@code op:} name the operator library does not know, a class that
+ * is not on the class path (the variable holds any value), a variable never declared (it starts
+ * unbound), a misspelt catch status (the catch takes every failure), and a {@code ;} missing right
+ * before a {@code }} (put in; the one syntax problem that is repaired).
  */
 public final class AslLoader {
     private static final Set<String> SETTINGS = Set.of("benefit", "cost", "minurg", "maxurg", "timeout");
