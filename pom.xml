@@ -19,7 +19,23 @@
     <jackson.version>2.23.0</jackson.version>
     <junit.version>5.14.3</junit.version>
     <main.class>io.goalmanager.cli.Main</main.class>
+    <!-- remote components (io.goalmanager.remote): gRPC and the protobuf runtime its generated code needs -->
+    <grpc.version>1.85.1</grpc.version>
+    <protobuf.version>4.33.5</protobuf.version>
   </properties>
+
+  <!-- remote components: gRPC's BOM keeps its modules on one version -->
+  <dependencyManagement>
+    <dependencies>
+      <dependency>
+        <groupId>io.grpc</groupId>
+        <artifactId>grpc-bom</artifactId>
+        <version>${grpc.version}</version>
+        <type>pom</type>
+        <scope>import</scope>
+      </dependency>
+    </dependencies>
+  </dependencyManagement>
 
   <dependencies>
     <dependency>
@@ -77,6 +93,27 @@
       </exclusions>
     </dependency>
 
+    <!-- remote components (io.goalmanager.remote, src/main/proto): gRPC over its shaded Netty, so that
+         no Netty reaches users' class paths; protobuf-java raised to the version of the protoc that
+         generates the code (gRPC itself asks for 3.25, and 4.x generated code needs a 4.x runtime) -->
+    <dependency>
+      <groupId>io.grpc</groupId>
+      <artifactId>grpc-netty-shaded</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>io.grpc</groupId>
+      <artifactId>grpc-protobuf</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>io.grpc</groupId>
+      <artifactId>grpc-stub</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>com.google.protobuf</groupId>
+      <artifactId>protobuf-java</artifactId>
+      <version>${protobuf.version}</version>
+    </dependency>
+
     <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
@@ -106,6 +143,32 @@
         <executions>
           <execution>
             <goals><goal>antlr4</goal></goals>
+          </execution>
+        </executions>
+      </plugin>
+      <!-- remote components: Java code for src/main/proto, generated at build time (never committed);
+           the plugin fetches protoc and the gRPC generator for this platform through Maven -->
+      <plugin>
+        <groupId>io.github.ascopes</groupId>
+        <artifactId>protobuf-maven-plugin</artifactId>
+        <version>3.10.3</version>
+        <configuration>
+          <protocVersion>${protobuf.version}</protocVersion>
+          <sourceDirectories>
+            <sourceDirectory>${project.basedir}/src/main/proto</sourceDirectory>
+          </sourceDirectories>
+          <binaryMavenPlugins>
+            <binaryMavenPlugin>
+              <groupId>io.grpc</groupId>
+              <artifactId>protoc-gen-grpc-java</artifactId>
+              <version>${grpc.version}</version>
+              <options>@generated=omit</options>
+            </binaryMavenPlugin>
+          </binaryMavenPlugins>
+        </configuration>
+        <executions>
+          <execution>
+            <goals><goal>generate</goal></goals>
           </execution>
         </executions>
       </plugin>

@@ -27,6 +27,8 @@ import io.goalmanager.goal.GoalStatus;
 import io.goalmanager.planner.Pddl4jPlanner;
 import io.goalmanager.planner.PlannerSettings;
 import io.goalmanager.planner.PlanningGoalSolver;
+import io.goalmanager.remote.RemoteConfig;
+import io.goalmanager.remote.RemoteServer;
 import io.goalmanager.selector.ActionSelector;
 import io.goalmanager.selector.UtilitarianActionSelector;
 import io.goalmanager.state.StateMachine;
@@ -58,6 +60,7 @@ public final class GoalManagerImpl implements GoalManager {
     private final List<LoadResult> loadResults = new ArrayList<>();
     private final List<Path> scriptRoots = new ArrayList<>();
     private final PlannerSettings plannerSettings;
+    private volatile RemoteServer remote;
     private volatile boolean closed;
 
     private GoalManagerImpl(Builder b) {
@@ -214,6 +217,14 @@ public final class GoalManagerImpl implements GoalManager {
         }
     }
 
+    /**
+     * Where components in other processes attach ({@code -grpcport}, {@link Builder#grpc}), or null
+     * when this Goal Manager serves none. See {@code docs/remote.md}.
+     */
+    public RemoteServer getRemoteServer() {
+        return remote;
+    }
+
     // ------------------------------------------------------------------ goals
 
     @Override
@@ -326,7 +337,11 @@ public final class GoalManagerImpl implements GoalManager {
             return;
         }
         closed = true;
-        goals.close();
+        goals.close(); // cancels the goals: their remote calls are told to stop
+        RemoteServer r = remote;
+        if (r != null) {
+            r.close();
+        }
         env.close();
         state.close();
     }
@@ -347,8 +362,27 @@ public final class GoalManagerImpl implements GoalManager {
         private boolean failOnScriptErrors = true;
         private int goalRetention = BasicGoalManager.DEFAULT_RETENTION;
         private PlannerSettings planner = PlannerSettings.defaults();
+        private RemoteConfig remote;
 
         private Builder() {
+        }
+
+        /**
+         * Serves remote components on this port of 127.0.0.1 (0: any free port); see
+         * {@link #grpc(RemoteConfig)} for the other settings.
+         */
+        public Builder grpcPort(int port) {
+            this.remote = RemoteConfig.builder().port(port).build();
+            return this;
+        }
+
+        /**
+         * Serves remote components ({@code -grpcport}): components in other processes attach over
+         * gRPC and their actions are primitives while they stay attached. Null serves none.
+         */
+        public Builder grpc(RemoteConfig config) {
+            this.remote = config;
+            return this;
         }
 
         /** The default actor (seed: {@code -agentname}, default {@code self}). */
@@ -453,6 +487,10 @@ public final class GoalManagerImpl implements GoalManager {
                 }
                 if (!failed.isEmpty() && failOnScriptErrors) {
                     throw new ScriptLoadException(failed);
+                }
+                if (remote != null) {
+                    // last: components that attach find the scripts and local components in place
+                    gm.remote = RemoteServer.start(gm.db, gm.agentName, remote, "gm-" + gm.agentName);
                 }
             } catch (RuntimeException e) {
                 gm.close();

@@ -85,6 +85,7 @@ public final class Main {
             err.println("goal-manager: " + e.getMessage());
             return 2;
         }
+        RemoteLauncher.announce(gm, o, err);
         for (LoadResult r : gm.getLoadResults()) {
             for (AslProblem p : r.problems()) {
                 err.println(p); // errors only when -editor let the start go on

@@ -97,6 +97,23 @@ public final class Options {
             description = "Allow POST /scripts to load action scripts over HTTP (otherwise it answers 403).")
     boolean allowScripts;
 
+    @Option(names = {"-grpcport", "--grpcport"}, paramLabel = "N",
+            description = "Let components in other processes attach over gRPC on this port (0: any free port,"
+                    + " printed on stderr); they need -token when one is set.")
+    Integer grpcPort;
+
+    @Option(names = {"-grpchost", "--grpchost"}, paramLabel = "ADDR", defaultValue = "127.0.0.1",
+            description = "Address -grpcport binds to (default: ${DEFAULT-VALUE}; 0.0.0.0 for components on other machines).")
+    String grpcHost;
+
+    @Option(names = {"-grpccert", "--grpccert"}, paramLabel = "CERT.pem",
+            description = "Serve -grpcport with TLS: the certificate chain (PEM), with -grpckey.")
+    Path grpcCert;
+
+    @Option(names = {"-grpckey", "--grpckey"}, paramLabel = "KEY.pem",
+            description = "The private key (PKCS#8 PEM) of -grpccert.")
+    Path grpcKey;
+
     @Option(names = {"-maxdepth", "--maxdepth"}, paramLabel = "N", defaultValue = "1000",
             description = "Limit of nested action calls (default: ${DEFAULT-VALUE}).")
     int maxDepth;
@@ -125,6 +142,8 @@ public final class Options {
 
     /** The HTTP flags given on the command line (they need -port). */
     private final List<String> serviceFlags = new ArrayList<>();
+    /** The gRPC flags given on the command line (they need -grpcport). */
+    private final List<String> grpcFlags = new ArrayList<>();
 
     /** Parses arguments; throws {@link UsageException} with a precise message on bad usage. */
     public static Options parse(String... args) {
@@ -135,6 +154,11 @@ public final class Options {
             for (String f : List.of("-host", "-token", "-allowscripts")) {
                 if (r.hasMatchedOption(f)) {
                     o.serviceFlags.add(f);
+                }
+            }
+            for (String f : List.of("-grpchost", "-grpccert", "-grpckey")) {
+                if (r.hasMatchedOption(f)) {
+                    o.grpcFlags.add(f);
                 }
             }
         } catch (CommandLine.UnmatchedArgumentException e) {
@@ -178,7 +202,17 @@ public final class Options {
 
     /** {@code -host}, {@code -token}, {@code -allowscripts} when given (they do nothing without {@code -port}). */
     public List<String> serviceFlagsGiven() {
+        if (grpcPort != null && serviceFlags.contains("-token")) {
+            List<String> l = new ArrayList<>(serviceFlags);
+            l.remove("-token"); // remote components need it too
+            return l;
+        }
         return serviceFlags;
+    }
+
+    /** {@code -grpchost}, {@code -grpccert}, {@code -grpckey} when given (they do nothing without {@code -grpcport}). */
+    public List<String> grpcFlagsGiven() {
+        return grpcFlags;
     }
 
     /** A builder with everything these options set up (goals are not submitted). */
@@ -199,6 +233,9 @@ public final class Options {
         }
         for (Path p : dbFiles) {
             b.dbFile(p);
+        }
+        if (grpcPort != null) {
+            b.grpc(remoteConfig());
         }
         ClassLoader cl = Thread.currentThread().getContextClassLoader();
         b.selector(selectorInstance(cl));
@@ -221,6 +258,20 @@ public final class Options {
             }
         }
         return b;
+    }
+
+    /** The gRPC flags as settings; the token is the HTTP API's ({@code -token} or {@code $GOAL_MANAGER_TOKEN}). */
+    io.goalmanager.remote.RemoteConfig remoteConfig() {
+        if ((grpcCert == null) != (grpcKey == null)) {
+            throw new UsageException("-grpccert and -grpckey go together: TLS needs the certificate and its private key");
+        }
+        try {
+            return io.goalmanager.remote.RemoteConfig.builder().host(grpcHost).port(grpcPort)
+                    .token(token != null ? token : System.getenv(ServiceLauncher.TOKEN_ENV))
+                    .tls(grpcCert, grpcKey).build();
+        } catch (IllegalArgumentException e) {
+            throw new UsageException("-grpcport " + grpcPort + ": " + e.getMessage());
+        }
     }
 
     /** The planner flags as settings. */

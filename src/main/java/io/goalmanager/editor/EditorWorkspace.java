@@ -219,6 +219,12 @@ final class EditorWorkspace {
     /** The entry as ASL text written by {@link AslWriter}; a primitive's with a comment saying what it is. */
     static String definitionText(ActionEntry e) {
         String text = AslWriter.write(definitionOf(e));
+        if (e instanceof PrimitiveEntry && ((PrimitiveEntry) e).getMethod() == null) {
+            return "// Primitive action of " + e.getSource() + (e.getAgent() == null ? "" : " of agent " + e.getAgent())
+                    + ", run by a component in another process.\n"
+                    + "// Shown as ASL for reading: its roles, conditions and effects; the body is the component's code.\n"
+                    + text;
+        }
         if (e instanceof PrimitiveEntry) {
             PrimitiveEntry p = (PrimitiveEntry) e;
             StringBuilder sig = new StringBuilder();

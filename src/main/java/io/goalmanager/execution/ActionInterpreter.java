@@ -4,6 +4,7 @@ import io.goalmanager.asl.ast.Observability;
 import io.goalmanager.db.ActionEntry;
 import io.goalmanager.db.ObserverDatabase;
 import io.goalmanager.db.PrimitiveEntry;
+import io.goalmanager.db.PrimitiveInvoker;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
@@ -51,6 +52,8 @@ public final class ActionInterpreter {
     final Map<Thread, ActionContext> blocked = new ConcurrentHashMap<>();
     private final Map<Long, AsyncHandle> asyncs = new ConcurrentHashMap<>();
     private final List<ActionContext> hooked = new CopyOnWriteArrayList<>();
+    /** Delegated primitive calls that can pause, by the thread waiting for them. */
+    private final Map<Thread, PrimitiveInvoker.Call> pausable = new ConcurrentHashMap<>();
     private volatile SuspendListener suspendListener;
     private boolean suspended;
 
@@ -132,6 +135,11 @@ public final class ActionInterpreter {
     public void suspend() {
         suspendRequested = true;
         epoch++;
+        // a call that can pause is paused, and its waiting thread woken to stop at its checkpoint
+        for (Map.Entry<Thread, PrimitiveInvoker.Call> e : pausable.entrySet()) {
+            e.getValue().suspend();
+            e.getKey().interrupt();
+        }
     }
 
     /** Lets a suspended goal go on. */
@@ -141,6 +149,9 @@ public final class ActionInterpreter {
             notifyAll();
         }
         epoch++;
+        for (PrimitiveInvoker.Call c : pausable.values()) {
+            c.resume();
+        }
     }
 
     public boolean isCancelRequested() {
@@ -669,6 +680,9 @@ public final class ActionInterpreter {
      * when the primitive ignores interrupts. Not invoked in a simulation.
      */
     Object callPrimitive(ActionContext ctx, PrimitiveEntry p, Object[] args, Symbol actor) {
+        if (p.getInvoker() != null) {
+            return callDelegated(ctx, p, args, actor);
+        }
         java.lang.reflect.Method m = p.getMethod();
         Class<?>[] types = m.getParameterTypes();
         Object[] javaArgs = new Object[types.length];
@@ -726,6 +740,39 @@ public final class ActionInterpreter {
         } catch (RuntimeException e) {
             f.cancel(true); // cancelled, timed out, or overall conditions violated: stop the primitive
             throw e;
+        }
+    }
+
+    /**
+     * A primitive of a component in another process: started from this thread, waited for like a
+     * method (cancels, timeouts and violated overall conditions cancel the call); a suspendable
+     * call pauses while the goal is suspended.
+     */
+    private Object callDelegated(ActionContext ctx, PrimitiveEntry p, Object[] args, Symbol actor) {
+        if (simulate) {
+            return p.getReturns().isEmpty() ? null : defaultValue(p.getReturns().get(0).type().type());
+        }
+        PrimitiveInvoker.Call call = p.getInvoker().start(goalId, actor, args);
+        Thread me = Thread.currentThread();
+        if (call.isSuspendable()) {
+            pausable.put(me, call);
+        }
+        try {
+            return ctx.block(() -> {
+                try {
+                    return call.get();
+                } catch (ExecutionException e) {
+                    throw e.getCause() instanceof ActionFailure ? (ActionFailure) e.getCause()
+                            : ActionFailure.exception(e.getCause());
+                }
+            });
+        } catch (RuntimeException e) {
+            call.cancel(true); // nothing when it has ended; else the component is told to stop
+            throw e;
+        } finally {
+            if (call.isSuspendable()) {
+                pausable.remove(me);
+            }
         }
     }
 
