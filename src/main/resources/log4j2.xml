@@ -24,6 +24,10 @@
     <Logger name="io.goalmanager.service.access" level="info" additivity="false">
       <AppenderRef ref="stderr"/>
     </Logger>
+    <!-- Remote components (-grpcport, RemoteComponent): attached, gone, refused. -->
+    <Logger name="io.goalmanager.remote" level="info" additivity="false">
+      <AppenderRef ref="stderr"/>
+    </Logger>
     <!-- PDDL4J (the planner) logs an ERROR on every search because it measures memory with a Java
          agent that is not installed; nothing is wrong, so that logger is off. -->
     <Logger name="fr.uga.pddl4j.util.MemoryAgent" level="off"/>

@@ -19,6 +19,8 @@
     <Logger name="io.goalmanager.service.access" level="info" additivity="false">
       <AppenderRef ref="stderr"/>
     </Logger>
+    <!-- remote components: the tests provoke refusals and lost components and assert them -->
+    <Logger name="io.goalmanager.remote" level="off"/>
     <Root level="warn">
       <AppenderRef ref="stderr"/>
     </Root>

@@ -29,6 +29,7 @@ public final class Bench {
         m.put("parse", () -> report -> ParseBench.main(new String[0]));
         m.put("service", () -> report -> ServiceBench.main(new String[0]));
         m.put("plan", PlanBench::new);
+        m.put("remote", RemoteBench::new);
         return m;
     }
 

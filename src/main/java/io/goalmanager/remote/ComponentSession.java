@@ -3,6 +3,7 @@ package io.goalmanager.remote;
 import io.goalmanager.db.ActionDatabase;
 import io.goalmanager.db.PrimitiveEntry;
 import io.goalmanager.execution.ActionFailure;
+import io.goalmanager.execution.Values;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.goal.ActionStatus;
@@ -201,8 +202,13 @@ final class ComponentSession implements StreamObserver<ComponentMessage> {
         RemoteCall c = new RemoteCall(this, id, e.getName(), e.isObserver(), suspendable);
         Invoke.Builder inv = Invoke.newBuilder().setCall(id).setAction(index).setName(e.getName()).setGoal(goalId);
         try {
-            inv.setActor(WireValues.encode(actor)).addAllArgs(WireValues.encodeAll(args));
-        } catch (IllegalArgumentException x) {
+            inv.setActor(WireValues.encode(actor));
+            for (int i = 0; i < args.length; i++) {
+                // the declared type, as the method of a component in this process would receive it
+                Object a = i < e.getInputs().size() ? Values.convert(args[i], e.getInputs().get(i).type().type()) : args[i];
+                inv.addArgs(WireValues.encode(a));
+            }
+        } catch (ClassCastException | IllegalArgumentException x) {
             c.completeExceptionally(new ActionFailure(ActionStatus.FAIL, new Predicate("badArgument",
                     new Symbol(e.getName()), new Symbol(x.getMessage()))));
             return c;

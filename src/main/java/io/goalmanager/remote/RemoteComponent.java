@@ -22,9 +22,6 @@ import io.grpc.Status;
 import io.grpc.TlsChannelCredentials;
 import io.grpc.netty.shaded.io.grpc.netty.NettyChannelBuilder;
 import io.grpc.netty.shaded.io.netty.channel.EventLoopGroup;
-import io.grpc.netty.shaded.io.netty.channel.MultiThreadIoEventLoopGroup;
-import io.grpc.netty.shaded.io.netty.channel.nio.NioIoHandler;
-import io.grpc.netty.shaded.io.netty.channel.socket.nio.NioSocketChannel;
 import io.grpc.stub.ClientCallStreamObserver;
 import io.grpc.stub.ClientResponseObserver;
 import org.apache.logging.log4j.LogManager;
@@ -155,8 +152,8 @@ public final class RemoteComponent implements AutoCloseable {
         } catch (IOException e) {
             throw new UncheckedIOException("cannot read the trusted certificates " + b.trust + ": " + e.getMessage(), e);
         }
-        this.group = new MultiThreadIoEventLoopGroup(1, new NamedThreads(threads + "-grpc"), NioIoHandler.newFactory());
-        this.channel = NettyChannelBuilder.forTarget(target, credentials).channelType(NioSocketChannel.class)
+        this.group = Transport.group(1, threads + "-grpc");
+        this.channel = NettyChannelBuilder.forTarget(target, credentials).channelType(Transport.channel())
                 .eventLoopGroup(group).directExecutor()
                 // a Goal Manager that went silent (network partition) is noticed within ~15 s
                 .keepAliveTime(10, TimeUnit.SECONDS).keepAliveTimeout(5, TimeUnit.SECONDS).keepAliveWithoutCalls(true)

@@ -19,9 +19,6 @@ import io.grpc.Status;
 import io.grpc.TlsServerCredentials;
 import io.grpc.netty.shaded.io.grpc.netty.NettyServerBuilder;
 import io.grpc.netty.shaded.io.netty.channel.EventLoopGroup;
-import io.grpc.netty.shaded.io.netty.channel.MultiThreadIoEventLoopGroup;
-import io.grpc.netty.shaded.io.netty.channel.nio.NioIoHandler;
-import io.grpc.netty.shaded.io.netty.channel.socket.nio.NioServerSocketChannel;
 import io.grpc.stub.StreamObserver;
 import org.apache.logging.log4j.LogManager;
 import org.apache.logging.log4j.Logger;
@@ -67,8 +64,8 @@ public final class RemoteServer implements AutoCloseable {
         ServerCredentials credentials = config.tls()
                 ? TlsServerCredentials.create(config.certChain().toFile(), config.privateKey().toFile())
                 : InsecureServerCredentials.create();
-        this.boss = new MultiThreadIoEventLoopGroup(1, new NamedThreads(threadPrefix + "-grpc-accept"), NioIoHandler.newFactory());
-        this.workers = new MultiThreadIoEventLoopGroup(2, new NamedThreads(threadPrefix + "-grpc"), NioIoHandler.newFactory());
+        this.boss = Transport.group(1, threadPrefix + "-grpc-accept");
+        this.workers = Transport.group(2, threadPrefix + "-grpc");
         List<ServerInterceptor> interceptors = new ArrayList<>();
         interceptors.add(peerInterceptor());
         if (config.token() != null) {
@@ -76,7 +73,7 @@ public final class RemoteServer implements AutoCloseable {
         }
         try {
             this.server = NettyServerBuilder.forAddress(new InetSocketAddress(config.host(), config.port()), credentials)
-                    .channelType(NioServerSocketChannel.class).bossEventLoopGroup(boss).workerEventLoopGroup(workers)
+                    .channelType(Transport.serverChannel()).bossEventLoopGroup(boss).workerEventLoopGroup(workers)
                     // messages are handled on the transport's threads: they only complete calls and
                     // change the database, nothing that blocks
                     .directExecutor()

@@ -77,15 +77,6 @@ final class WireValues {
                 + " (values are strings, numbers, booleans, FOL terms, lists and maps)");
     }
 
-    /** Encodes several values. */
-    static List<Value> encodeAll(Object[] values) {
-        List<Value> out = new ArrayList<>(values.length);
-        for (Object v : values) {
-            out.add(encode(v));
-        }
-        return out;
-    }
-
     /**
      * The Java value of {@code v}: String, Integer (Long beyond int), Double, Boolean, a FOL
      * {@link Symbol} (Term, Predicate, Variable), ArrayList, LinkedHashMap, or null.
@@ -98,7 +89,10 @@ final class WireValues {
                 return v.getText();
             case INTEGER: {
                 long n = v.getInteger();
-                return n == (int) n ? Integer.valueOf((int) n) : Long.valueOf(n);
+                if (n == (int) n) {
+                    return (int) n; // not in a ?: with a Long, which would widen it to a Long
+                }
+                return n;
             }
             case REAL:
                 return v.getReal();

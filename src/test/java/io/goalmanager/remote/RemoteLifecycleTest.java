@@ -4,6 +4,7 @@ import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import io.goalmanager.GoalManagerImpl;
 import io.goalmanager.db.ActionEntry;
+import io.goalmanager.editor.ActionTreeProbe;
 import io.goalmanager.execution.ContextRecord;
 import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.Goal;
@@ -115,6 +116,19 @@ class RemoteLifecycleTest {
         }
         assertThat(remote.getRemoteServer().getComponents()).extracting(RemoteServer.AttachedComponent::name)
                 .containsExactly(RemoteRobot.class.getName());
+    }
+
+    @Test
+    void theEditorsActionTreeShowsTheRemoteComponentAndItsActions() {
+        try (ActionTreeProbe tree = ActionTreeProbe.follow(remote)) {
+            String source = "remote:" + RemoteRobot.class.getName();
+            assertThat(tree.groups()).contains("RemoteRobot");
+            assertThat(tree.actions(source)).contains("pickUp(?object)", "lookAtTable(?query)", "greet(?name)", "steps(?steps)");
+            ActionEntry pickUp = remote.getActionDatabase().getEntries("pickUp").get(0);
+            assertThat(tree.isPrimitive(pickUp)).isTrue();
+            assertThat(tree.details(pickUp)).contains("pre obs: on(table,?object)", "success: holding(?actor,?object)",
+                    "always: touched(?object)");
+        }
     }
 
     @Test
