@@ -153,15 +153,16 @@ public final class RemoteComponent implements AutoCloseable {
             throw new UncheckedIOException("cannot read the trusted certificates " + b.trust + ": " + e.getMessage(), e);
         }
         this.group = Transport.group(1, threads + "-grpc");
+        this.calls = new ThreadPoolExecutor(0, Integer.MAX_VALUE, 30, TimeUnit.SECONDS, new SynchronousQueue<>(),
+                new NamedThreads(threads + "-call"));
         this.channel = NettyChannelBuilder.forTarget(target, credentials).channelType(Transport.channel())
                 .eventLoopGroup(group).directExecutor()
+                .offloadExecutor(calls) // name resolution: on our threads, not gRPC's shared ones
                 // a Goal Manager that went silent (network partition) is noticed within ~15 s
                 .keepAliveTime(10, TimeUnit.SECONDS).keepAliveTimeout(5, TimeUnit.SECONDS).keepAliveWithoutCalls(true)
                 .build();
         ComponentsGrpc.ComponentsStub s = ComponentsGrpc.newStub(channel);
         this.stub = b.token == null ? s : s.withCallCredentials(BearerToken.send(b.token));
-        this.calls = new ThreadPoolExecutor(0, Integer.MAX_VALUE, 30, TimeUnit.SECONDS, new SynchronousQueue<>(),
-                new NamedThreads(threads + "-call"));
         this.connector = new Thread(this::connectLoop, threads + "-connect");
         this.connector.setDaemon(true);
     }
@@ -696,8 +697,11 @@ public final class RemoteComponent implements AutoCloseable {
             b.tls();
         }
         b.listener(new Listener() {
+            private String last;
+
             @Override
             public void attached(String target, int actions, List<String> warnings) {
+                last = null;
                 err.println("remote-component: attached " + instance.getClass().getName() + " (" + actions
                         + " actions) to " + target);
                 err.flush();
@@ -705,6 +709,10 @@ public final class RemoteComponent implements AutoCloseable {
 
             @Override
             public void lost(String reason, boolean retrying) {
+                if (reason.equals(last)) {
+                    return; // said once, not at every attempt
+                }
+                last = reason;
                 err.println("remote-component: " + (retrying ? "not attached (" + reason + "); trying again"
                         : "refused by the Goal Manager: " + reason));
                 err.flush();
