@@ -18,7 +18,7 @@ final class RemoteLauncher {
             }
             return;
         }
-        String where = r.getAddress().getAddress().getHostAddress() + ":" + r.getPort();
+        String where = r.getConfig().host() + ":" + r.getPort();
         err.println("goal-manager: serving remote components (gRPC) on " + where
                 + (r.getConfig().tls() ? " (TLS)" : "") + (r.getConfig().token() == null ? "" : " (bearer token required)"));
         if (r.getConfig().token() == null && !r.getAddress().getAddress().isLoopbackAddress()) {

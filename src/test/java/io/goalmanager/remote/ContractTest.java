@@ -188,6 +188,23 @@ class ContractTest {
     }
 
     @Test
+    void aComponentOfAnAgentGivesPrimitivesOnlyThatAgentUses() throws Exception {
+        Bare arm = new Bare();
+        arm.out.onNext(ComponentMessage.newBuilder().setHello(Hello.newBuilder().setProtocol(1).setComponent("arm")
+                .setAgent("robot1").addActions(action("wave"))).build());
+        arm.next();
+        assertThat(gm.getActionDatabase().getEntries("wave").get(0).getAgent()).isEqualTo("robot1");
+        long mine = gm.submitGoal("wave(robot1)");
+        ManagerMessage m = arm.next();
+        assertThat(m.getInvoke().getActor().getTerm()).isEqualTo("robot1");
+        arm.out.onNext(ComponentMessage.newBuilder().setResult(CallResult.newBuilder().setCall(m.getInvoke().getCall())).build());
+        assertThat(gm.joinOnGoal(mine, 10_000)).isEqualTo(GoalStatus.SUCCEEDED);
+        long other = gm.submitGoal("wave(self)");
+        assertThat(gm.joinOnGoal(other, 10_000)).isEqualTo(GoalStatus.FAILED);
+        assertThat(gm.getActionStatus(other)).isEqualTo(ActionStatus.FAIL_NOTFOUND);
+    }
+
+    @Test
     void aComponentThatAttachesAgainReplacesItsOlderStream() throws Exception {
         Bare older = new Bare();
         older.out.onNext(hello("arm", action("wave")));
