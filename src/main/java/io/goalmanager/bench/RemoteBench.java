@@ -20,7 +20,9 @@ import java.util.concurrent.atomic.AtomicLong;
  * gRPC with {@code RemoteComponent}), against the same primitive registered in the Goal Manager's
  * process, in the same run. Figures: the round trip of a goal that makes one call of it (submit to
  * end, one goal at a time; target median at most 200 us), calls per second with 16 goals at a time
- * (target at least 10,000/s), and the cost of one call inside a script's loop.
+ * (target at least 10,000/s), and the cost of one call inside a script's loop. Each side is
+ * warmed up first ({@code -Dbench.remote.warmup=SECONDS}, default 30; {@code -Dbench.remote.seconds}
+ * per measurement, default 5).
  */
 public final class RemoteBench implements Bench.Benchmark {
     private static final Symbol SELF = new Symbol("self");
@@ -45,14 +47,15 @@ public final class RemoteBench implements Bench.Benchmark {
     @Override
     public void run(Report report) throws Exception {
         double seconds = Double.parseDouble(System.getProperty("bench.remote.seconds", "5"));
+        double warmup = Double.parseDouble(System.getProperty("bench.remote.warmup", "30"));
         try (GoalManagerImpl local = GoalManagerImpl.builder().planner("none").component(new Echo()).build();
              GoalManagerImpl remote = GoalManagerImpl.builder().planner("none").grpcPort(0).build()) {
             load(local);
             load(remote);
             Process child = startComponent(remote);
             try {
-                double[] inProcess = measure(local, seconds);
-                double[] overGrpc = measure(remote, seconds);
+                double[] inProcess = measure(local, seconds, warmup);
+                double[] overGrpc = measure(remote, seconds, warmup);
                 report.line("remote.round_trip.median", overGrpc[0], "us");
                 report.line("remote.round_trip.p99", overGrpc[1], "us");
                 report.line("remote.round_trip.ratio_vs_target_200us", overGrpc[0] / 200.0, "x");
@@ -98,11 +101,16 @@ public final class RemoteBench implements Bench.Benchmark {
         return p;
     }
 
-    /** {median us, p99 us, calls/s with 16 goals, us per call in a loop}. */
-    private static double[] measure(GoalManagerImpl gm, double seconds) throws InterruptedException {
-        roundTrips(gm, seconds / 2); // warm-up: JIT of both sides
+    /**
+     * {median us, p99 us, calls/s with 16 goals, us per call in a loop}, after {@code warmup}
+     * seconds of calls: the component's JVM needs that long (more on a loaded machine) before its
+     * JIT has compiled gRPC's and Netty's paths; measured without it, the first seconds run at a
+     * third of the rate.
+     */
+    private static double[] measure(GoalManagerImpl gm, double seconds, double warmup) throws InterruptedException {
+        throughput(gm, 16, warmup * 0.8);
+        roundTrips(gm, warmup * 0.2);
         double[] rt = roundTrips(gm, seconds);
-        throughput(gm, 16, seconds / 2);
         double rate = throughput(gm, 16, seconds);
         loopCall(gm, 2_000);
         double loop = loopCall(gm, 20_000);
