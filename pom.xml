@@ -19,6 +19,9 @@
     <jackson.version>2.23.0</jackson.version>
     <junit.version>5.14.3</junit.version>
     <main.class>io.goalmanager.cli.Main</main.class>
+    <!-- remote components (io.goalmanager.remote): gRPC and the protobuf runtime its generated code needs -->
+    <grpc.version>1.85.1</grpc.version>
+    <protobuf.version>4.33.5</protobuf.version>
   </properties>
 
   <!-- What a user of the library gets (see docs/embedding.md):
@@ -30,7 +33,7 @@
          editor.GoalManagerEditor; OptionalDependenciesTest checks both).
        The command line's jar (classifier "all", target/goal-manager.jar) holds all of them.
 
-       Adding a dependency (e.g. Jetty, gRPC/protobuf): put it in <dependencies> below, its version
+       Adding a dependency: put it in <dependencies> below, its version
        in <properties>. When the enforcer's dependencyConvergence rule (in <build>) then fails, pin
        the version that should win in <dependencyManagement>: a BOM for a family of modules, one
        entry per single artifact, each with the reason. Exclusions only for jars that bundle or
@@ -49,6 +52,36 @@
         <version>${junit.version}</version>
         <type>pom</type>
         <scope>import</scope>
+      </dependency>
+      <!-- remote components: gRPC's BOM keeps its modules on one version -->
+      <dependency>
+        <groupId>io.grpc</groupId>
+        <artifactId>grpc-bom</artifactId>
+        <version>${grpc.version}</version>
+        <type>pom</type>
+        <scope>import</scope>
+      </dependency>
+      <!-- protobuf-java at the version of the protoc that generates our code (grpc-protobuf and
+           proto-google-common-protos ask for 3.25.x) -->
+      <dependency>
+        <groupId>com.google.protobuf</groupId>
+        <artifactId>protobuf-bom</artifactId>
+        <version>${protobuf.version}</version>
+        <type>pom</type>
+        <scope>import</scope>
+      </dependency>
+      <!-- Single artifacts asked for in two versions: the newer one wins. guava asks for 2.47.0,
+           grpc for 2.50.0. -->
+      <dependency>
+        <groupId>com.google.errorprone</groupId>
+        <artifactId>error_prone_annotations</artifactId>
+        <version>2.50.0</version>
+      </dependency>
+      <!-- tuProlog asks for 2.6.2, grpc-core for 2.14.0; tuProlog uses only gson's stable core API -->
+      <dependency>
+        <groupId>com.google.code.gson</groupId>
+        <artifactId>gson</artifactId>
+        <version>2.14.0</version>
       </dependency>
     </dependencies>
   </dependencyManagement>
@@ -143,6 +176,27 @@
       <optional>true</optional>
     </dependency>
 
+    <!-- remote components (io.goalmanager.remote, src/main/proto): gRPC over its shaded Netty, so that
+         no Netty reaches users' class paths; protobuf-java raised to the version of the protoc that
+         generates the code (gRPC itself asks for 3.25, and 4.x generated code needs a 4.x runtime) -->
+    <dependency>
+      <groupId>io.grpc</groupId>
+      <artifactId>grpc-netty-shaded</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>io.grpc</groupId>
+      <artifactId>grpc-protobuf</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>io.grpc</groupId>
+      <artifactId>grpc-stub</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>com.google.protobuf</groupId>
+      <artifactId>protobuf-java</artifactId>
+      <version>${protobuf.version}</version>
+    </dependency>
+
     <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
@@ -210,6 +264,32 @@
         <executions>
           <execution>
             <goals><goal>antlr4</goal></goals>
+          </execution>
+        </executions>
+      </plugin>
+      <!-- remote components: Java code for src/main/proto, generated at build time (never committed);
+           the plugin fetches protoc and the gRPC generator for this platform through Maven -->
+      <plugin>
+        <groupId>io.github.ascopes</groupId>
+        <artifactId>protobuf-maven-plugin</artifactId>
+        <version>3.10.3</version>
+        <configuration>
+          <protocVersion>${protobuf.version}</protocVersion>
+          <sourceDirectories>
+            <sourceDirectory>${project.basedir}/src/main/proto</sourceDirectory>
+          </sourceDirectories>
+          <binaryMavenPlugins>
+            <binaryMavenPlugin>
+              <groupId>io.grpc</groupId>
+              <artifactId>protoc-gen-grpc-java</artifactId>
+              <version>${grpc.version}</version>
+              <options>@generated=omit</options>
+            </binaryMavenPlugin>
+          </binaryMavenPlugins>
+        </configuration>
+        <executions>
+          <execution>
+            <goals><goal>generate</goal></goals>
           </execution>
         </executions>
       </plugin>
