@@ -86,6 +86,8 @@ class LibraryArtifactTest {
         assertThat(library).filteredOn(e -> e.endsWith(".class")).isNotEmpty().allMatch(e -> e.startsWith("io/goalmanager/"));
         assertThat(library).doesNotContain("log4j2.xml");
         assertThat(library).contains("io/goalmanager/testing/GoalManagerExtension.class", "io/goalmanager/GoalManager.class");
+        // the benchmarks are test sources: bin/bench runs them, no jar ships them
+        assertThat(library).noneMatch(e -> e.startsWith("io/goalmanager/bench/"));
         assertThat(entries(dir.resolve(base + "-sources.jar"))).contains("io/goalmanager/GoalManager.java",
                 "io/goalmanager/testing/TestGoalManager.java");
         assertThat(entries(dir.resolve(base + "-javadoc.jar"))).contains("io/goalmanager/testing/GoalAssertions.html",
@@ -94,7 +96,8 @@ class LibraryArtifactTest {
         assertThat(all).contains("log4j2.xml", "io/goalmanager/cli/Main.class", "picocli/CommandLine.class",
                 "org/apache/logging/log4j/core/Logger.class", "fr/uga/pddl4j/parser/Parser.class",
                 "org/fife/ui/rsyntaxtextarea/RSyntaxTextArea.class");
-        assertThat(all).noneMatch(e -> e.startsWith("org/junit/") || e.startsWith("org/hamcrest/"));
+        assertThat(all).noneMatch(e -> e.startsWith("org/junit/") || e.startsWith("org/hamcrest/")
+                || e.startsWith("io/goalmanager/bench/"));
     }
 
     @Test

@@ -86,8 +86,14 @@ public final class RemoteBench implements Bench.Benchmark {
         Path err = Files.createTempFile("bench-remote-", ".err");
         err.toFile().deleteOnExit();
         String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
-        Process p = new ProcessBuilder(java, "-cp", System.getProperty("java.class.path"),
-                "io.goalmanager.remote.RemoteComponent", "127.0.0.1:" + gm.getRemoteServer().getPort(), Echo.class.getName())
+        List<String> command = new ArrayList<>(List.of(java, "-cp", System.getProperty("java.class.path")));
+        String logging = System.getProperty("log4j2.configurationFile");
+        if (logging != null) {
+            command.add("-Dlog4j2.configurationFile=" + logging); // bin/bench's: the command line's configuration
+        }
+        command.addAll(List.of("io.goalmanager.remote.RemoteComponent", "127.0.0.1:" + gm.getRemoteServer().getPort(),
+                Echo.class.getName()));
+        Process p = new ProcessBuilder(command)
                 .redirectOutput(ProcessBuilder.Redirect.DISCARD).redirectError(err.toFile()).start();
         long deadline = System.nanoTime() + 60_000_000_000L;
         while (!gm.getActionDatabase().hasName("echo")) {
