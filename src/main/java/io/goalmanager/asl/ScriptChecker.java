@@ -5,7 +5,7 @@ import io.goalmanager.asl.ast.Block;
 import io.goalmanager.asl.ast.CallKind;
 import io.goalmanager.asl.ast.Expr;
 import io.goalmanager.asl.ast.InterruptHook;
-import io.goalmanager.asl.ast.Stmt;
+import io.goalmanager.asl.ast.TreeWalker;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -52,60 +52,12 @@ public final class ScriptChecker {
 
     /** Every call in a block, nested ones included. */
     public static void calls(Block b, List<Expr.Call> out) {
-        for (Stmt s : b.statements()) {
-            calls(s, out);
-        }
-    }
-
-    private static void calls(Stmt s, List<Expr.Call> out) {
-        if (s instanceof Stmt.Eval) {
-            calls(((Stmt.Eval) s).expr(), out);
-        } else if (s instanceof Stmt.Assign) {
-            calls(((Stmt.Assign) s).value(), out);
-        } else if (s instanceof Stmt.Declare) {
-            if (((Stmt.Declare) s).init() != null) {
-                calls(((Stmt.Declare) s).init(), out);
+        new TreeWalker() {
+            @Override
+            public Void visitCall(Expr.Call c) {
+                out.add(c); // a call's arguments are values: no call inside
+                return null;
             }
-        } else if (s instanceof Stmt.If) {
-            for (Stmt.Branch br : ((Stmt.If) s).branches()) {
-                calls(br.condition(), out);
-                calls(br.body(), out);
-            }
-            calls(((Stmt.If) s).otherwise(), out);
-        } else if (s instanceof Stmt.While) {
-            calls(((Stmt.While) s).condition(), out);
-            calls(((Stmt.While) s).body(), out);
-        } else if (s instanceof Stmt.For) {
-            Stmt.For f = (Stmt.For) s;
-            if (f.step() != null) {
-                calls(f.step(), out);
-            }
-            calls(f.body(), out);
-        } else if (s instanceof Stmt.Foreach) {
-            calls(((Stmt.Foreach) s).body(), out);
-        } else if (s instanceof Stmt.Try) {
-            Stmt.Try t = (Stmt.Try) s;
-            calls(t.body(), out);
-            for (Stmt.Catch c : t.catches()) {
-                calls(c.body(), out);
-            }
-            if (t.finallyBlock() != null) {
-                calls(t.finallyBlock(), out);
-            }
-        }
-    }
-
-    private static void calls(Expr e, List<Expr.Call> out) {
-        if (e instanceof Expr.Call) {
-            out.add((Expr.Call) e);
-        } else if (e instanceof Expr.Async) {
-            calls(((Expr.Async) e).body(), out);
-        } else if (e instanceof Expr.Not) {
-            calls(((Expr.Not) e).operand(), out);
-        } else if (e instanceof Expr.And) {
-            ((Expr.And) e).operands().forEach(x -> calls(x, out));
-        } else if (e instanceof Expr.Or) {
-            ((Expr.Or) e).operands().forEach(x -> calls(x, out));
-        }
+        }.walk(b);
     }
 }
