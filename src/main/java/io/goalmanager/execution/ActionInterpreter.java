@@ -80,10 +80,10 @@ public final class ActionInterpreter {
 
     private static CompiledAction rootCode() {
         return new CompiledAction(null, Map.of("?actor", 0), new Class<?>[] {Symbol.class}, new int[0],
-                new Nodes.Expr[0], new int[0], new Nodes.Expr[0], new CompiledAction.Clause[0],
+                new ExprNode[0], new int[0], new ExprNode[0], new CompiledAction.Clause[0],
                 new CompiledAction.Clause[0], new CompiledAction.Clause[0], new CompiledAction.Effect[0],
                 new CompiledAction.Effect[0], new CompiledAction.Effect[0], new CompiledAction.Effect[0],
-                null, new Nodes.Expr[0], new Nodes.Expr[0], new Nodes.Expr[0]);
+                null, new ExprNode[0], new ExprNode[0], new ExprNode[0]);
     }
 
     public long getGoalId() {
@@ -215,15 +215,15 @@ public final class ActionInterpreter {
         }
     }
 
-    private void runHooks(java.util.function.Function<ActionContext, Nodes.Expr[]> which) {
+    private void runHooks(java.util.function.Function<ActionContext, ExprNode[]> which) {
         for (ActionContext c : hooked) {
-            for (Nodes.Expr hook : which.apply(c)) {
+            for (ExprNode hook : which.apply(c)) {
                 runHook(c, hook);
             }
         }
     }
 
-    private void runHook(ActionContext c, Nodes.Expr hook) {
+    private void runHook(ActionContext c, ExprNode hook) {
         ActionContext h = new ActionContext(this, c, c.entry, c.code, c.slots, c.actor, c.record, true);
         h.shield = 1;
         try {
@@ -239,7 +239,7 @@ public final class ActionInterpreter {
      * Runs {@code entry} as a call from {@code caller}: the whole life cycle (forbidden check,
      * locks, pre and obligation conditions, always effects, body with overall conditions and
      * timeout, verification of observable effects, success or failure effects). Returns the
-     * return value (a {@link Nodes.MultiValue} for several), throws {@link ActionFailure}.
+     * return value (a {@link MultiValue} for several), throws {@link ActionFailure}.
      */
     Object invoke(ActionContext caller, ActionEntry entry, Object[] args, Symbol actor) {
         return invoke(caller, entry, args, actor, null);
@@ -368,7 +368,7 @@ public final class ActionInterpreter {
             throw f;
         } catch (CancelSignal c) {
             status = ActionStatus.CANCEL;
-            for (Nodes.Expr hook : code.cancelHooks) {
+            for (ExprNode hook : code.cancelHooks) {
                 runHook(ctx, hook);
             }
             applyQuietly(ctx, code.nonperf);
@@ -481,7 +481,7 @@ public final class ActionInterpreter {
             if (i < args.length) {
                 v = args[i];
             } else if (code.inputDefaults[i] != null) {
-                v = Nodes.single(code.inputDefaults[i].eval(ctx));
+                v = MultiValue.single(code.inputDefaults[i].eval(ctx));
             } else {
                 throw new ActionFailure(ActionStatus.FAIL_NOTFOUND, new Predicate("missingArgument",
                         new Symbol(code.entry.getName()), new Symbol(code.entry.getInputs().get(i).name())));
@@ -491,7 +491,7 @@ public final class ActionInterpreter {
         for (int i = 0; i < code.returnSlots.length; i++) {
             if (code.returnDefaults[i] != null) {
                 slots[code.returnSlots[i]] = convertArg(code, code.entry.getReturns().get(i).name(),
-                        Nodes.single(code.returnDefaults[i].eval(ctx)), code.slotTypes[code.returnSlots[i]]);
+                        MultiValue.single(code.returnDefaults[i].eval(ctx)), code.slotTypes[code.returnSlots[i]]);
             }
         }
     }
@@ -536,7 +536,7 @@ public final class ActionInterpreter {
         for (int i = 0; i < r.length; i++) {
             out[i] = ctx.slots[r[i]];
         }
-        return new Nodes.MultiValue(out);
+        return new MultiValue(out);
     }
 
     /** The text of a call, {@code walk(self,kitchen)}, made only when someone reads it. */
@@ -681,7 +681,7 @@ public final class ActionInterpreter {
                 if (!io.goalmanager.fol.Unifier.match(pattern.untyped(), q.untyped(), observed)) {
                     observed.clear();
                 }
-                r = Nodes.single(invoke(ctx, observer, new Object[] {q}, ctx.actor, observed));
+                r = MultiValue.single(invoke(ctx, observer, new Object[] {q}, ctx.actor, observed));
             }
         } catch (ActionFailure f) {
             rec.end(f.getStatus(), f.getCondition());
@@ -867,7 +867,7 @@ public final class ActionInterpreter {
     // ------------------------------------------------------------------ async
 
     /** Starts an async block on a copy of the variables; returns its id. */
-    long startAsync(ActionContext ctx, Nodes.Stmt body) {
+    long startAsync(ActionContext ctx, StmtNode body) {
         long id = env.asyncIds.incrementAndGet();
         ContextRecord rec = ctx.record.child(ContextRecord.Kind.ASYNC, "async#" + id);
         ActionContext child = new ActionContext(this, ctx, ctx.entry, ctx.code, ctx.slots.clone(), ctx.actor, rec, true);

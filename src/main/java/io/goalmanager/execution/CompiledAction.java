@@ -48,9 +48,9 @@ final class CompiledAction {
     final Map<String, Integer> slotIndex;
     final Class<?>[] slotTypes;
     final int[] inputSlots;
-    final Nodes.Expr[] inputDefaults;
+    final ExprNode[] inputDefaults;
     final int[] returnSlots;
-    final Nodes.Expr[] returnDefaults;
+    final ExprNode[] returnDefaults;
     final Clause[] pre;
     final Clause[] overall;
     final Clause[] obligation;
@@ -58,18 +58,18 @@ final class CompiledAction {
     final Effect[] success;
     final Effect[] failure;
     final Effect[] nonperf;
-    final Nodes.Stmt body;
-    final Nodes.Expr[] cancelHooks;
-    final Nodes.Expr[] suspendHooks;
-    final Nodes.Expr[] resumeHooks;
+    final StmtNode body;
+    final ExprNode[] cancelHooks;
+    final ExprNode[] suspendHooks;
+    final ExprNode[] resumeHooks;
     /** True when some success or always effect may be observed after the body (computed once). */
     final boolean verifiesEffects;
 
     CompiledAction(ActionEntry entry, Map<String, Integer> slotIndex, Class<?>[] slotTypes, int[] inputSlots,
-                   Nodes.Expr[] inputDefaults, int[] returnSlots, Nodes.Expr[] returnDefaults,
+                   ExprNode[] inputDefaults, int[] returnSlots, ExprNode[] returnDefaults,
                    Clause[] pre, Clause[] overall, Clause[] obligation,
                    Effect[] always, Effect[] success, Effect[] failure, Effect[] nonperf,
-                   Nodes.Stmt body, Nodes.Expr[] cancelHooks, Nodes.Expr[] suspendHooks, Nodes.Expr[] resumeHooks) {
+                   StmtNode body, ExprNode[] cancelHooks, ExprNode[] suspendHooks, ExprNode[] resumeHooks) {
         this.entry = entry;
         this.slotIndex = slotIndex;
         this.slotTypes = slotTypes;

@@ -14,7 +14,7 @@ import java.util.Set;
  * slots once, at compile time: binding it substitutes the values of the bound slots and leaves
  * the others free.
  */
-final class Template {
+public final class Template {
     final Predicate predicate;
     private final Variable[] vars;
     private final int[] slots;

@@ -1,0 +1,23 @@
+package io.goalmanager.execution.nodes.value;
+
+import io.goalmanager.execution.ActionContext;
+import io.goalmanager.execution.ExprNode;
+
+/** {@code a && b && ...}, short-circuit. */
+public final class AndNode extends ExprNode {
+    private final ExprNode[] operands;
+
+    public AndNode(ExprNode[] operands) {
+        this.operands = operands;
+    }
+
+    @Override
+    public Object eval(ActionContext ctx) {
+        for (ExprNode e : operands) {
+            if (!e.test(ctx)) {
+                return false;
+            }
+        }
+        return true;
+    }
+}
