@@ -1,9 +1,9 @@
 package io.goalmanager.editor;
 
+import io.goalmanager.asl.ValueText;
 import io.goalmanager.asl.ast.ConditionAtom;
 import io.goalmanager.asl.ast.ConditionClause;
 import io.goalmanager.asl.ast.EffectSpec;
-import io.goalmanager.asl.ast.Expr;
 import io.goalmanager.asl.ast.Observability;
 import io.goalmanager.asl.ast.Role;
 import io.goalmanager.db.ActionEntry;
@@ -327,25 +327,9 @@ final class ActionTreeModel extends DefaultTreeModel {
             sb.append(':').append(r.semanticType());
         }
         if (r.defaultValue() != null) {
-            sb.append(" = ").append(value(r.defaultValue()));
+            sb.append(" = ").append(ValueText.of(r.defaultValue(), true));
         }
         return sb.toString();
-    }
-
-    private static String value(Expr x) {
-        if (x instanceof Expr.Text) {
-            return "\"" + ((Expr.Text) x).raw() + "\"";
-        }
-        if (x instanceof Expr.Literal) {
-            return String.valueOf(((Expr.Literal) x).value());
-        }
-        if (x instanceof Expr.Var) {
-            return ((Expr.Var) x).name();
-        }
-        if (x instanceof Expr.TermValue) {
-            return ((Expr.TermValue) x).term().toString();
-        }
-        return x.toString();
     }
 
     private static String settings(ActionEntry e) {

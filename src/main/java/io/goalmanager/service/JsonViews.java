@@ -3,10 +3,10 @@ package io.goalmanager.service;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
+import io.goalmanager.asl.ValueText;
 import io.goalmanager.asl.ast.ConditionAtom;
 import io.goalmanager.asl.ast.ConditionClause;
 import io.goalmanager.asl.ast.EffectSpec;
-import io.goalmanager.asl.ast.Expr;
 import io.goalmanager.asl.ast.Role;
 import io.goalmanager.db.ActionEntry;
 import io.goalmanager.execution.ContextRecord;
@@ -134,25 +134,9 @@ final class JsonViews {
         n.put("name", r.name());
         n.put("type", r.type().toString());
         n.put("semanticType", r.semanticType());
-        n.put("default", r.hasDefault() ? expr(r.defaultValue()) : null);
+        n.put("default", r.hasDefault() ? ValueText.of(r.defaultValue(), false) : null);
         n.put("direction", direction);
         return n;
-    }
-
-    private static String expr(Expr e) {
-        if (e instanceof Expr.Literal l) {
-            return String.valueOf(l.value());
-        }
-        if (e instanceof Expr.Text t) {
-            return t.raw();
-        }
-        if (e instanceof Expr.Var v) {
-            return v.name();
-        }
-        if (e instanceof Expr.TermValue t) {
-            return t.term().toString();
-        }
-        return e.toString();
     }
 
     /**
