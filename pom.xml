@@ -258,7 +258,8 @@
         <version>${antlr.version}</version>
         <configuration>
           <sourceDirectory>${basedir}/src/main/antlr</sourceDirectory>
-          <visitor>false</visitor>
+          <!-- AslLoader's builders dispatch over the labelled alternatives with the generated visitor -->
+          <visitor>true</visitor>
           <listener>false</listener>
         </configuration>
         <executions>

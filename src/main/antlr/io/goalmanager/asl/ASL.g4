@@ -81,6 +81,9 @@ recoveryField : ident ':' '{' (value (',' value)*)? '}' ';'? ;
 
 block : '{' item* '}' ;
 
+// Each labelled alternative is built by its visit in StatementBuilder (the same for value in
+// ExpressionBuilder): a new alternative needs one there, or loading it fails with an
+// IllegalStateException naming it.
 statement
     : declaration                                                         # declStmt
     | IF '(' cond ')' block (ELSEIF '(' cond ')' block)* (ELSE block)?    # ifStmt
