@@ -40,7 +40,8 @@ import java.util.Set;
  *
  * What cannot be translated is left out and noted: the note says whether that makes the planner
  * optimistic (a condition it cannot read is assumed to hold, and checked when the step runs) or
- * leaves an action out. One instance per translation.
+ * leaves an action out. One instance per translation; {@link PddlSymbols} names what it declares,
+ * {@link PddlWriter} writes the text.
  */
 final class PddlTranslator {
     static final String DOMAIN = "gm";
@@ -55,14 +56,8 @@ final class PddlTranslator {
 
     private final PlanningProblem problem;
     private final Symbol actor;
-    private final PddlNames names = new PddlNames();
     private final List<String> notes = new ArrayList<>();
-    /** Predicate functor (name/arity) -> its atom's name and arity, in first-use order. */
-    private final Map<String, Term> predicates = new LinkedHashMap<>();
-    /** Object (untyped) -> the symbol the plan gives back (typed when a type is known). */
-    private final Map<Symbol, Symbol> objects = new LinkedHashMap<>();
-    private final Set<Symbol> domainConstants = new LinkedHashSet<>();
-    private final Set<String> semanticTypes = new LinkedHashSet<>();
+    private final PddlSymbols symbols = new PddlSymbols(notes);
     /** Functors some action changes. */
     private final Set<String> fluents = new HashSet<>();
     /** The facts of the other functors the actions and the goal ask about. */
@@ -76,11 +71,6 @@ final class PddlTranslator {
     PddlTranslator(PlanningProblem problem) {
         this.problem = problem;
         this.actor = problem.actor().untyped();
-        names.reserve("type:" + UNTYPED, UNTYPED);
-        names.reserve("type:" + NUMBER, NUMBER);
-        names.reserve("pred:" + REACHED, REACHED);
-        names.reserve("action:" + REACH, REACH);
-        names.reserve("domain", DOMAIN);
     }
 
     static PddlTask translate(PlanningProblem problem) {
@@ -162,29 +152,30 @@ final class PddlTranslator {
             }
         }
         for (Term f : init) {
-            declare(f);
+            symbols.declare(f);
             for (Symbol a : ((Term) f).getArgs()) {
-                object(a, false);
+                symbols.object(a, false);
             }
         }
         for (Predicate g : goal) {
-            declare(Facts.atom(g));
+            symbols.declare(Facts.atom(g));
         }
         for (Predicate g : problem.goal()) {
             // as written (typed), and constants of the domain: the goal's helper action names them
             Term a = g.isNegation() ? (Term) g.get(0) : g;
             for (Symbol s : a.getArgs()) {
                 if (!s.isVariable()) {
-                    object(s, true);
+                    symbols.object(s, true);
                 }
             }
         }
-        object(problem.actor(), false);
-        String domain = domainText(ordered, goal);
-        String prob = problemText(init, goal);
+        symbols.object(problem.actor(), false);
+        PddlWriter writer = new PddlWriter(symbols, notes, this::staticTruth);
+        String domain = writer.domain(ordered, goal);
+        String prob = writer.problem(init, goal);
         Map<String, Symbol> byName = new LinkedHashMap<>();
-        for (Map.Entry<Symbol, Symbol> o : objects.entrySet()) {
-            byName.put(objectName(o.getKey()), o.getValue());
+        for (Map.Entry<Symbol, Symbol> o : symbols.objects().entrySet()) {
+            byName.put(symbols.objectName(o.getKey()), o.getValue());
         }
         return new PddlTask(domain, prob, schemas, byName, init, statics, goal, notes, null);
     }
@@ -381,7 +372,7 @@ final class PddlTranslator {
                 if (!params.contains(v)) {
                     params.add(v);
                     String t = d.varTypes.get(v);
-                    types.add(t == null ? "object" : "(either " + typeName(t) + " " + UNTYPED + ")");
+                    types.add(t == null ? "object" : "(either " + symbols.typeName(t) + " " + UNTYPED + ")");
                 }
             }
         }
@@ -403,17 +394,17 @@ final class PddlTranslator {
         for (Predicate p : d.del) {
             declareSymbols(p);
         }
-        String pddl = names.name("action:" + System.identityHashCode(d.entry) + ":" + d.entry.getOrder() + ":" + d.variant,
+        String pddl = symbols.actionName("action:" + System.identityHashCode(d.entry) + ":" + d.entry.getOrder() + ":" + d.variant,
                 d.variants > 1 ? name + "_" + (d.variant + 1) : name);
         return new ActionSchema(d.entry, pddl, params, types, d.roles.size(), pre, add, d.del);
     }
 
     private void declareSymbols(Predicate literal) {
         Term a = Facts.atom(literal);
-        declare(a);
+        symbols.declare(a);
         for (Symbol s : a.getArgs()) {
             if (!s.isVariable()) {
-                object(s, true);
+                symbols.object(s, true);
             }
         }
     }
@@ -432,7 +423,7 @@ final class PddlTranslator {
             return null;
         }
         if (r.semanticType() != null) {
-            return "(either " + typeName(r.semanticType()) + " " + UNTYPED + ")";
+            return "(either " + symbols.typeName(r.semanticType()) + " " + UNTYPED + ")";
         }
         return "object";
     }
@@ -469,253 +460,5 @@ final class PddlTranslator {
             }
         }
         return true;
-    }
-
-    // ------------------------------------------------------------------ symbols
-
-    private void declare(Term atom) {
-        predicates.putIfAbsent(atom.getFunctor(), atom);
-    }
-
-    private String predicateName(Term atom) {
-        return names.name("pred:" + atom.getFunctor(), atom.getName() + (sameNameOtherArity(atom) ? "_" + atom.size() : ""));
-    }
-
-    private boolean sameNameOtherArity(Term atom) {
-        for (Term t : predicates.values()) {
-            if (t.getName().equals(atom.getName()) && t.size() != atom.size()) {
-                return true;
-            }
-        }
-        return false;
-    }
-
-    /** Registers an object; {@code inDomain} when an action names it (a PDDL constant). */
-    private void object(Symbol s, boolean inDomain) {
-        Symbol key = s.untyped();
-        Symbol known = objects.get(key);
-        if (known == null || (!known.hasType() && s.hasType())) {
-            objects.put(key, s);
-        } else if (s.hasType() && known.hasType() && !s.getType().equals(known.getType())) {
-            notes.add(key + " is written both as " + known + " and as " + s + "; the planner takes it as " + known);
-        }
-        Symbol typed = objects.get(key);
-        if (typed.hasType()) {
-            semanticTypes.add(typed.getType());
-        }
-        if (inDomain) {
-            domainConstants.add(key);
-        }
-    }
-
-    private String objectName(Symbol key) {
-        return names.name("obj:" + key, key instanceof Term ? key.toString() : key.getName());
-    }
-
-    private String typeName(String semanticType) {
-        semanticTypes.add(semanticType);
-        return names.name("type:" + semanticType, semanticType);
-    }
-
-    private String objectType(Symbol key) {
-        Symbol s = objects.get(key);
-        if (s != null && s.hasType()) {
-            return typeName(s.getType());
-        }
-        return key.isNumber() ? NUMBER : UNTYPED;
-    }
-
-    // ------------------------------------------------------------------ text
-
-    private String domainText(List<ActionSchema> schemas, List<Predicate> goal) {
-        StringBuilder sb = new StringBuilder();
-        for (String n : notes) {
-            sb.append("; ").append(n.replace('\n', ' ')).append('\n');
-        }
-        sb.append("(define (domain ").append(DOMAIN).append(")\n");
-        sb.append("  (:requirements :strips :typing :negative-preconditions :universal-preconditions"
-                + " :conditional-effects)\n");
-        sb.append("  (:types ").append(UNTYPED);
-        for (String t : new ArrayList<>(semanticTypes)) {
-            sb.append(' ').append(typeName(t));
-        }
-        sb.append(" - object ").append(NUMBER).append(" - ").append(UNTYPED).append(")\n");
-        if (!domainConstants.isEmpty()) {
-            sb.append("  (:constants");
-            for (Symbol c : domainConstants) {
-                sb.append(' ').append(objectName(c)).append(" - ").append(objectType(c));
-            }
-            sb.append(")\n");
-        }
-        sb.append("  (:predicates");
-        for (Term p : predicates.values()) {
-            sb.append(" (").append(predicateName(p));
-            for (int i = 0; i < p.size(); i++) {
-                sb.append(" ?a").append(i);
-            }
-            sb.append(')');
-        }
-        sb.append(" (").append(REACHED).append("))\n");
-        for (ActionSchema s : schemas) {
-            Map<Variable, String> vars = new HashMap<>();
-            Set<String> used = new HashSet<>();
-            sb.append("  (:action ").append(s.pddlName()).append("\n    :parameters (");
-            for (int i = 0; i < s.params().size(); i++) {
-                sb.append(i == 0 ? "" : " ").append(var(s.params().get(i), vars, used)).append(" - ")
-                        .append(s.paramTypes().get(i));
-            }
-            sb.append(")\n    :precondition (and");
-            for (Predicate p : s.pre()) {
-                sb.append(' ');
-                literalText(p, vars, used, sb);
-            }
-            sb.append(")\n    :effect (and");
-            for (Predicate p : s.add()) {
-                sb.append(' ');
-                atomText(p, vars, sb);
-            }
-            for (Predicate p : s.del()) {
-                sb.append(' ');
-                literalText(new Predicate("not", p), vars, used, sb);
-            }
-            sb.append("))\n");
-        }
-        // an existential goal: a helper action whose precondition is the goal
-        if (hasVariables(goal)) {
-            Map<Variable, String> vars = new HashMap<>();
-            Set<String> used = new HashSet<>();
-            List<Variable> params = new ArrayList<>();
-            for (Predicate g : goal) {
-                if (!g.isNegation()) {
-                    for (Variable v : g.getVariables()) {
-                        if (!params.contains(v)) {
-                            params.add(v);
-                        }
-                    }
-                }
-            }
-            sb.append("  (:action ").append(REACH).append("\n    :parameters (");
-            for (int i = 0; i < params.size(); i++) {
-                sb.append(i == 0 ? "" : " ").append(var(params.get(i), vars, used)).append(" - object");
-            }
-            sb.append(")\n    :precondition (and");
-            for (Predicate g : goal) {
-                if (staticTruth(g) == null) {
-                    sb.append(' ');
-                    literalText(g, vars, used, sb);
-                }
-            }
-            sb.append(")\n    :effect (").append(REACHED).append("))\n");
-        }
-        return sb.append(")\n").toString();
-    }
-
-    private String problemText(Set<Term> init, List<Predicate> goal) {
-        StringBuilder sb = new StringBuilder("(define (problem gm-goal)\n  (:domain ").append(DOMAIN).append(")\n");
-        List<Symbol> own = new ArrayList<>();
-        for (Symbol o : objects.keySet()) {
-            if (!domainConstants.contains(o)) {
-                own.add(o);
-            }
-        }
-        if (!own.isEmpty()) {
-            sb.append("  (:objects");
-            for (Symbol o : own) {
-                sb.append(' ').append(objectName(o)).append(" - ").append(objectType(o));
-            }
-            sb.append(")\n");
-        }
-        sb.append("  (:init");
-        for (Term f : init) {
-            sb.append(' ');
-            atomText(f, Map.of(), sb);
-        }
-        sb.append(")\n  (:goal (and");
-        if (hasVariables(goal)) {
-            sb.append(" (").append(REACHED).append(')');
-        } else {
-            for (Predicate g : goal) {
-                if (staticTruth(g) == null) { // the others hold: unreachable() said so
-                    sb.append(' ');
-                    literalText(g, new HashMap<>(), new HashSet<>(), sb);
-                }
-            }
-        }
-        return sb.append(")))\n").toString();
-    }
-
-    private static boolean hasVariables(List<Predicate> goal) {
-        for (Predicate g : goal) {
-            if (!g.isGround()) {
-                return true;
-            }
-        }
-        return false;
-    }
-
-    /** A literal; a negated one with variables of its own is universal: {@code (forall (?x) (not (p ?x)))}. */
-    private void literalText(Predicate l, Map<Variable, String> vars, Set<String> used, StringBuilder sb) {
-        if (!l.isNegation()) {
-            atomText(l, vars, sb);
-            return;
-        }
-        Term a = Facts.atom(l);
-        List<Variable> own = new ArrayList<>();
-        for (Variable v : a.getVariables()) {
-            if (!vars.containsKey(v)) {
-                own.add(v);
-            }
-        }
-        if (!own.isEmpty()) {
-            Map<Variable, String> inner = new HashMap<>(vars);
-            sb.append("(forall (");
-            for (int i = 0; i < own.size(); i++) {
-                sb.append(i == 0 ? "" : " ").append(var(own.get(i), inner, used)).append(" - object");
-            }
-            sb.append(") (not ");
-            atomText(a, inner, sb);
-            sb.append("))");
-            return;
-        }
-        sb.append("(not ");
-        atomText(a, vars, sb);
-        sb.append(')');
-    }
-
-    private void atomText(Term a, Map<Variable, String> vars, StringBuilder sb) {
-        sb.append('(').append(predicateName(a));
-        for (Symbol s : a.getArgs()) {
-            sb.append(' ');
-            if (s.isVariable()) {
-                String v = vars.get((Variable) s.untyped());
-                if (v == null) {
-                    throw new IllegalStateException("unbound variable " + s + " in " + a);
-                }
-                sb.append(v);
-            } else {
-                sb.append(objectName(s.untyped()));
-            }
-        }
-        sb.append(')');
-    }
-
-    private static String var(Variable v, Map<Variable, String> vars, Set<String> used) {
-        String n = vars.get(v);
-        if (n != null) {
-            return n;
-        }
-        String raw = v.getName();
-        boolean local = raw.startsWith("!");
-        if (raw.startsWith("?") || local) {
-            raw = raw.substring(1);
-        }
-        String base = "?" + PddlNames.sanitize(raw.isEmpty() ? "v" : raw) + (local ? "_l" : "");
-        n = base;
-        for (int i = 2; used.contains(n); i++) {
-            n = base + "_" + i;
-        }
-        used.add(n);
-        vars.put(v, n);
-        return n;
     }
 }
