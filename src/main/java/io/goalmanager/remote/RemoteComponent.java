@@ -2,19 +2,9 @@ package io.goalmanager.remote;
 
 import io.goalmanager.db.ComponentScanner;
 import io.goalmanager.db.PrimitiveEntry;
-import io.goalmanager.execution.ActionFailure;
-import io.goalmanager.execution.Values;
-import io.goalmanager.fol.Predicate;
-import io.goalmanager.fol.Symbol;
-import io.goalmanager.goal.ActionStatus;
-import io.goalmanager.remote.proto.CallResult;
 import io.goalmanager.remote.proto.ComponentMessage;
 import io.goalmanager.remote.proto.ComponentsGrpc;
-import io.goalmanager.remote.proto.Detach;
 import io.goalmanager.remote.proto.Hello;
-import io.goalmanager.remote.proto.Invoke;
-import io.goalmanager.remote.proto.ManagerMessage;
-import io.goalmanager.remote.proto.Value;
 import io.grpc.ChannelCredentials;
 import io.grpc.InsecureChannelCredentials;
 import io.grpc.ManagedChannel;
@@ -22,25 +12,17 @@ import io.grpc.Status;
 import io.grpc.TlsChannelCredentials;
 import io.grpc.netty.shaded.io.grpc.netty.NettyChannelBuilder;
 import io.grpc.netty.shaded.io.netty.channel.EventLoopGroup;
-import io.grpc.stub.ClientCallStreamObserver;
-import io.grpc.stub.ClientResponseObserver;
 import org.apache.logging.log4j.LogManager;
 import org.apache.logging.log4j.Logger;
-import picocli.CommandLine;
 
 import java.io.IOException;
-import java.io.PrintStream;
 import java.io.UncheckedIOException;
-import java.lang.reflect.InvocationTargetException;
-import java.lang.reflect.Method;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.HashSet;
 import java.util.List;
-import java.util.Map;
 import java.util.Set;
-import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.SynchronousQueue;
@@ -88,6 +70,7 @@ public final class RemoteComponent implements AutoCloseable {
     private final String name;
     private final String agent;
     private final List<PrimitiveEntry> actions;
+    private final LocalInvoker invoker;
     private final Hello hello;
     private final Listener listener;
     private final Duration initialBackoff;
@@ -100,7 +83,7 @@ public final class RemoteComponent implements AutoCloseable {
     private final CountDownLatch stopped = new CountDownLatch(1);
     private final Object state = new Object();
     private final AtomicInteger attachments = new AtomicInteger();
-    private volatile Stream current;
+    private volatile ComponentStream current;
     private volatile boolean attached;
     private volatile boolean closed;
     private volatile String refusal;
@@ -142,6 +125,7 @@ public final class RemoteComponent implements AutoCloseable {
                     + " does not have: " + suspendable);
         }
         this.actions = usable;
+        this.invoker = new LocalInvoker(component, usable);
         this.hello = h.build();
         String threads = "remote-" + component.getClass().getSimpleName();
         ChannelCredentials credentials;
@@ -234,7 +218,7 @@ public final class RemoteComponent implements AutoCloseable {
             closed = true;
             state.notifyAll();
         }
-        Stream s = current;
+        ComponentStream s = current;
         if (s != null) {
             s.detach("the component is closing");
         }
@@ -264,17 +248,17 @@ public final class RemoteComponent implements AutoCloseable {
         Duration delay = initialBackoff;
         try {
             while (!closed) {
-                Stream s = new Stream();
+                ComponentStream s = new ComponentStream(calls, invoker, streamHost);
                 current = s;
                 channel.resetConnectBackoff(); // a Goal Manager that came back is tried now, not after gRPC's own back-off
                 stub.attach(s);
                 s.send(ComponentMessage.newBuilder().setHello(hello).build());
-                s.ended.await();
+                s.awaitEnd();
                 current = null;
                 if (closed) {
                     break;
                 }
-                boolean fatal = s.status != null && FATAL.contains(s.status.getCode());
+                boolean fatal = s.status() != null && FATAL.contains(s.status().getCode());
                 String reason = s.reason();
                 if (fatal) {
                     refusal = reason;
@@ -285,7 +269,7 @@ public final class RemoteComponent implements AutoCloseable {
                     listener.lost(reason, false);
                     break;
                 }
-                if (s.welcomed) {
+                if (s.welcomed()) {
                     delay = initialBackoff;
                     LOG.info("component {}: lost the Goal Manager at {}: {}; attaching again", name, target, reason);
                 } else {
@@ -304,213 +288,40 @@ public final class RemoteComponent implements AutoCloseable {
         }
     }
 
-    /** One stream: the Hello, then calls until it ends. */
-    private final class Stream implements ClientResponseObserver<ComponentMessage, ManagerMessage> {
-        final CountDownLatch ended = new CountDownLatch(1);
-        final Map<Long, RunningCall> running = new ConcurrentHashMap<>();
-        volatile ClientCallStreamObserver<ComponentMessage> requests;
-        volatile boolean welcomed;
-        volatile boolean over;
-        volatile Status status;
-
+    /** What a stream tells this component. */
+    private final ComponentStream.Host streamHost = new ComponentStream.Host() {
         @Override
-        public void beforeStart(ClientCallStreamObserver<ComponentMessage> requestStream) {
-            this.requests = requestStream;
+        public void welcomed(List<String> warnings) {
+            attachedTo(warnings);
         }
 
         @Override
-        public void onNext(ManagerMessage m) {
-            switch (m.getKindCase()) {
-                case WELCOME:
-                    welcomed = true;
-                    attachments.incrementAndGet();
-                    synchronized (state) {
-                        attached = true;
-                        state.notifyAll();
-                    }
-                    LOG.info("component {} attached to {} ({} actions)", name, target, actions.size());
-                    for (String w : m.getWelcome().getWarningsList()) {
-                        LOG.warn("component {}: the Goal Manager says: {}", name, w);
-                    }
-                    listener.attached(target, actions.size(), m.getWelcome().getWarningsList());
-                    break;
-                case INVOKE: {
-                    Invoke inv = m.getInvoke();
-                    RunningCall c = new RunningCall(inv.getCall(), inv.getGoal());
-                    running.put(inv.getCall(), c);
-                    try {
-                        calls.execute(() -> run(this, c, inv));
-                    } catch (RuntimeException e) { // closing
-                        running.remove(inv.getCall());
-                        send(result(CallOutcomes.canceled(inv.getCall())));
-                    }
-                    break;
-                }
-                case CANCEL: {
-                    RunningCall c = running.get(m.getCancel().getCall());
-                    if (c != null) {
-                        c.cancel();
-                    }
-                    break;
-                }
-                case SUSPEND:
-                case RESUME: {
-                    long id = m.hasSuspend() ? m.getSuspend().getCall() : m.getResume().getCall();
-                    RunningCall c = running.get(id);
-                    if (c != null) {
-                        c.pause(m.hasSuspend());
-                    }
-                    break;
-                }
-                default:
-                    break; // a message of a newer contract: ignored
-            }
+        public void ended(boolean wasWelcomed) {
+            streamEnded(wasWelcomed);
         }
+    };
 
-        @Override
-        public void onError(Throwable t) {
-            status = Status.fromThrowable(t);
-            finish();
+    /** The stream was welcomed: the Goal Manager has the component's actions. */
+    private void attachedTo(List<String> warnings) {
+        attachments.incrementAndGet();
+        synchronized (state) {
+            attached = true;
+            state.notifyAll();
         }
-
-        @Override
-        public void onCompleted() {
-            status = Status.UNAVAILABLE.withDescription("the Goal Manager ended the stream");
-            finish();
+        LOG.info("component {} attached to {} ({} actions)", name, target, actions.size());
+        for (String w : warnings) {
+            LOG.warn("component {}: the Goal Manager says: {}", name, w);
         }
-
-        /** The Goal Manager has failed every call in flight: they are stopped here too. */
-        private void finish() {
-            over = true;
-            synchronized (state) {
-                if (welcomed) {
-                    attached = false;
-                }
-                state.notifyAll();
-            }
-            for (RunningCall c : running.values()) {
-                c.cancel();
-            }
-            ended.countDown();
-        }
-
-        void detach(String reason) {
-            for (RunningCall c : running.values()) {
-                c.cancel();
-            }
-            send(ComponentMessage.newBuilder().setDetach(Detach.newBuilder().setReason(reason)).build());
-            synchronized (this) {
-                try {
-                    requests.onCompleted();
-                } catch (RuntimeException e) {
-                    // already gone
-                }
-            }
-        }
-
-        String reason() {
-            if (status == null) {
-                return "unknown";
-            }
-            return status.getCode() + (status.getDescription() == null ? "" : ": " + status.getDescription())
-                    + (status.getCause() == null || status.getDescription() != null ? "" : ": " + status.getCause().getMessage());
-        }
-
-        /** One message at a time on a gRPC stream: call threads answer in turn. */
-        void send(ComponentMessage m) {
-            if (over) {
-                return;
-            }
-            synchronized (this) {
-                try {
-                    requests.onNext(m);
-                } catch (RuntimeException e) {
-                    // the stream ended meanwhile: the Goal Manager no longer waits for this
-                }
-            }
-        }
+        listener.attached(target, actions.size(), warnings);
     }
 
-    private static ComponentMessage result(CallResult r) {
-        return ComponentMessage.newBuilder().setResult(r).build();
-    }
-
-    // ------------------------------------------------------------------ running calls
-
-    private void run(Stream s, RunningCall c, Invoke inv) {
-        CallResult r;
-        c.begin();
-        CallControl.enter(c);
-        try {
-            r = invoke(c, inv);
-        } finally {
-            CallControl.exit();
-            c.end();
-            s.running.remove(inv.getCall());
-        }
-        s.send(result(r));
-    }
-
-    /** Calls the method as the Goal Manager would in its own process: the same conversions, the same failures. */
-    private CallResult invoke(RunningCall c, Invoke inv) {
-        long id = inv.getCall();
-        if (inv.getAction() >= actions.size()) {
-            return CallOutcomes.failure(id, ActionStatus.FAIL_NOTFOUND, new Predicate("not", new Predicate("found",
-                    new Symbol(inv.getName()))));
-        }
-        PrimitiveEntry e = actions.get(inv.getAction());
-        Method m = e.getMethod();
-        Class<?>[] types = m.getParameterTypes();
-        Object[] javaArgs = new Object[types.length];
-        int k = 0;
-        try {
-            if (e.passesActor()) {
-                javaArgs[k] = Values.convert(WireValues.decode(inv.getActor()), types[k]);
-                k++;
+    /** The stream ended (its calls are stopped): no longer attached. */
+    private void streamEnded(boolean wasWelcomed) {
+        synchronized (state) {
+            if (wasWelcomed) {
+                attached = false;
             }
-            for (Value v : inv.getArgsList()) {
-                if (k >= types.length) {
-                    break;
-                }
-                javaArgs[k] = Values.convert(WireValues.decode(v), types[k]);
-                k++;
-            }
-        } catch (ClassCastException | IllegalArgumentException x) {
-            return CallOutcomes.failure(id, ActionStatus.FAIL, new Predicate("badArgument", new Symbol(e.getName()),
-                    new Symbol(String.valueOf(x.getMessage()))));
-        }
-        if (k < types.length) {
-            return CallOutcomes.failure(id, ActionStatus.FAIL_NOTFOUND, new Predicate("missingArgument",
-                    new Symbol(e.getName())));
-        }
-        Object value;
-        try {
-            value = m.invoke(component, javaArgs);
-        } catch (InvocationTargetException x) {
-            Throwable cause = x.getCause();
-            if (c.isCancelled()) {
-                return CallOutcomes.canceled(id);
-            }
-            if (cause instanceof ActionFailure) {
-                ActionFailure f = (ActionFailure) cause;
-                return CallOutcomes.failure(id, f.getStatus(), f.getCondition());
-            }
-            return CallOutcomes.failure(id, ActionStatus.FAIL, CallOutcomes.exception(cause));
-        } catch (IllegalAccessException x) {
-            return CallOutcomes.failure(id, ActionStatus.FAIL, CallOutcomes.exception(x));
-        }
-        if (c.isCancelled()) {
-            return CallOutcomes.canceled(id);
-        }
-        try {
-            if (e.isObserver()) {
-                return value instanceof List ? CallOutcomes.solutions(id, (List<?>) value)
-                        : CallOutcomes.failure(id, ActionStatus.FAIL_RETURNVALUE, null);
-            }
-            return CallOutcomes.success(id, value);
-        } catch (IllegalArgumentException x) {
-            return CallOutcomes.failure(id, ActionStatus.FAIL_RETURNVALUE, new Predicate("badValue",
-                    new Symbol(e.getName()), new Symbol(x.getMessage())));
+            state.notifyAll();
         }
     }
 
@@ -613,125 +424,9 @@ public final class RemoteComponent implements AutoCloseable {
      * SIGTERM/SIGINT. Exit code 2 for bad usage or when the Goal Manager refuses it for good.
      */
     public static void main(String[] args) {
-        int code = run(args, System.err);
+        int code = RemoteComponentCli.run(args, System.err);
         if (code != 0) {
             System.exit(code);
         }
-    }
-
-    @CommandLine.Command(name = "remote-component", sortOptions = false,
-            description = "Attaches an annotated component to a Goal Manager in another process (gRPC).")
-    static final class Cli {
-        @CommandLine.Parameters(index = "0", paramLabel = "HOST:PORT", description = "The Goal Manager's -grpcport.")
-        String target;
-
-        @CommandLine.Parameters(index = "1", paramLabel = "CLASS", description = "Component class (no-argument constructor).")
-        String className;
-
-        @CommandLine.Option(names = {"-agent", "--agent"}, paramLabel = "NAME",
-                description = "Make the primitives this agent's (group agent:NAME).")
-        String agent;
-
-        @CommandLine.Option(names = {"-name", "--name"}, paramLabel = "NAME",
-                description = "The component's name (default: the class name).")
-        String name;
-
-        @CommandLine.Option(names = {"-token", "--token"}, paramLabel = "SECRET",
-                description = "The Goal Manager's token (default: the environment variable GOAL_MANAGER_TOKEN).")
-        String token;
-
-        @CommandLine.Option(names = {"-tls", "--tls"}, description = "Connect with TLS.")
-        boolean tls;
-
-        @CommandLine.Option(names = {"-trust", "--trust"}, paramLabel = "CERT.pem",
-                description = "Trust these certificates (implies -tls; default: the system's).")
-        Path trust;
-
-        @CommandLine.Option(names = {"-suspendable", "--suspendable"}, paramLabel = "ACTION",
-                description = "An action that pauses while its goal is suspended (repeatable).")
-        List<String> suspendable = new ArrayList<>();
-
-        @CommandLine.Option(names = {"-help", "--help", "-h"}, usageHelp = true, description = "Show this help.")
-        boolean help;
-    }
-
-    /** The command line; returns the exit code once the component stopped (never, until a signal, when all is well). */
-    static int run(String[] args, PrintStream err) {
-        Cli o = new Cli();
-        CommandLine cl = new CommandLine(o);
-        try {
-            cl.parseArgs(args);
-        } catch (CommandLine.ParameterException e) {
-            err.println("remote-component: " + e.getMessage());
-            err.println(cl.getUsageMessage());
-            return 2;
-        }
-        if (o.help) {
-            err.print(cl.getUsageMessage());
-            return 0;
-        }
-        Object instance;
-        try {
-            Class<?> c = Class.forName(o.className, true, Thread.currentThread().getContextClassLoader());
-            instance = c.getDeclaredConstructor().newInstance();
-        } catch (ClassNotFoundException e) {
-            err.println("remote-component: " + o.className + ": no such class on the class path");
-            return 2;
-        } catch (ReflectiveOperationException | LinkageError e) {
-            Throwable t = e.getCause() != null ? e.getCause() : e;
-            err.println("remote-component: cannot create " + o.className + " (it needs a public no-argument"
-                    + " constructor): " + t);
-            return 2;
-        }
-        Builder b = builder(o.target, instance).token(o.token != null ? o.token : System.getenv("GOAL_MANAGER_TOKEN"))
-                .suspendable(o.suspendable.toArray(new String[0]));
-        if (o.agent != null) {
-            b.groups("agent:" + o.agent);
-        }
-        if (o.name != null) {
-            b.name(o.name);
-        }
-        if (o.trust != null) {
-            b.tls(o.trust);
-        } else if (o.tls) {
-            b.tls();
-        }
-        b.listener(new Listener() {
-            private String last;
-
-            @Override
-            public void attached(String target, int actions, List<String> warnings) {
-                last = null;
-                err.println("remote-component: attached " + instance.getClass().getName() + " (" + actions
-                        + " actions) to " + target);
-                err.flush();
-            }
-
-            @Override
-            public void lost(String reason, boolean retrying) {
-                if (reason.equals(last)) {
-                    return; // said once, not at every attempt
-                }
-                last = reason;
-                err.println("remote-component: " + (retrying ? "not attached (" + reason + "); trying again"
-                        : "refused by the Goal Manager: " + reason));
-                err.flush();
-            }
-        });
-        RemoteComponent rc;
-        try {
-            rc = b.attach();
-        } catch (IllegalArgumentException | UncheckedIOException e) {
-            err.println("remote-component: " + e.getMessage());
-            return 2;
-        }
-        // SIGTERM / SIGINT: detach (running calls are interrupted), then exit 0
-        Runtime.getRuntime().addShutdownHook(new Thread(rc::close, "remote-component-shutdown"));
-        try {
-            rc.awaitStopped(Long.MAX_VALUE, TimeUnit.DAYS);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-        }
-        return rc.getRefusal() != null ? 2 : 0;
     }
 }
