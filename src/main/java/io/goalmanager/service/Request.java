@@ -7,22 +7,15 @@ import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.apache.logging.log4j.ThreadContext;
 import org.eclipse.jetty.http.HttpFields;
 import org.eclipse.jetty.http.HttpHeader;
-import org.eclipse.jetty.io.Content;
 import org.eclipse.jetty.io.EndPoint;
 import org.eclipse.jetty.server.Response;
 import org.eclipse.jetty.util.Callback;
-import org.eclipse.jetty.util.thread.Scheduler;
 
-import java.io.ByteArrayOutputStream;
 import java.io.IOException;
-import java.net.URLDecoder;
 import java.nio.ByteBuffer;
 import java.nio.charset.StandardCharsets;
-import java.util.HashMap;
 import java.util.Locale;
 import java.util.Map;
-import java.util.concurrent.TimeUnit;
-import java.util.concurrent.TimeoutException;
 import java.util.concurrent.atomic.AtomicBoolean;
 
 /**
@@ -65,7 +58,7 @@ final class Request {
         Map<String, String> q;
         ApiError bad = null;
         try {
-            q = parseQuery(req.getHttpURI().getQuery());
+            q = QueryString.parse(req.getHttpURI().getQuery());
         } catch (ApiError e) {
             q = Map.of();
             bad = e;
@@ -80,27 +73,6 @@ final class Request {
         if (queryError != null) {
             throw queryError;
         }
-    }
-
-    private static Map<String, String> parseQuery(String raw) {
-        Map<String, String> out = new HashMap<>();
-        if (raw == null || raw.isEmpty()) {
-            return out;
-        }
-        for (String part : raw.split("&")) {
-            if (part.isEmpty()) {
-                continue;
-            }
-            int eq = part.indexOf('=');
-            String k = eq < 0 ? part : part.substring(0, eq);
-            String v = eq < 0 ? "" : part.substring(eq + 1);
-            try {
-                out.putIfAbsent(URLDecoder.decode(k, StandardCharsets.UTF_8), URLDecoder.decode(v, StandardCharsets.UTF_8));
-            } catch (IllegalArgumentException e) {
-                throw ApiError.badRequest("malformed query parameter '" + part + "': " + e.getMessage());
-            }
-        }
-        return out;
     }
 
     String method() {
@@ -193,100 +165,14 @@ final class Request {
                 throw tooLarge(max); // known too large: not a byte of it is read
             }
         }
-        new BodyReader(max, declared, then).start();
+        new BodyReader(this, req, ctx, max, declared, body -> {
+            this.body = body;
+            then.run();
+        }).start();
     }
 
-    private static ApiError tooLarge(int max) {
+    static ApiError tooLarge(int max) {
         return new ApiError(413, "request body larger than " + max + " bytes", Map.of("Connection", "close"));
-    }
-
-    /** Reads chunks as they come; demands more when none is there, so no thread waits for the client. */
-    private final class BodyReader {
-        private final int max;
-        private final Runnable then;
-        private final ByteArrayOutputStream buf;
-        private final AtomicBoolean reading = new AtomicBoolean(true);
-        private volatile Scheduler.Task deadline;
-
-        BodyReader(int max, long declared, Runnable then) {
-            this.max = max;
-            this.then = then;
-            this.buf = new ByteArrayOutputStream(declared < 0 ? 256 : (int) declared);
-        }
-
-        void start() {
-            read();
-        }
-
-        /** The body is not all there: from now it has the request time (a body that came with the headers needs no timer). */
-        private void armDeadline() {
-            if (deadline == null) {
-                deadline = ctx.scheduler().schedule(this::expire, ctx.config().requestTimeoutMillis(), TimeUnit.MILLISECONDS);
-            }
-        }
-
-        private void expire() {
-            if (reading.compareAndSet(true, false)) {
-                error(new ApiError(408, "client too slow: request body not received within "
-                        + ctx.config().requestTimeoutMillis() + " ms", Map.of("Connection", "close")));
-            }
-        }
-
-        private boolean stop() {
-            if (!reading.compareAndSet(true, false)) {
-                return false;
-            }
-            Scheduler.Task t = deadline;
-            if (t != null) {
-                t.cancel();
-            }
-            return true;
-        }
-
-        private void read() {
-            while (reading.get()) {
-                Content.Chunk chunk = req.read();
-                if (chunk == null) {
-                    armDeadline(); // demand callbacks run one at a time: no race on the field
-                    req.demand(this::read);
-                    return;
-                }
-                if (Content.Chunk.isFailure(chunk)) {
-                    Throwable x = chunk.getFailure();
-                    if (stop()) {
-                        if (x instanceof TimeoutException) {
-                            error(new ApiError(408, "client too slow: the request body stalled", Map.of("Connection", "close")));
-                        } else {
-                            abort(400, "reading the request failed: " + x);
-                        }
-                    }
-                    return;
-                }
-                ByteBuffer b = chunk.getByteBuffer();
-                int n = b.remaining();
-                boolean over = buf.size() + n > max;
-                if (!over && n > 0) {
-                    byte[] part = new byte[n];
-                    b.get(part);
-                    buf.write(part, 0, n);
-                }
-                boolean last = chunk.isLast();
-                chunk.release();
-                if (over) {
-                    if (stop()) {
-                        error(tooLarge(max)); // the rest is never stored; Jetty drops it or closes the connection
-                    }
-                    return;
-                }
-                if (last) {
-                    if (stop()) {
-                        body = buf.toByteArray();
-                        then.run();
-                    }
-                    return;
-                }
-            }
-        }
     }
 
     /** The body as read by {@link #readBody} (empty when the request has none). */
@@ -388,66 +274,9 @@ final class Request {
         if (!empty) {
             h.put(HttpHeader.CONTENT_LENGTH, bytes.length);
         }
-        Written w = new Written(status, empty ? 0 : bytes.length);
+        AnswerWritten w = new AnswerWritten(this, ctx, status, empty ? 0 : bytes.length);
         resp.write(true, empty ? ByteBuffer.allocate(0) : ByteBuffer.wrap(bytes), w);
         w.watch();
-    }
-
-    /** The end of an answer's write: completes Jetty's callback, logs, counts the request done. */
-    private final class Written implements Callback {
-        private final int status;
-        private final long bytes;
-        private final AtomicBoolean over = new AtomicBoolean();
-        private volatile Scheduler.Task watchdog;
-
-        Written(int status, long bytes) {
-            this.status = status;
-            this.bytes = bytes;
-        }
-
-        /** Most answers are written at once; a pending one gets the write time. */
-        void watch() {
-            if (over.get()) {
-                return;
-            }
-            watchdog = ctx.scheduler().schedule(() -> {
-                if (!over.get()) {
-                    endPoint().close(new TimeoutException("client did not read its answer within "
-                            + ctx.config().writeTimeoutMillis() + " ms"));
-                }
-            }, ctx.config().writeTimeoutMillis(), TimeUnit.MILLISECONDS);
-            if (over.get()) {
-                watchdog.cancel();
-            }
-        }
-
-        @Override
-        public void succeeded() {
-            if (over.compareAndSet(false, true)) {
-                cancelWatchdog();
-                done.succeeded();
-                log(status, bytes, null);
-                finish();
-            }
-        }
-
-        @Override
-        public void failed(Throwable x) {
-            if (over.compareAndSet(false, true)) {
-                cancelWatchdog();
-                // the client closed the connection, or did not read in time: no error page, the connection ends
-                done.failed(new org.eclipse.jetty.server.Request.Handler.AbortException(x));
-                log(status, -1, null);
-                finish();
-            }
-        }
-
-        private void cancelWatchdog() {
-            Scheduler.Task t = watchdog;
-            if (t != null) {
-                t.cancel();
-            }
-        }
     }
 
     /** The connection's end point (to close it when a client stalls). */
