@@ -1,39 +1,24 @@
 package io.goalmanager.belief;
 
-import alice.tuprolog.BuiltIn;
 import alice.tuprolog.InvalidLibraryException;
-import alice.tuprolog.Library;
+import alice.tuprolog.InvalidTermException;
 import alice.tuprolog.OperatorManager;
 import alice.tuprolog.Parser;
-import alice.tuprolog.PrimitiveInfo;
-import alice.tuprolog.Prolog;
 import alice.tuprolog.Struct;
 
-import java.util.ArrayList;
 import java.util.HashSet;
-import java.util.List;
-import java.util.Map;
 import java.util.Set;
 
 /**
- * What the embedded Prolog already defines: Java primitives ({@code is/2}, {@code =/2}, ...) and
- * predicates written in Prolog by its libraries ({@code member/2}, {@code findall/3}, ...).
+ * What the belief's Prolog engines define: Java primitives ({@code is/2}, {@code =/2}, ... and the
+ * withheld builtins that only refuse, {@code halt/0}, {@code assertz/1}, ...) and predicates
+ * written in Prolog by their libraries ({@code member/2}, {@code findall/3}, ...). Queries on
+ * these go to Prolog; store facts and theory clauses cannot redefine the primitives.
  *
- * <p>Read once from a throwaway engine loaded with the same libraries the belief uses, and then
- * immutable (a constant of the library version, not shared mutable state).
+ * <p>Read once from a throwaway engine built like every belief engine ({@link PrologSandbox}),
+ * and then immutable (a constant of the library version, not shared mutable state).
  */
 final class Builtins {
-    /** The tuProlog libraries every belief engine loads: no I/O and no Java access from Prolog text. */
-    static final String[] LIBRARIES = {"alice.tuprolog.lib.BasicLibrary", "alice.tuprolog.lib.ISOLibrary"};
-
-    /** Builtins that change the Prolog database behind the belief's back: refused in queries. */
-    private static final Set<Functor> DATABASE_CHANGERS = Set.of(
-            new Functor("assert", 1), new Functor("asserta", 1), new Functor("assertz", 1),
-            new Functor("retract", 1), new Functor("retractall", 1), new Functor("abolish", 1),
-            new Functor("$retract", 1), new Functor("set_theory", 1), new Functor("add_theory", 1),
-            new Functor("load_library", 1), new Functor("load_library", 2), new Functor("unload_library", 1),
-            new Functor("load_library_from_theory", 2), new Functor("consult", 1), new Functor("op", 3),
-            new Functor("set_prolog_flag", 2), new Functor("agent", 1), new Functor("agent", 2));
 
     private Builtins() {
     }
@@ -49,25 +34,18 @@ final class Builtins {
             Set<Functor> lib = new HashSet<>();
             OperatorManager ops;
             try {
-                Prolog p = new Prolog(LIBRARIES);
+                BoundedProlog p = new BoundedProlog();
+                PrologSandbox.install(p, new StoreBridge(), new QueryLibrary(p));
                 ops = (OperatorManager) p.getOperatorManager().clone();
-                List<Library> libs = new ArrayList<>();
-                for (String n : p.getCurrentLibraries()) {
-                    libs.add(p.getLibrary(n));
+                EngineInfo info = PrologSandbox.describe(p);
+                for (String key : info.primitives()) {
+                    prims.add(functor(key));
                 }
-                libs.add(new BuiltIn(p));
-                for (Library l : libs) {
-                    for (Map.Entry<Integer, List<PrimitiveInfo>> e : l.getPrimitives().entrySet()) {
-                        if (e.getKey() != PrimitiveInfo.PREDICATE) {
-                            continue;
-                        }
-                        for (PrimitiveInfo pi : e.getValue()) {
-                            String key = pi.getKey();
-                            int slash = key.lastIndexOf('/');
-                            prims.add(new Functor(key.substring(0, slash), Integer.parseInt(key.substring(slash + 1))));
-                        }
-                    }
-                    String theory = l.getTheory();
+                for (String key : info.refused()) {
+                    prims.add(functor(key));
+                }
+                for (String n : p.getCurrentLibraries()) {
+                    String theory = p.getLibrary(n).getTheory();
                     if (theory == null || theory.isEmpty()) {
                         continue;
                     }
@@ -86,7 +64,7 @@ final class Builtins {
                         lib.add(new Functor(s.getName(), s.getArity()));
                     }
                 }
-            } catch (InvalidLibraryException e) {
+            } catch (InvalidLibraryException | InvalidTermException e) {
                 throw new ExceptionInInitializerError(e);
             }
             // the control constructs the engine handles itself
@@ -100,6 +78,11 @@ final class Builtins {
             LIBRARY = Set.copyOf(lib);
             OPERATORS = ops;
         }
+
+        private static Functor functor(String key) {
+            int slash = key.lastIndexOf('/');
+            return new Functor(key.substring(0, slash), Integer.parseInt(key.substring(slash + 1)));
+        }
     }
 
     /** A fresh operator table with the standard and library operators, to read Prolog text with. */
@@ -107,7 +90,7 @@ final class Builtins {
         return (OperatorManager) Holder.OPERATORS.clone();
     }
 
-    /** A predicate implemented in Java by the engine (cannot be redefined by clauses). */
+    /** A predicate implemented in Java by the engine, or withheld by it (cannot be redefined by clauses). */
     static boolean isPrimitive(Functor f) {
         return Holder.PRIMITIVES.contains(f);
     }
@@ -119,9 +102,5 @@ final class Builtins {
 
     static boolean isBuiltin(Functor f) {
         return isPrimitive(f) || isLibrary(f);
-    }
-
-    static boolean changesDatabase(Functor f) {
-        return DATABASE_CHANGERS.contains(f);
     }
 }

@@ -15,76 +15,104 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
-import java.util.concurrent.locks.ReentrantLock;
 import java.util.concurrent.locks.ReentrantReadWriteLock;
 
 /**
- * The belief of the Goal Manager: ground facts in an indexed Java store, rules in an embedded
- * tuProlog engine, the two joined so that Prolog rules see the store's facts.
+ * The belief of the Goal Manager: ground facts in an indexed Java store, rules in embedded
+ * tuProlog engines, the two joined so that Prolog rules see the store's facts.
  *
  * <h2>Where things live</h2>
  * <ul>
  *   <li>Ground facts (asserted, or read from {@code .pl} text) live in a {@link FactStore}, indexed
  *       by functor and by the value of every argument: assert and retract are O(1), a query reads
  *       the smallest bucket among its bound arguments.</li>
- *   <li>Rules and non-ground facts live in a {@link RuleBase} and in the tuProlog engine.</li>
+ *   <li>Rules and non-ground facts live in a {@link RuleBase}; each engine holds a copy.</li>
  *   <li>A query whose functor has no Prolog clauses and is not a Prolog builtin is answered from
  *       the store without touching Prolog; so is {@code not(p)} for such a {@code p} (negation as
  *       failure). Any other query is solved by tuProlog, where a bridge clause per store functor
  *       hands the store's facts to the rules ({@link StoreBridge}). A functor's store facts come
  *       before the solutions of its rules.</li>
- *   <li>The engine is created on the first query that needs it (a belief without rules may never
+ *   <li>Engines are created on the first query that needs one (a belief without rules may never
  *       start one), so creating and copying beliefs is cheap.</li>
  * </ul>
  *
+ * <h2>What Prolog can do here</h2>
+ * The engines are built by {@link PrologSandbox} from the builtins a belief needs: Prolog text
+ * (rules, queries, directives) cannot reach Java, files, the network, threads, {@code halt}, load
+ * libraries, change flags or operators, or change the program, whatever meta-call it goes
+ * through. Every evaluation is bounded by {@link PrologLimits}: time, inferences, solutions and
+ * the size of terms; exceeding one is a {@link BeliefException} for that query alone.
+ *
  * <h2>Threads</h2>
- * A read-write lock: queries, {@link #facts()}, {@link #size()} and {@link #copy()} share it, and
- * store-only queries run in parallel; changes take it exclusively. tuProlog is not thread-safe, so
- * queries that need it are serialised by a second lock.
+ * A read-write lock guards the store and the rules: store-only queries, {@link #facts()},
+ * {@link #size()} and {@link #copy()} share it, changes take it exclusively. A Prolog query holds
+ * it only to take a copy-on-write snapshot of the store and the rule list; it then runs on an
+ * engine of its own ({@link EnginePool}, up to {@link PrologLimits#engines()} at once) without any
+ * lock of the belief, so a write never waits for a query, however long the query runs.
  *
  * <h2>Limits</h2>
  * Store facts whose functor a Prolog library already defines ({@code member/2}, {@code count/2},
- * ...) are answered from the store but are not visible to rules. Queries must not change the Prolog
- * database ({@code assert/1}, {@code retract/1}, ...): use {@link #assertFact} and
- * {@link #retractFact}. A query with more than {@link #DEFAULT_SOLUTION_LIMIT} solutions fails
- * with a {@link BeliefException}.
+ * ...) are answered from the store but are not visible to rules. Queries cannot change the
+ * belief: use {@link #assertFact} and {@link #retractFact}.
  */
 public class PrologBelief implements Belief {
     /** Default maximum number of solutions of one Prolog query (guards against endless streams). */
-    public static final int DEFAULT_SOLUTION_LIMIT = 1_000_000;
+    public static final int DEFAULT_SOLUTION_LIMIT = PrologLimits.DEFAULT.maxSolutions();
 
     private final ReentrantReadWriteLock lock = new ReentrantReadWriteLock();
-    /** Serialises use of the engine (taken after {@link #lock}, never before). */
-    private final ReentrantLock engineLock = new ReentrantLock();
     private final FactStore store;
     private final RuleBase rules;
     /** The operator table Prolog text is read with, once op/3 directives extended it (null: the standard one). */
     private OperatorManager ops;
-    /** Created on first need; guarded by engineLock. */
-    private PrologEngine engine;
-    /** True when clauses were removed from the program and the engine must be reloaded. */
-    private boolean engineStale;
-    private final int solutionLimit;
+    private volatile PrologLimits limits;
+    private final EnginePool engines = new EnginePool();
+    /** Bumped when clauses are removed: engines then reload their program. Guarded by lock. */
+    private long ruleEpoch;
+    /** The rules as engines load them; null after a change, made again by the next query. */
+    private volatile PrologEngine.Program program;
+    /** Bumped when a functor appears in the store: engines then bridge it. Guarded by lock. */
+    private long functorGeneration;
+    /** The store as the last Prolog queries saw it, until the store changes. Guarded by snapshotLock. */
+    private StoreSnapshot snapshot;
+    private final Object snapshotLock = new Object();
     private volatile boolean closed;
 
-    /** An empty belief. */
+    /** An empty belief with the {@link PrologLimits#DEFAULT default limits}. */
     public PrologBelief() {
-        this(DEFAULT_SOLUTION_LIMIT);
+        this(PrologLimits.DEFAULT);
     }
 
     /** An empty belief whose Prolog queries may have at most {@code solutionLimit} solutions. */
     public PrologBelief(int solutionLimit) {
-        this(new FactStore(), new RuleBase(), null, solutionLimit);
+        this(PrologLimits.DEFAULT.withMaxSolutions(solutionLimit));
     }
 
-    private PrologBelief(FactStore store, RuleBase rules, OperatorManager ops, int solutionLimit) {
-        if (solutionLimit < 1) {
-            throw new IllegalArgumentException("solutionLimit must be positive: " + solutionLimit);
+    /** An empty belief whose Prolog evaluations are bounded by {@code limits}. */
+    public PrologBelief(PrologLimits limits) {
+        this(new FactStore(), new RuleBase(), null, limits);
+    }
+
+    private PrologBelief(FactStore store, RuleBase rules, OperatorManager ops, PrologLimits limits) {
+        if (limits == null) {
+            throw new IllegalArgumentException("limits is null");
         }
         this.store = store;
         this.rules = rules;
         this.ops = ops;
-        this.solutionLimit = solutionLimit;
+        this.limits = limits;
+    }
+
+    /** The bounds of every Prolog query, rule evaluation and directive of this belief. */
+    public PrologLimits getLimits() {
+        return limits;
+    }
+
+    /** Changes the bounds for the queries that start from now on (copies made later inherit them). */
+    public void setLimits(PrologLimits limits) {
+        if (limits == null) {
+            throw new IllegalArgumentException("limits is null");
+        }
+        this.limits = limits;
     }
 
     // ------------------------------------------------------------------ changes
@@ -101,13 +129,7 @@ public class PrologBelief implements Belief {
             lock.writeLock().lock();
             try {
                 ensureOpen();
-                Functor functor = Functor.of(f);
-                boolean newFunctor = !store.hasFunctor(functor);
-                boolean added = store.add(f);
-                if (added && newFunctor) {
-                    bridgeIfEngine(functor);
-                }
-                return added;
+                return addFact(f);
             } finally {
                 lock.writeLock().unlock();
             }
@@ -116,21 +138,31 @@ public class PrologBelief implements Belief {
         lock.writeLock().lock();
         try {
             ensureOpen();
-            if (!rules.add(clause)) {
-                return false;
-            }
-            engineLock.lock();
-            try {
-                if (engine != null && !engineStale) {
-                    engine.addClause(clause);
-                }
-            } finally {
-                engineLock.unlock();
-            }
-            return true;
+            return addClause(clause);
         } finally {
             lock.writeLock().unlock();
         }
+    }
+
+    /** Caller holds the write lock. */
+    private boolean addFact(Term f) {
+        retireSnapshot();
+        Functor functor = Functor.of(f);
+        boolean newFunctor = !store.hasFunctor(functor);
+        boolean added = store.add(f);
+        if (added && newFunctor) {
+            functorGeneration++;
+        }
+        return added;
+    }
+
+    /** Caller holds the write lock. */
+    private boolean addClause(Term clause) {
+        if (!rules.add(clause)) {
+            return false;
+        }
+        program = null;
+        return true;
     }
 
     /**
@@ -153,6 +185,7 @@ public class PrologBelief implements Belief {
         lock.writeLock().lock();
         try {
             ensureOpen();
+            retireSnapshot();
             if (p.isGround()) {
                 List<Term> gone = new ArrayList<>(1);
                 if (store.remove(p)) {
@@ -165,12 +198,8 @@ public class PrologBelief implements Belief {
             List<Term> clauses = rules.removeFactsMatching(compiled);
             if (!clauses.isEmpty()) {
                 gone.addAll(clauses);
-                engineLock.lock();
-                try {
-                    engineStale = true;
-                } finally {
-                    engineLock.unlock();
-                }
+                ruleEpoch++;
+                program = null;
             }
             return gone;
         } finally {
@@ -185,9 +214,11 @@ public class PrologBelief implements Belief {
 
     /**
      * Loads Prolog text: ground facts go to the fact store, rules and non-ground facts to Prolog,
-     * {@code op/3} directives extend the operator table, other directives run once afterwards.
-     * The whole text is read first: a syntax error throws a {@link BeliefException} saying
-     * {@code sourceName:line:column} and loads nothing.
+     * {@code op/3} directives extend the operator table, other directives are goals that must
+     * succeed (within the belief's limits) against the belief as it will be once loaded. The whole
+     * text is read and its directives run first: a syntax error, a failing or refused directive
+     * ({@code :- halt.}, {@code :- load_library(...)}) throws a {@link BeliefException} saying
+     * {@code sourceName:line:column: ...} and loads nothing.
      */
     @Override
     public void loadTheory(String prologText, String sourceName) {
@@ -201,6 +232,22 @@ public class PrologBelief implements Belief {
         }
         // parsing is the slow part: done outside the lock
         TheoryParser.Parsed parsed = TheoryParser.parse(prologText, sourceName, readWith);
+        if (!parsed.directives.isEmpty()) {
+            // directives cannot change anything: they are checks, made on a copy with the text loaded
+            PrologBelief trial = copy();
+            try {
+                trial.install(parsed);
+                for (TheoryParser.Directive d : parsed.directives) {
+                    trial.check(d, sourceName, parsed);
+                }
+            } finally {
+                trial.close();
+            }
+        }
+        install(parsed);
+    }
+
+    private void install(TheoryParser.Parsed parsed) {
         lock.writeLock().lock();
         try {
             ensureOpen();
@@ -212,37 +259,38 @@ public class PrologBelief implements Belief {
                 ops = next;
             }
             for (Term f : parsed.facts) {
-                Functor functor = Functor.of(f);
-                boolean newFunctor = !store.hasFunctor(functor);
-                if (store.add(f) && newFunctor) {
-                    bridgeIfEngine(functor);
-                }
+                addFact(f);
             }
-            engineLock.lock();
-            try {
-                for (Term c : parsed.clauses) {
-                    if (rules.add(c) && engine != null && !engineStale) {
-                        engine.addClause(c);
-                    }
-                }
-            } finally {
-                engineLock.unlock();
+            for (Term c : parsed.clauses) {
+                addClause(c);
             }
         } finally {
             lock.writeLock().unlock();
         }
-        for (TheoryParser.Directive d : parsed.directives) {
+    }
+
+    /** Runs one directive of a theory being loaded (on the trial copy). */
+    private void check(TheoryParser.Directive d, String source, TheoryParser.Parsed parsed) {
+        String where = source + ":" + d.line() + ":" + d.column() + ": directive " + d.goal();
+        boolean ok;
+        try {
+            ok = holds(d.goal());
+        } catch (BeliefException e) {
+            String m = e.getMessage();
+            String prefix = "query " + d.goal();
+            throw new BeliefException(where + (m.startsWith(prefix) ? m.substring(prefix.length()) : ": " + m), e);
+        }
+        if (!ok) {
+            Functor f = Functor.of(d.goal());
+            boolean known = Builtins.isBuiltin(f) || parsed.defines(f);
+            lock.readLock().lock();
             try {
-                if (!holds(d.goal())) {
-                    throw new BeliefException(sourceName + ":" + d.line() + ": directive " + d.goal() + " failed");
-                }
-            } catch (BeliefException e) {
-                if (e.getMessage().startsWith(sourceName + ":")) {
-                    throw e;
-                }
-                throw new BeliefException(sourceName + ":" + d.line() + ": directive " + d.goal() + ": "
-                        + e.getMessage(), e);
+                known |= rules.defines(f) || store.hasFunctor(f);
+            } finally {
+                lock.readLock().unlock();
             }
+            throw new BeliefException(where + " failed" + (known ? "" : ": " + f
+                    + " is no predicate of the belief (it has no Java, I/O or other tuProlog libraries)"));
         }
     }
 
@@ -272,6 +320,7 @@ public class PrologBelief implements Belief {
     }
 
     private List<Map<Variable, Symbol>> ask(Term query, int max) {
+        long start = System.nanoTime();
         Term q = Terms.normalize(query);
         List<Variable> keys = Terms.queryVariables(query);
         lock.readLock().lock();
@@ -293,59 +342,88 @@ public class PrologBelief implements Belief {
                 }
                 return store.solutions(p, keys, slots, max);
             }
-            return solveWithProlog(q, keys, max);
         } finally {
             lock.readLock().unlock();
         }
+        return solveWithProlog(q, keys, max, start);
     }
 
-    private List<Map<Variable, Symbol>> solveWithProlog(Term q, List<Variable> keys, int max) {
-        refuseDatabaseChanges(q);
+    /** Solves on an engine of the pool, against a snapshot: no lock of the belief is held meanwhile. */
+    private List<Map<Variable, Symbol>> solveWithProlog(Term q, List<Variable> keys, int max, long start) {
+        PrologLimits lim = limits;
+        long deadline = start + lim.timeoutMillis() * 1_000_000L;
         List<Variable> vars = new ArrayList<>(keys.size());
         for (Variable k : keys) {
             vars.add((Variable) k.untyped());
         }
-        engineLock.lock();
+        PrologEngine engine = engines.acquire(lim.engines(), deadline, q);
+        boolean healthy = false;
         try {
-            return engine().solve(q, keys, vars, max, solutionLimit);
-        } catch (StackOverflowError e) {
-            // deep or endless recursion: the engine's state is unknown now, start afresh next time
-            engine = null;
-            throw new BeliefException("query " + q + ": Prolog recursion too deep", e);
-        } catch (RuntimeException e) {
-            if (e instanceof BeliefException) {
-                throw e;
+            PrologEngine.Program prog;
+            StoreSnapshot snap;
+            lock.readLock().lock();
+            try {
+                ensureOpen();
+                prog = program();
+                snap = snapshot();
+            } finally {
+                lock.readLock().unlock();
             }
-            engine = null;
+            try {
+                engine.sync(prog, snap.facts, snap.functors);
+                List<Map<Variable, Symbol>> out = engine.solve(q, keys, vars, max, lim, deadline);
+                healthy = true;
+                return out;
+            } catch (BeliefException e) {
+                healthy = true; // a bound or a Prolog error: the engine is fine
+                throw e;
+            } finally {
+                snap.done();
+            }
+        } catch (StackOverflowError e) {
+            throw new BeliefException("query " + q + ": Prolog recursion too deep", e);
+        } catch (BeliefException | IllegalStateException e) {
+            throw e;
+        } catch (RuntimeException e) {
             throw new BeliefException("query " + q + ": " + e, e);
         } finally {
-            engineLock.unlock();
-        }
-    }
-
-    /** The engine, created or reloaded when needed. Caller holds engineLock and a belief lock. */
-    private PrologEngine engine() {
-        if (engine == null) {
-            PrologEngine e = new PrologEngine(store);
-            e.load(store.functors(), rules.clauses());
-            engine = e;
-            engineStale = false;
-        } else if (engineStale) {
-            engine.reload(store.functors(), rules.clauses());
-            engineStale = false;
-        }
-        return engine;
-    }
-
-    /** After a new store functor appears: give the engine, if there is one, its bridge clause. */
-    private void bridgeIfEngine(Functor f) {
-        engineLock.lock();
-        try {
-            if (engine != null && !engineStale) {
-                engine.bridge(f);
+            if (healthy) {
+                engines.release(engine);
+            } else {
+                // the engine's state is unknown after a Java error inside tuProlog: start afresh
+                engines.discard();
             }
-        } finally {
-            engineLock.unlock();
+        }
+    }
+
+    /** The rules as engines load them (made again after a change). Caller holds a lock. */
+    private PrologEngine.Program program() {
+        PrologEngine.Program p = program;
+        if (p == null) {
+            p = new PrologEngine.Program(ruleEpoch, List.copyOf(rules.clauses()));
+            program = p;
+        }
+        return p;
+    }
+
+    /** The store snapshot for a query, taken now if the store changed since the last one. Caller holds the read lock. */
+    private StoreSnapshot snapshot() {
+        synchronized (snapshotLock) {
+            if (snapshot == null) {
+                snapshot = new StoreSnapshot(store.copy(), functorGeneration);
+            }
+            snapshot.use();
+            return snapshot;
+        }
+    }
+
+    /** The store is about to change: queries after this one take a new snapshot. Caller holds the write lock. */
+    private void retireSnapshot() {
+        synchronized (snapshotLock) {
+            if (snapshot != null) {
+                snapshot.retire();
+                snapshot = null;
+            }
         }
     }
 
@@ -385,24 +463,11 @@ public class PrologBelief implements Belief {
         return store.holds(new Pattern(q));
     }
 
-    private static void refuseDatabaseChanges(Symbol s) {
-        if (s instanceof Term) {
-            Term t = (Term) s;
-            if (Builtins.changesDatabase(new Functor(t.getName(), t.size()))) {
-                throw new BeliefException("a query must not change the belief: " + t.getName() + "/" + t.size()
-                        + " (use assertFact / retractFact)");
-            }
-            for (Symbol a : t.getArgs()) {
-                refuseDatabaseChanges(a);
-            }
-        }
-    }
-
     // ------------------------------------------------------------------ the rest
 
     /**
-     * An independent copy: facts, rules and operators; no engine until the copy needs one. Facts
-     * are shared copy-on-write per functor, so a copy costs O(functors), not O(facts).
+     * An independent copy: facts, rules, operators and limits; no engine until the copy needs
+     * one. Facts are shared copy-on-write per functor, so a copy costs O(functors), not O(facts).
      */
     @Override
     public PrologBelief copy() {
@@ -410,7 +475,7 @@ public class PrologBelief implements Belief {
         try {
             ensureOpen();
             return new PrologBelief(store.copy(), rules.copy(),
-                    ops == null ? null : (OperatorManager) ops.clone(), solutionLimit);
+                    ops == null ? null : (OperatorManager) ops.clone(), limits);
         } finally {
             lock.readLock().unlock();
         }
@@ -450,7 +515,20 @@ public class PrologBelief implements Belief {
         }
     }
 
-    /** Releases the engine and lets copies that share facts with this belief change them in place. */
+    /**
+     * What the belief's idle Prolog engines hold: their libraries and the builtins Prolog text can
+     * reach (diagnostics; an engine busy with a query is left out, a belief that never needed
+     * Prolog has none).
+     */
+    public List<EngineInfo> engineInfo() {
+        List<EngineInfo> out = new ArrayList<>();
+        for (PrologEngine e : engines.idleEngines()) {
+            out.add(e.info());
+        }
+        return out;
+    }
+
+    /** Releases the engines and lets copies that share facts with this belief change them in place. */
     @Override
     public void close() {
         lock.writeLock().lock();
@@ -459,13 +537,9 @@ public class PrologBelief implements Belief {
                 return;
             }
             closed = true;
+            retireSnapshot();
             store.release();
-            engineLock.lock();
-            try {
-                engine = null;
-            } finally {
-                engineLock.unlock();
-            }
+            engines.close();
         } finally {
             lock.writeLock().unlock();
         }

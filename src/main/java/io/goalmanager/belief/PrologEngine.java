@@ -1,72 +1,86 @@
 package io.goalmanager.belief;
 
 import alice.tuprolog.InvalidLibraryException;
-import alice.tuprolog.NoMoreSolutionException;
-import alice.tuprolog.NoSolutionException;
-import alice.tuprolog.Prolog;
 import alice.tuprolog.SolveInfo;
 import alice.tuprolog.Struct;
 import alice.tuprolog.Var;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
 import io.goalmanager.fol.Variable;
-import org.apache.logging.log4j.LogManager;
-import org.apache.logging.log4j.Logger;
 
-import java.util.ArrayList;
 import java.util.HashMap;
 import java.util.HashSet;
-import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
 
 /**
- * One tuProlog engine of one belief: the rules and non-ground facts, a bridge clause per store
- * functor, and the {@link StoreBridge} library. Not thread-safe (neither is tuProlog):
- * {@link PrologBelief} serialises every use.
+ * One tuProlog engine of a belief, built by {@link PrologSandbox}: the rules and non-ground facts,
+ * a bridge clause per store functor, the {@link StoreBridge} and {@link QueryLibrary}. Holds a
+ * copy of the belief's program, brought up to date before each query ({@link #sync}); reads the
+ * facts from a store snapshot. Not thread-safe (neither is tuProlog): one query at a time, which
+ * the {@link EnginePool} guarantees.
  */
 final class PrologEngine {
-    private static final Logger LOG = LogManager.getLogger(PrologEngine.class);
+    /** Above this many inferences a query's leftovers are dropped at once instead of at the next query. */
+    private static final long TIDY_AFTER = 100_000;
 
-    private final Prolog prolog;
+    /** The program an engine must hold: rules and non-ground facts in load order. */
+    record Program(long epoch, List<Term> clauses) {
+    }
+
+    private final BoundedProlog prolog;
+    private final StoreBridge bridge;
     private final Set<Functor> bridged = new HashSet<>();
-    /** The message of the last uncaught Prolog error (tuProlog reports it to a listener, not the caller). */
-    private String lastError;
+    /** Which program this engine holds: its epoch and how many of its clauses are loaded. */
+    private long epoch = -1;
+    private int loaded;
+    /** The store functor generation last bridged. */
+    private long functorGeneration = -1;
 
-    PrologEngine(FactStore store) {
+    PrologEngine() {
         try {
-            prolog = new Prolog(Builtins.LIBRARIES);
-            prolog.loadLibrary(new StoreBridge(store));
+            prolog = new BoundedProlog();
+            bridge = new StoreBridge();
+            PrologSandbox.install(prolog, bridge, new QueryLibrary(prolog));
         } catch (InvalidLibraryException e) {
             throw new BeliefException("cannot start the Prolog engine: " + e.getMessage(), e);
         }
-        prolog.addWarningListener(e -> LOG.debug("prolog: {}", e.getMsg()));
-        prolog.addExceptionListener(e -> lastError = e.getMsg());
+        prolog.setWarning(false);
+        prolog.addExceptionListener(e -> prolog.prologError(e.getMsg()));
+        // tuProlog keeps the state of its first query for ever: make it an empty one
+        tidy();
     }
 
-    /** Loads the bridges of the store's functors and the program (onto an empty theory). */
-    void load(Iterable<Functor> storeFunctors, Iterable<Term> clauses) {
-        for (Functor f : storeFunctors) {
-            bridge(f);
+    /** Brings the engine's program and bridges up to date and points it at {@code facts}. */
+    void sync(Program program, FactStore facts, long functors) {
+        if (program.epoch() != epoch) {
+            // clauses were removed: start from the libraries again
+            prolog.clearTheory();
+            bridged.clear();
+            loaded = 0;
+            functorGeneration = -1;
+            epoch = program.epoch();
         }
-        for (Term c : clauses) {
-            addClause(c);
+        List<Term> clauses = program.clauses();
+        for (int i = loaded; i < clauses.size(); i++) {
+            addClause(clauses.get(i));
         }
-    }
-
-    /** Empties the theory and loads it again: how clauses are removed (rare: non-ground facts only). */
-    void reload(Iterable<Functor> storeFunctors, Iterable<Term> clauses) {
-        prolog.clearTheory();
-        bridged.clear();
-        load(storeFunctors, clauses);
+        loaded = clauses.size();
+        if (functors != functorGeneration) {
+            for (Functor f : facts.functors()) {
+                bridge(f);
+            }
+            functorGeneration = functors;
+        }
+        bridge.setStore(facts);
     }
 
     /**
-     * Makes the store's facts of {@code f} visible to Prolog rules. A functor the libraries define
+     * Makes the store's facts of {@code f} visible to Prolog rules. A functor the engine defines
      * ({@code member/2}, ...) gets no bridge: a clause would override the library predicate.
      */
-    void bridge(Functor f) {
+    private void bridge(Functor f) {
         if (!bridged.add(f) || Builtins.isBuiltin(f)) {
             return;
         }
@@ -87,63 +101,51 @@ final class PrologEngine {
     }
 
     /** Adds a rule or non-ground fact (FOL form) at the end of the program. */
-    void addClause(Term clause) {
+    private void addClause(Term clause) {
         Struct s = (Struct) PrologTerms.toProlog(clause, new HashMap<>());
         prolog.getTheoryManager().assertZ(s, true, null, false);
     }
 
     /**
-     * Solves a query (canonical FOL) and converts the solutions: {@code keys.get(i)} is bound to
-     * the value of the query variable {@code vars.get(i)}; unbound variables are left out.
+     * Solves a query (canonical FOL) within {@code limits}: {@code keys.get(i)} is bound to the
+     * value of the query variable {@code vars.get(i)}; unbound variables are left out.
      *
-     * @param max stop after this many solutions (1 for holds)
-     * @param limit more solutions than this is an error (an endless stream, e.g. {@code repeat})
+     * @param max      stop after this many solutions (1 for holds)
+     * @param deadline {@link System#nanoTime()} by which the query must be done
+     * @throws BeliefException when a bound is exceeded, a withheld builtin is called, or Prolog
+     *     raises an error the query does not catch
      */
-    List<Map<Variable, Symbol>> solve(Term query, List<Variable> keys, List<Variable> vars, int max, int limit) {
+    List<Map<Variable, Symbol>> solve(Term query, List<Variable> keys, List<Variable> vars, int max,
+            PrologLimits limits, long deadline) {
         Map<Variable, Var> pv = new HashMap<>();
         alice.tuprolog.Term goal = PrologTerms.toProlog(query, pv);
-        String[] names = new String[vars.size()];
-        for (int i = 0; i < names.length; i++) {
-            Var v = pv.get(vars.get(i));
-            names[i] = v == null ? null : v.getName();
+        Var[] template = new Var[vars.size()];
+        for (int i = 0; i < template.length; i++) {
+            template[i] = pv.get(vars.get(i));
         }
-        List<Map<Variable, Symbol>> out = new ArrayList<>();
-        lastError = null;
+        QueryRun run = new QueryRun(query, goal, keys, template, max, limits, deadline);
+        SolveInfo info;
+        prolog.begin(run);
         try {
-            SolveInfo info = prolog.solve(goal);
-            while (true) {
-                if (info.isHalted()) {
-                    throw new BeliefException("Prolog error in query " + query
-                            + (lastError == null ? "" : ": " + lastError));
-                }
-                if (!info.isSuccess()) {
-                    break;
-                }
-                Map<Variable, Symbol> m = new HashMap<>(keys.size() * 2);
-                Map<Var, Variable> back = new IdentityHashMap<>();
-                for (int i = 0; i < names.length; i++) {
-                    if (names[i] == null) {
-                        continue;
-                    }
-                    alice.tuprolog.Term value = info.getVarValue(names[i]);
-                    if (value != null && !(value.getTerm() instanceof Var)) {
-                        m.put(keys.get(i), PrologTerms.fromProlog(value, back));
-                    }
-                }
-                out.add(m);
-                if (out.size() >= max || !prolog.hasOpenAlternatives()) {
-                    break;
-                }
-                if (out.size() >= limit) {
-                    throw new BeliefException("query " + query + " has more than " + limit + " solutions");
-                }
-                info = prolog.solveNext();
-            }
-        } catch (NoSolutionException | NoMoreSolutionException e) {
-            // no (more) solutions: what has been collected is the answer
+            info = prolog.solve(new Struct(QueryLibrary.TOP));
         } finally {
+            prolog.end();
             prolog.solveEnd();
         }
-        return out;
+        if (run.isStopped() || run.inferences() > TIDY_AFTER) {
+            tidy();
+        }
+        return run.result(info.isHalted());
+    }
+
+    /** A trivial query, so that the engine lets go of what the last one built. */
+    private void tidy() {
+        prolog.solve(new Struct("true"));
+        prolog.solveEnd();
+    }
+
+    /** What this engine holds. */
+    EngineInfo info() {
+        return PrologSandbox.describe(prolog);
     }
 }

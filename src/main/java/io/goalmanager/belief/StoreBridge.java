@@ -17,7 +17,9 @@ import java.util.List;
  * the list, walked by {@code '$gm_in'/2} for backtracking.)
  *
  * <p>Public only because tuProlog calls primitives by reflection; not part of the project's API.
- * One instance per engine, bound to one belief's store.
+ * One instance per engine; before each query the engine points it at a snapshot of its belief's
+ * store, so that the query reads facts without holding the belief's lock and writers never wait
+ * for a query.
  */
 public final class StoreBridge extends Library {
     private static final long serialVersionUID = 1L;
@@ -27,10 +29,16 @@ public final class StoreBridge extends Library {
     /** The list walker the bridge clauses use instead of member/2. */
     static final String MEMBER = "$gm_in";
 
-    private final transient FactStore store;
+    /** The facts of the running query: a copy-on-write snapshot of the belief's store. */
+    private transient FactStore store;
 
-    StoreBridge(FactStore store) {
-        this.store = store;
+    StoreBridge() {
+        this.store = new FactStore();
+    }
+
+    /** The facts the next query sees (set by the engine's thread before each query). */
+    void setStore(FactStore facts) {
+        this.store = facts;
     }
 
     /**
@@ -46,7 +54,7 @@ public final class StoreBridge extends Library {
 
     /**
      * {@code '$gm_facts'(Goal, List)}: the store facts that are instances of {@code Goal}, in store
-     * order. Runs inside a Prolog query, on the thread that holds the belief's lock.
+     * order. Runs inside a Prolog query, on the query's thread, reading the query's snapshot.
      *
      * @param goal the goal pattern (a callable term)
      * @param list unified with the list of matching facts

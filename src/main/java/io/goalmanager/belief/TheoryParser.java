@@ -19,8 +19,8 @@ import java.util.List;
  */
 final class TheoryParser {
 
-    /** A directive to run once the theory is loaded, with the line it came from. */
-    record Directive(Term goal, int line) {
+    /** A directive to run once the theory is read, with the position of its {@code :-}. */
+    record Directive(Term goal, int line, int column) {
     }
 
     /** An operator declaration {@code :- op(Priority, Type, Name)}. */
@@ -33,6 +33,21 @@ final class TheoryParser {
         final List<Term> clauses = new ArrayList<>();
         final List<OpDecl> ops = new ArrayList<>();
         final List<Directive> directives = new ArrayList<>();
+
+        /** True when the text has facts or clauses for {@code f}. */
+        boolean defines(Functor f) {
+            for (Term t : facts) {
+                if (Functor.of(t).equals(f)) {
+                    return true;
+                }
+            }
+            for (Term c : clauses) {
+                if (Functor.of(RuleBase.head(c)).equals(f)) {
+                    return true;
+                }
+            }
+            return false;
+        }
     }
 
     private TheoryParser() {
@@ -47,6 +62,8 @@ final class TheoryParser {
     static Parsed parse(String text, String source, OperatorManager ops) {
         Parsed out = new Parsed();
         Parser parser = new Parser(ops, text);
+        int end = 0;
+        int[] lines = lineStarts(text);
         while (true) {
             alice.tuprolog.Term t;
             try {
@@ -60,22 +77,67 @@ final class TheoryParser {
             if (t == null) {
                 return out;
             }
-            int line = parser.getCurrentLine();
+            int[] at = start(text, end, lines);
+            end = parser.getCurrentOffset();
             try {
-                sort(t.getTerm(), out, ops, line);
+                sort(t.getTerm(), out, ops, at);
             } catch (IllegalArgumentException e) {
-                throw new BeliefException(source + ":" + line + ": " + e.getMessage(), e);
+                throw new BeliefException(source + ":" + at[0] + ":" + at[1] + ": " + e.getMessage(), e);
             }
         }
     }
 
-    private static void sort(alice.tuprolog.Term t, Parsed out, OperatorManager ops, int line) {
+    /** Line and column (from 1) of the first character of a term at or after {@code from}: past blanks and comments. */
+    static int[] start(String text, int from, int[] lineStarts) {
+        int i = from;
+        int n = text.length();
+        while (i < n) {
+            char c = text.charAt(i);
+            if (Character.isWhitespace(c)) {
+                i++;
+            } else if (c == '%') {
+                while (i < n && text.charAt(i) != '\n') {
+                    i++;
+                }
+            } else if (c == '/' && i + 1 < n && text.charAt(i + 1) == '*') {
+                int close = text.indexOf("*/", i + 2);
+                i = close < 0 ? n : close + 2;
+            } else {
+                break;
+            }
+        }
+        int line = java.util.Arrays.binarySearch(lineStarts, i);
+        if (line < 0) {
+            line = -line - 2; // the line whose start is the last one before i
+        }
+        return new int[] {line + 1, i - lineStarts[line] + 1};
+    }
+
+    /** The offset at which each line starts. */
+    private static int[] lineStarts(String text) {
+        int count = 1;
+        for (int k = 0; k < text.length(); k++) {
+            if (text.charAt(k) == '\n') {
+                count++;
+            }
+        }
+        int[] out = new int[count];
+        int j = 1;
+        for (int k = 0; k < text.length(); k++) {
+            if (text.charAt(k) == '\n') {
+                out[j++] = k + 1;
+            }
+        }
+        return out;
+    }
+
+    private static void sort(alice.tuprolog.Term t, Parsed out, OperatorManager ops, int[] at) {
         if (!(t instanceof Struct)) {
             throw new IllegalArgumentException("not a clause: " + t);
         }
         Struct s = (Struct) t;
         if ((s.getName().equals(":-") || s.getName().equals("?-")) && s.getArity() == 1) {
-            directive(s.getArg(0).getTerm(), out, ops, line);
+            directive(s.getArg(0).getTerm(), out, ops, at);
             return;
         }
         if (s.getName().equals("-->") && s.getArity() == 2) {
@@ -114,7 +176,7 @@ final class TheoryParser {
         }
     }
 
-    private static void directive(alice.tuprolog.Term goal, Parsed out, OperatorManager ops, int line) {
+    private static void directive(alice.tuprolog.Term goal, Parsed out, OperatorManager ops, int[] at) {
         if (!(goal instanceof Struct)) {
             throw new IllegalArgumentException("not a directive: " + goal);
         }
@@ -128,13 +190,13 @@ final class TheoryParser {
         } else if ((name.equals("assert") || name.equals("assertz") || name.equals("asserta")) && arity == 1
                 && g.getArg(0).getTerm() instanceof Struct) {
             // loading-time asserts are clauses of the theory: keep them where the belief can see them
-            sort(g.getArg(0).getTerm(), out, ops, line);
+            sort(g.getArg(0).getTerm(), out, ops, at);
         } else {
             alice.tuprolog.Term run = name.equals("initialization") && arity == 1 ? g.getArg(0).getTerm() : g;
             if (!(run instanceof Struct)) {
                 throw new IllegalArgumentException("not a goal: " + run);
             }
-            out.directives.add(new Directive(PrologTerms.fromPrologTop(run), line));
+            out.directives.add(new Directive(PrologTerms.fromPrologTop(run), at[0], at[1]));
         }
     }
 
