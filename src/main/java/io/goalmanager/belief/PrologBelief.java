@@ -387,10 +387,11 @@ public class PrologBelief implements Belief {
         } catch (RuntimeException e) {
             throw new BeliefException("query " + q + ": " + e, e);
         } finally {
-            if (healthy) {
+            if (healthy && !engine.isSpent()) {
                 engines.release(engine);
             } else {
-                // the engine's state is unknown after a Java error inside tuProlog: start afresh
+                // a Java error inside tuProlog leaves the engine's state unknown, a stopped query
+                // leaves its bindings behind: start afresh
                 engines.discard();
             }
         }

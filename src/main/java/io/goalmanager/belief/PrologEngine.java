@@ -37,6 +37,8 @@ final class PrologEngine {
     private int loaded;
     /** The store functor generation last bridged. */
     private long functorGeneration = -1;
+    /** True once a query was stopped: the engine is not used again (see {@link #isSpent()}). */
+    private boolean spent;
 
     PrologEngine() {
         try {
@@ -132,10 +134,21 @@ final class PrologEngine {
             prolog.end();
             prolog.solveEnd();
         }
-        if (run.isStopped() || run.inferences() > TIDY_AFTER) {
+        if (run.isStopped()) {
+            spent = true;
+        } else if (run.inferences() > TIDY_AFTER) {
             tidy();
         }
         return run.result(info.isHalted());
+    }
+
+    /**
+     * True after a query was stopped at a bound. tuProlog leaves a stopped query's bindings in
+     * the clause copies it was using (it undoes them only by backtracking), where they would keep
+     * what the query built alive; such an engine is dropped and a fresh one made on demand.
+     */
+    boolean isSpent() {
+        return spent;
     }
 
     /** A trivial query, so that the engine lets go of what the last one built. */

@@ -8,9 +8,11 @@ package io.goalmanager.belief;
  *
  * <ul>
  *   <li>{@code timeoutMillis}: wall-clock time of one query, waiting for a free engine included.</li>
- *   <li>{@code maxInferences}: goals one query may call (each call of a predicate or builtin,
- *       backtracking into it included). This bounds the work and, since each call keeps at most
- *       a few hundred bytes alive, the memory of a runaway query.</li>
+ *   <li>{@code maxInferences}: the work of one query: each goal evaluated (a call, or a retry on
+ *       backtracking) counts one, and a builtin counts the size of its compound arguments too
+ *       ({@code copy_term/2} of a term of 50,000 nodes counts 50,000), since it copies or walks
+ *       them in one step. This bounds time independently of the machine's load, and memory: a
+ *       runaway query keeps at most some tens of bytes alive per unit.</li>
  *   <li>{@code maxSolutions}: solutions one query may have; more is an error (an endless stream
  *       such as {@code repeat}).</li>
  *   <li>{@code maxTermSize}: nodes (atoms, numbers, variables, compound terms, counted as a tree:
@@ -32,11 +34,12 @@ public record PrologLimits(long timeoutMillis, long maxInferences, int maxSoluti
         int maxAtomLength, int engines) {
 
     /**
-     * The defaults: 2 s, 5,000,000 inferences, 100,000 solutions, terms of 1,000,000 nodes, atoms of
-     * 1,000,000 characters, 4 engines. A runaway query then keeps well under 200 MB alive while
-     * it runs and none once stopped.
+     * The defaults: 2 s, 2,000,000 inferences, 100,000 solutions, terms of 1,000,000 nodes, atoms
+     * of 1,000,000 characters, 4 engines. A runaway query then keeps about 100 MB alive at most
+     * while it runs (measured: 51 MB at 1,000,000 inferences of {@code length(L, 100000000)}) and
+     * nothing once stopped.
      */
-    public static final PrologLimits DEFAULT = new PrologLimits(2_000, 5_000_000, 100_000, 1_000_000, 1_000_000, 4);
+    public static final PrologLimits DEFAULT = new PrologLimits(2_000, 2_000_000, 100_000, 1_000_000, 1_000_000, 4);
 
     /** Checks that every bound is positive. */
     public PrologLimits {

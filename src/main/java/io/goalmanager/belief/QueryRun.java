@@ -91,7 +91,11 @@ final class QueryRun {
     /**
      * A goal is about to be evaluated: refuses arguments whose tree is larger than the bound
      * (tuProlog walks an argument whole when it binds it, and shared subterms make the walk
-     * exponential in the term's size in memory). True when the query must stop now.
+     * exponential in the term's size in memory). A builtin (copy_term/2, atom_chars/2, findall's
+     * copies, ...) does work and allocates in proportion to its arguments in one step, which no
+     * other bound can interrupt: their size is charged to the inference budget, so that the
+     * terms one query can copy are bounded in total, not only one by one. True when the query
+     * must stop now.
      */
     boolean checkGoal(Struct g) {
         int n = g.getArity();
@@ -100,10 +104,20 @@ final class QueryRun {
         }
         // accumulators the libraries pass on at every step: checked where they are made, not each time
         int skip = (n == 2 && (g.getName().equals("$append") || g.getName().equals(StoreBridge.MEMBER))) ? 1 : -1;
+        boolean charge = g.isPrimitive();
         for (int i = 0; i < n; i++) {
-            if (i != skip && !fits(g.getArg(i))) {
+            if (i == skip) {
+                continue;
+            }
+            if (!fits(g.getArg(i))) {
                 return stop("called " + g.getName() + "/" + n + " with an argument " + tooBig);
             }
+            if (charge) {
+                inferences += limits.maxTermSize() - left - 1;
+            }
+        }
+        if (charge && inferences > limits.maxInferences()) {
+            return stop("exceeded " + limits.maxInferences() + " inferences");
         }
         return false;
     }
@@ -132,8 +146,15 @@ final class QueryRun {
                 return true;
             }
             Struct s = (Struct) t;
-            if (s.getName().length() > limits.maxAtomLength()) {
+            int chars = s.getName().length();
+            if (chars > limits.maxAtomLength()) {
                 tooBig = "holding an atom of more than " + limits.maxAtomLength() + " characters";
+                return false;
+            }
+            // a long name weighs like the list of characters a builtin may make of it
+            left -= chars >> 4;
+            if (left < 0) {
+                tooBig = "of more than " + limits.maxTermSize() + " nodes";
                 return false;
             }
             int n = s.getArity();

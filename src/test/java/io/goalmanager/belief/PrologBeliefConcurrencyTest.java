@@ -10,11 +10,15 @@ import java.util.ArrayList;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
+import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
 import java.util.concurrent.TimeUnit;
+
+import io.goalmanager.state.ChangeCause;
+import io.goalmanager.state.StateMachine;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
@@ -89,5 +93,59 @@ class PrologBeliefConcurrencyTest {
             assertThat(belief.holds(Predicate.parse("has(t" + t + ")"))).isTrue();
         }
         belief.close();
+    }
+
+    /**
+     * A query that never ends by itself holds one engine and nothing else: writes (through the
+     * state machine, as effects are applied) complete at once, store queries and another Prolog
+     * query answer meanwhile and see the writes, and the endless query gets its own clear error
+     * at its bound.
+     */
+    @Test
+    @Timeout(value = 90, unit = TimeUnit.SECONDS)
+    void anEndlessQueryHoldsUpNoWriteAndNoOtherQuery() throws Exception {
+        PrologBelief belief = new PrologBelief(PrologLimits.DEFAULT.withTimeoutMillis(10_000)
+                .withMaxInferences(Long.MAX_VALUE));
+        StateMachine state = new StateMachine(belief);
+        belief.loadTheory("near(X) :- at(X, kitchen).", "rules.pl");
+        state.assertFact("at(mug,kitchen)");
+        assertThat(state.holds("near(mug)")).isTrue(); // one engine now, idle
+        assertThat(belief.engineInfo()).hasSize(1);
+        ExecutorService runner = Executors.newSingleThreadExecutor(r -> new Thread(r, "endless-query"));
+        CompletableFuture<Throwable> endless = CompletableFuture.supplyAsync(() -> {
+            try {
+                belief.query(Predicate.parse("forall(repeat, true)"));
+                return null;
+            } catch (Throwable t) {
+                return t;
+            }
+        }, runner);
+        // it is running once it has taken the idle engine
+        long waitUntil = System.nanoTime() + TimeUnit.SECONDS.toNanos(30);
+        while (!belief.engineInfo().isEmpty() && System.nanoTime() < waitUntil) {
+            Thread.sleep(5);
+        }
+        assertThat(belief.engineInfo()).as("the endless query holds the engine").isEmpty();
+        assertThat(endless).isNotDone();
+
+        long t0 = System.nanoTime();
+        assertThat(state.applyEffect(Predicate.parse("at(cup,kitchen)"), ChangeCause.EXTERNAL)).isTrue();
+        assertThat(state.applyEffect(Predicate.parse("not(at(mug,kitchen))"), ChangeCause.EXTERNAL)).isTrue();
+        assertThat(state.holds("at(cup,kitchen)")).isTrue();
+        long writesMs = (System.nanoTime() - t0) / 1_000_000;
+        assertThat(writesMs).as("writes and a store query next to the endless query, ms").isLessThan(3_000);
+        // a second engine answers a rule query, with the facts as they are now
+        long t1 = System.nanoTime();
+        assertThat(state.holds("near(cup)")).isTrue();
+        assertThat(state.holds("near(mug)")).isFalse();
+        long otherMs = (System.nanoTime() - t1) / 1_000_000;
+        assertThat(otherMs).as("another Prolog query next to the endless one, ms").isLessThan(6_000);
+        assertThat(endless).as("still running: the others did not wait for it").isNotDone();
+
+        Throwable t = endless.get(60, TimeUnit.SECONDS);
+        assertThat(t).isInstanceOf(BeliefException.class).hasMessage("query forall(repeat,true) exceeded 10000 ms");
+        runner.shutdown();
+        assertThat(state.holds("near(cup)")).isTrue();
+        state.close();
     }
 }
