@@ -271,7 +271,7 @@ public class PrologBelief implements Belief {
 
     /** Runs one directive of a theory being loaded (on the trial copy). */
     private void check(TheoryParser.Directive d, String source, TheoryParser.Parsed parsed) {
-        String where = source + ":" + d.line() + ":" + d.column() + ": directive " + d.goal();
+        String where = source + ":" + d.line() + ":" + d.column() + ": directive " + d.text();
         boolean ok;
         try {
             ok = holds(d.goal());

@@ -19,8 +19,8 @@ import java.util.List;
  */
 final class TheoryParser {
 
-    /** A directive to run once the theory is read, with the position of its {@code :-}. */
-    record Directive(Term goal, int line, int column) {
+    /** A directive to run once the theory is read: the goal, as written, and the position of its {@code :-}. */
+    record Directive(Term goal, String text, int line, int column) {
     }
 
     /** An operator declaration {@code :- op(Priority, Type, Name)}. */
@@ -196,7 +196,7 @@ final class TheoryParser {
             if (!(run instanceof Struct)) {
                 throw new IllegalArgumentException("not a goal: " + run);
             }
-            out.directives.add(new Directive(PrologTerms.fromPrologTop(run), at[0], at[1]));
+            out.directives.add(new Directive(PrologTerms.fromPrologTop(run), run.toString(), at[0], at[1]));
         }
     }
 

@@ -1,6 +1,7 @@
 package io.goalmanager.goal;
 
 import io.goalmanager.asl.ast.Role;
+import io.goalmanager.belief.BeliefException;
 import io.goalmanager.db.ActionDatabase;
 import io.goalmanager.db.ActionEntry;
 import io.goalmanager.execution.ActionContext;
@@ -90,7 +91,7 @@ public final class GoalResolver implements GoalSolver {
         if (state != null) {
             Symbol who = goal.get(0).isVariable() ? actor : goal.get(0);
             if (goal.getName().equals("obs")) {
-                if (!interp.goalHolds(ctx, state)) {
+                if (!holds(interp, ctx, state)) {
                     throw new ActionFailure(ActionStatus.FAIL_POSTCONDITIONS, new Predicate("not", state));
                 }
                 return;
@@ -112,7 +113,7 @@ public final class GoalResolver implements GoalSolver {
         if (bad != null && !goal.isNegation()) {
             throw new ActionFailure(ActionStatus.FAIL_FORBIDDEN, new Predicate("forbidden", bad));
         }
-        if (interp.goalHolds(ctx, goal)) {
+        if (holds(interp, ctx, goal)) {
             return;
         }
         List<ActionDatabase.Candidate> candidates = db.candidatesFor(goal);
@@ -183,8 +184,22 @@ public final class GoalResolver implements GoalSolver {
                     new Predicate("selected", new Predicate("actionFor", goal))));
         }
         interp.runAction(ctx, chosen.entry(), permissibleArgs.get(i), permissibleActors.get(i));
-        if (!interp.goalHolds(ctx, goal)) {
+        if (!holds(interp, ctx, goal)) {
             throw new ActionFailure(ActionStatus.FAIL_POSTCONDITIONS, new Predicate("not", goal));
+        }
+    }
+
+    /**
+     * Whether a state goal holds now. A check the belief refuses (a goal such as {@code halt} or
+     * {@code load_library(...)}, a query past its bounds) fails this goal with the belief's
+     * message, like an exception in a primitive; it is bad input, not an internal error.
+     */
+    private static boolean holds(ActionInterpreter interp, ActionContext ctx, Predicate goal) {
+        try {
+            return interp.goalHolds(ctx, goal);
+        } catch (BeliefException e) {
+            throw new ActionFailure(ActionStatus.FAIL, new Predicate("exception",
+                    new Symbol(BeliefException.class.getName()), new Symbol(String.valueOf(e.getMessage()))));
         }
     }
 
