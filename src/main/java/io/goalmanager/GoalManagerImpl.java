@@ -3,6 +3,8 @@ package io.goalmanager;
 import io.goalmanager.asl.AslLoader;
 import io.goalmanager.asl.LoadResult;
 import io.goalmanager.asl.ast.ActionDefinition;
+import io.goalmanager.belief.PrologBelief;
+import io.goalmanager.belief.PrologLimits;
 import io.goalmanager.cli.Options;
 import io.goalmanager.db.ActionDatabase;
 import io.goalmanager.db.ActionEntry;
@@ -62,7 +64,7 @@ public final class GoalManagerImpl implements GoalManager {
 
     private GoalManagerImpl(Builder b) {
         this.agentName = b.agentName;
-        this.state = new StateMachine();
+        this.state = new StateMachine(new PrologBelief(b.beliefLimits));
         ClassLoader cl = b.classLoader != null ? b.classLoader : Thread.currentThread().getContextClassLoader();
         if (cl == null) {
             cl = GoalManagerImpl.class.getClassLoader();
@@ -347,8 +349,21 @@ public final class GoalManagerImpl implements GoalManager {
         private boolean failOnScriptErrors = true;
         private int goalRetention = BasicGoalManager.DEFAULT_RETENTION;
         private PlannerSettings planner = PlannerSettings.defaults();
+        private PrologLimits beliefLimits = PrologLimits.DEFAULT;
 
         private Builder() {
+        }
+
+        /**
+         * The bounds of the belief's Prolog queries, rule evaluations and directives (time,
+         * inferences, solutions, term sizes, engines); {@link PrologLimits#DEFAULT} unless set.
+         */
+        public Builder beliefLimits(PrologLimits limits) {
+            if (limits == null) {
+                throw new IllegalArgumentException("beliefLimits is null");
+            }
+            this.beliefLimits = limits;
+            return this;
         }
 
         /** The default actor (seed: {@code -agentname}, default {@code self}). */

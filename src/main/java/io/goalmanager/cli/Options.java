@@ -1,6 +1,7 @@
 package io.goalmanager.cli;
 
 import io.goalmanager.GoalManagerImpl;
+import io.goalmanager.belief.PrologLimits;
 import io.goalmanager.planner.PlannerSettings;
 import io.goalmanager.selector.ActionSelector;
 import picocli.CommandLine;
@@ -43,7 +44,8 @@ public final class Options {
 
     @Option(names = {"-beliefargs", "--beliefargs"}, paramLabel = "ARGS",
             description = "Arguments for the embedded belief, one string: '-k FILE.pl' (or '-init FILE.pl') loads"
-                    + " a Prolog file, repeatable inside the string, like -beliefinit.")
+                    + " a Prolog file, repeatable inside the string, like -beliefinit; '-timeout MS', '-inferences N',"
+                    + " '-solutions N', '-engines N' set the bounds of its Prolog queries (docs/belief.md).")
     String beliefArgs;
 
     @Option(names = {"-beliefcomponent", "--beliefcomponent"}, paramLabel = "NAME",
@@ -197,6 +199,7 @@ public final class Options {
         for (Path p : beliefArgFiles()) {
             b.beliefInit(p);
         }
+        b.beliefLimits(beliefLimits());
         for (Path p : dbFiles) {
             b.dbFile(p);
         }
@@ -243,27 +246,69 @@ public final class Options {
 
     /**
      * Files named with {@code -k FILE} (or {@code -init FILE}) inside {@code -beliefargs}: the seed's
-     * "arguments for the belief", which in one process can only mean what to load into it. Anything
-     * else is a usage error rather than silently dropped.
+     * "arguments for the belief", which in one process can only mean what to load into it (and
+     * the bounds of its Prolog, below). Anything else is a usage error rather than silently dropped.
      */
     List<Path> beliefArgFiles() {
         List<Path> out = new ArrayList<>();
+        parseBeliefArgs(out);
+        return out;
+    }
+
+    /**
+     * The bounds of the belief's Prolog queries: the defaults, changed by {@code -timeout MS},
+     * {@code -inferences N}, {@code -solutions N} and {@code -engines N} inside {@code -beliefargs}.
+     */
+    PrologLimits beliefLimits() {
+        return parseBeliefArgs(new ArrayList<>());
+    }
+
+    private PrologLimits parseBeliefArgs(List<Path> files) {
+        PrologLimits limits = PrologLimits.DEFAULT;
         if (beliefArgs == null || beliefArgs.isBlank()) {
-            return out;
+            return limits;
         }
         String[] parts = beliefArgs.trim().split("\\s+");
         for (int i = 0; i < parts.length; i++) {
-            if (parts[i].equals("-k") || parts[i].equals("-init")) {
+            String a = parts[i];
+            if (a.equals("-k") || a.equals("-init")) {
                 if (i + 1 >= parts.length) {
-                    throw new UsageException("-beliefargs: " + parts[i] + " needs a file name (-k FILE.pl)");
+                    throw new UsageException("-beliefargs: " + a + " needs a file name (-k FILE.pl)");
                 }
-                out.add(Path.of(parts[++i]));
+                files.add(Path.of(parts[++i]));
+            } else if (a.equals("-timeout") || a.equals("-inferences") || a.equals("-solutions") || a.equals("-engines")) {
+                if (i + 1 >= parts.length) {
+                    throw new UsageException("-beliefargs: " + a + " needs a positive whole number");
+                }
+                long n;
+                try {
+                    n = Long.parseLong(parts[++i]);
+                } catch (NumberFormatException e) {
+                    n = 0;
+                }
+                if (n < 1 || (!a.equals("-timeout") && !a.equals("-inferences") && n > Integer.MAX_VALUE)) {
+                    throw new UsageException("-beliefargs: " + a + " needs a positive whole number, got '" + parts[i] + "'");
+                }
+                switch (a) {
+                    case "-timeout":
+                        limits = limits.withTimeoutMillis(n);
+                        break;
+                    case "-inferences":
+                        limits = limits.withMaxInferences(n);
+                        break;
+                    case "-solutions":
+                        limits = limits.withMaxSolutions((int) n);
+                        break;
+                    default:
+                        limits = limits.withEngines((int) n);
+                }
             } else {
-                throw new UsageException("-beliefargs: unknown belief argument " + parts[i]
-                        + " (the embedded belief takes -k FILE.pl or -init FILE.pl)");
+                throw new UsageException("-beliefargs: unknown belief argument " + a
+                        + " (the embedded belief takes -k FILE.pl, -init FILE.pl, -timeout MS, -inferences N,"
+                        + " -solutions N, -engines N)");
             }
         }
-        return out;
+        return limits;
     }
 
     private ActionSelector selectorInstance(ClassLoader cl) {

@@ -68,6 +68,19 @@ class CommandLineTest {
     }
 
     @Test
+    void beliefArgsSetTheBoundsOfItsPrologQueries() {
+        Options o = Options.parse("-beliefargs", "-k a.pl -timeout 500 -inferences 1000000 -solutions 50 -engines 2");
+        assertThat(o.beliefArgFiles()).containsExactly(Path.of("a.pl"));
+        assertThat(o.beliefLimits()).isEqualTo(io.goalmanager.belief.PrologLimits.DEFAULT.withTimeoutMillis(500)
+                .withMaxInferences(1_000_000).withMaxSolutions(50).withEngines(2));
+        assertThat(Options.parse().beliefLimits()).isEqualTo(io.goalmanager.belief.PrologLimits.DEFAULT);
+        assertThatThrownBy(() -> Options.parse("-beliefargs", "-timeout 0").beliefLimits())
+                .isInstanceOf(Options.UsageException.class).hasMessageContaining("-timeout needs a positive whole number, got '0'");
+        assertThatThrownBy(() -> Options.parse("-beliefargs", "-engines").beliefLimits())
+                .isInstanceOf(Options.UsageException.class).hasMessageContaining("-engines needs a positive whole number");
+    }
+
+    @Test
     void beliefArgsTheEmbeddedBeliefDoesNotKnowAreUsageErrors() {
         assertThatThrownBy(() -> Options.parse("-beliefargs", "-history 5").beliefArgFiles())
                 .isInstanceOf(Options.UsageException.class).hasMessageContaining("unknown belief argument -history");
