@@ -15,6 +15,7 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import java.util.concurrent.TimeUnit;
 import java.util.concurrent.locks.ReentrantReadWriteLock;
 
 /**
@@ -320,7 +321,6 @@ public class PrologBelief implements Belief {
     }
 
     private List<Map<Variable, Symbol>> ask(Term query, int max) {
-        long start = System.nanoTime();
         Term q = Terms.normalize(query);
         List<Variable> keys = Terms.queryVariables(query);
         lock.readLock().lock();
@@ -345,13 +345,13 @@ public class PrologBelief implements Belief {
         } finally {
             lock.readLock().unlock();
         }
-        return solveWithProlog(q, keys, max, start);
+        return solveWithProlog(q, keys, max);
     }
 
     /** Solves on an engine of the pool, against a snapshot: no lock of the belief is held meanwhile. */
-    private List<Map<Variable, Symbol>> solveWithProlog(Term q, List<Variable> keys, int max, long start) {
+    private List<Map<Variable, Symbol>> solveWithProlog(Term q, List<Variable> keys, int max) {
         PrologLimits lim = limits;
-        long deadline = start + lim.timeoutMillis() * 1_000_000L;
+        long deadline = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(lim.timeoutMillis());
         List<Variable> vars = new ArrayList<>(keys.size());
         for (Variable k : keys) {
             vars.add((Variable) k.untyped());
@@ -420,6 +420,10 @@ public class PrologBelief implements Belief {
 
     /** The store is about to change: queries after this one take a new snapshot. Caller holds the write lock. */
     private void retireSnapshot() {
+        // read without snapshotLock: readers set it under the read lock, which this writer excludes
+        if (snapshot == null) {
+            return;
+        }
         synchronized (snapshotLock) {
             if (snapshot != null) {
                 snapshot.retire();
