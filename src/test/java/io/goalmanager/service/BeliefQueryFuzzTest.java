@@ -98,7 +98,8 @@ class BeliefQueryFuzzTest {
             }
             if (http % 15 == 0) {
                 try {
-                    belief.loadTheory("fuzz(1).\n:- " + text + ".\n", "fuzz-" + http + ".pl");
+                    // through call/1: a directive written as assertz(...) is a clause of the file, by design
+                    belief.loadTheory("fuzz(1).\n:- call(" + text + ").\n", "fuzz-" + http + ".pl");
                 } catch (BeliefException expected) {
                     // a refused or failing directive loads nothing
                 }
@@ -123,6 +124,7 @@ class BeliefQueryFuzzTest {
         HttpResponse<String> secret = f.get("/beliefs?query=" + URLEncoder.encode("clause(secret(X), B)", StandardCharsets.UTF_8));
         assertThat(secret.statusCode()).isEqualTo(200);
         assertThat(secret.body()).isEqualTo("[]");
+        assertThat(belief.facts()).noneMatch(t -> t.getName().equals("secret"));
         assertThat(belief.rules()).hasSize(1);
         assertThat(belief.holds(Predicate.parse("current_prolog_flag(occursCheck, on)"))).isTrue();
         // and the service answers as before
