@@ -82,6 +82,13 @@ class PrologLimitsTest {
         assertThat(belief.holds(p("','(double(x, 10, R), atom_length(R, 1024))"))).isTrue();
         assertThatThrownBy(() -> belief.query(p("double(x, 40, R)"))).isInstanceOf(BeliefException.class)
                 .hasMessageContaining("an atom of more than 100000 characters");
+        // atom_concat/3 is written in Prolog (lists of characters): its doubling runs into the inference bound
+        belief.setLimits(belief.getLimits().withMaxInferences(200_000).withTimeoutMillis(100_000));
+        belief.loadTheory("grow(A, 0, A) :- !.\n"
+                + "grow(A, N, R) :- atom_concat(A, A, B), M is N - 1, grow(B, M, R).\n", "concat.pl");
+        assertThat(belief.holds(p("','(grow(x, 4, R), atom_length(R, 16))"))).isTrue();
+        assertThatThrownBy(() -> belief.query(p("','(grow(x, 40, R), atom_length(R, N))"))).isInstanceOf(BeliefException.class)
+                .hasMessageContaining("exceeded 200000 inferences");
     }
 
     /**

@@ -179,7 +179,10 @@ class PrologSandboxTest {
         // the library predicates that would have called one refuse through it
         assertThatThrownBy(() -> belief.query(p("retract(p(1))"))).isInstanceOf(BeliefException.class)
                 .hasMessageContaining("is not available");
-        // a caught refusal is just a caught error
+        // clause/2 hands out a library clause's body, which refuses when called
+        assertThatThrownBy(() -> belief.query(p("','(clause(assert(Q), B), ','('='(Q, secret(1)), call(B)))")))
+                .isInstanceOf(BeliefException.class).hasMessageContaining("assertz/1 is not available");
+                // a caught refusal is just a caught error
         assertThat(belief.query(p("catch(halt, E, true)"))).hasSize(1);
         // the OO library's predicates do not exist at all
         assertThat(belief.query(p("java_object('java.io.File', '.'(x, '[]'), F)"))).isEmpty();
