@@ -129,7 +129,7 @@ final class PrologEngine {
         SolveInfo info;
         prolog.begin(run);
         try {
-            info = prolog.solve(new Struct(QueryLibrary.TOP));
+            info = prolog.solve(new Struct(QueryLibrary.RUN));
         } finally {
             prolog.end();
             prolog.solveEnd();

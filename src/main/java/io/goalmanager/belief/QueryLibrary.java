@@ -7,9 +7,9 @@ import alice.tuprolog.Struct;
 
 /**
  * How a belief query runs inside tuProlog: the engine is asked the variable-free goal
- * {@code '$gm_top'}, whose clause calls {@code '$gm_run'}; that primitive pushes the caller's goal
- * followed by {@code '$gm_answer'}, which reads each solution's bindings into Java (within the
- * query's size bounds) and fails to ask for the next one, or succeeds once enough are read.
+ * {@code '$gm_run'}; that primitive pushes the caller's goal followed by {@code '$gm_answer'},
+ * which reads each solution's bindings into Java (within the query's size bounds) and fails to
+ * ask for the next one, or succeeds once enough are read.
  *
  * <p>Why not solve the goal directly: when tuProlog ends a query it copies the whole goal with its
  * bindings (on failure and on a forced stop too), and a binding built to share subterms
@@ -21,8 +21,7 @@ import alice.tuprolog.Struct;
 public final class QueryLibrary extends Library {
     private static final long serialVersionUID = 1L;
 
-    /** The goal a query is solved through. */
-    static final String TOP = "$gm_top";
+    /** The goal a query is solved as. */
     static final String RUN = "$gm_run";
     static final String ANSWER = "$gm_answer";
 
@@ -33,11 +32,6 @@ public final class QueryLibrary extends Library {
     QueryLibrary(BoundedProlog prolog) {
         this.prolog = prolog;
         this.caller = new BuiltIn(prolog);
-    }
-
-    @Override
-    public String getTheory() {
-        return "'" + TOP + "' :- '" + RUN + "'.\n";
     }
 
     /**

@@ -207,6 +207,9 @@ class PrologSandboxTest {
         assertThat(belief.query(p("count(N)"))).containsExactly(java.util.Map.of(new io.goalmanager.fol.Variable("N"),
                 new io.goalmanager.fol.Symbol("2")));
         assertThat(belief.holds(p("first(a)"))).isTrue();
+        // a cut in a query cuts the query's own alternatives, as at a Prolog top level
+        assertThat(belief.query(p("','(item(X), '!')"))).hasSize(1);
+        assertThat(belief.query(p("','(item(X), true)"))).hasSize(2);
         assertThat(belief.holds(p("none(c)"))).isTrue();
         assertThat(belief.query(p("sorted(S)")).get(0).toString()).contains("\".\"(a,\".\"(b,\"[]\"))");
         assertThat(belief.holds(p("sum(7)"))).isTrue();
