@@ -49,7 +49,7 @@ class EditorLaunchTest {
         Path good = dir.resolve("good.asl");
         Path bad = dir.resolve("bad.asl");
         Files.writeString(good, "() = hello() {\n    op:log(\"info\", \"hello\");\n}\n");
-        Files.writeString(bad, "() = broken() {\n    op:log(\"info\", \"x\")\n}\n");
+        Files.writeString(bad, "() = broken() {\n    op:log(\"info\", \"x\"\n}\n");
         ByteArrayOutputStream errBytes = new ByteArrayOutputStream();
         PrintStream err = new PrintStream(errBytes, true, StandardCharsets.UTF_8);
         CompletableFuture<Integer> run = CompletableFuture.supplyAsync(() -> Main.run(

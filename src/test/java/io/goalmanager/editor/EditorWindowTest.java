@@ -94,7 +94,8 @@ class EditorWindowTest {
     void loadAFileEditItSeeTheErrorFixItSaveAndReadItBack() throws Exception {
         Path root = dir.resolve("robot");
         Path file = root.resolve("gestures.asl");
-        String original = "// Gestures.\n() = wave(Symbol ?who) {\n    op:log(\"info\", \"waving at ?who\");\n}\n";
+        String original = "// Gestures.\n() = wave(Symbol ?who) {\n    op:log(\"info\", \"waving at ?who\");\n"
+                + "    op:log(\"info\", \"waved\");\n}\n";
         Files.writeString(file, original);
         edt(() -> {
             window.files().refresh();
@@ -111,8 +112,8 @@ class EditorWindowTest {
         ScriptTab tab = edt(() -> window.editor().current());
         await("the file checks clean", () -> tab.problems().isEmpty());
 
-        // delete the ';' of line 3 with the keyboard
-        int semicolon = original.indexOf(");\n}") + 1;
+        // delete the ';' of line 3 with the keyboard (not one right before a '}': that one is repaired)
+        int semicolon = original.indexOf("?who\");") + 6;
         clickInto(tab.textArea());
         edt(() -> {
             tab.textArea().setCaretPosition(semicolon + 1);
@@ -148,7 +149,7 @@ class EditorWindowTest {
         String saved = Files.readString(file);
         assertThat(saved).isEqualTo(edt(tab::text)).startsWith("// Gestures.\n").contains("\"done\");\n}");
         ScriptEntry wave = (ScriptEntry) gm.getActionDatabase().getEntries("wave").get(0);
-        assertThat(wave.getDefinition().body().statements()).hasSize(2);
+        assertThat(wave.getDefinition().body().statements()).hasSize(3);
         assertThat(edt(window::statusText)).contains("1 action loaded");
     }
 
