@@ -74,7 +74,8 @@ public final class GoalManagerImpl implements GoalManager {
         for (Predicate p : b.badStates) {
             constraints.forbidState(p);
         }
-        this.env = new ExecutionEnvironment("gm-" + agentName, db, ops, state, constraints, agentName, cl, b.maxDepth);
+        this.env = new ExecutionEnvironment("gm-" + agentName, db, ops, state, constraints, agentName, cl, b.maxDepth,
+                b.goalThreads);
         ActionSelector selector = b.selector != null ? b.selector : new UtilitarianActionSelector();
         GoalResolver resolver = new GoalResolver(db, constraints, selector);
         this.goals = new BasicGoalManager(env, resolver);
@@ -344,6 +345,7 @@ public final class GoalManagerImpl implements GoalManager {
         private ActionSelector selector;
         private ClassLoader classLoader;
         private int maxDepth = ExecutionEnvironment.DEFAULT_MAX_DEPTH;
+        private int goalThreads = ExecutionEnvironment.DEFAULT_GOAL_THREADS;
         private boolean failOnScriptErrors = true;
         private int goalRetention = BasicGoalManager.DEFAULT_RETENTION;
         private PlannerSettings planner = PlannerSettings.defaults();
@@ -399,6 +401,19 @@ public final class GoalManagerImpl implements GoalManager {
         /** Limit of nested action calls (default 1000). */
         public Builder maxDepth(int depth) {
             this.maxDepth = depth;
+            return this;
+        }
+
+        /**
+         * The most threads goals and async blocks run on at once (default 20,000): running, blocked
+         * and compute-bound ones together. Beyond it, new goals stay {@code PENDING} until a thread is
+         * free. See {@code docs/goals.md}, "Goals that compute".
+         */
+        public Builder goalThreads(int max) {
+            if (max < 1) {
+                throw new IllegalArgumentException("goalThreads must be at least 1: " + max);
+            }
+            this.goalThreads = max;
             return this;
         }
 

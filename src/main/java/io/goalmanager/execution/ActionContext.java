@@ -122,6 +122,10 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
             return;
         }
         int epoch = interp.epoch;
+        GoalThreads threads = interp.env.executor;
+        if (threads.turnRequested()) {
+            awaitTurn(threads, epoch);
+        }
         if (interp.cancelRequested) {
             throw new CancelSignal();
         }
@@ -148,6 +152,28 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
             }
         }
         seenEpoch = epoch;
+    }
+
+    /**
+     * A compute-bound goal's turn is over: waits for the next one. A cancel or a timeout interrupts
+     * the wait (the thread is registered like a blocking step); a signal that came before the thread
+     * was registered skips it, and the next checkpoint asks again.
+     */
+    private void awaitTurn(GoalThreads threads, int epoch) {
+        Thread t = Thread.currentThread();
+        interp.blocked.put(t, this);
+        try {
+            if (interp.epoch == epoch) {
+                threads.awaitTurn();
+            }
+        } catch (InterruptedException e) {
+            if (interp.env.isClosed()) {
+                throw new CancelSignal();
+            }
+            // the checkpoint goes on and raises the signal that interrupted the wait
+        } finally {
+            interp.blocked.remove(t);
+        }
     }
 
     /** A blocking wait that cancels, timeouts and violated overall conditions can cut short. */

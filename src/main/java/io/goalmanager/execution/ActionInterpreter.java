@@ -48,6 +48,8 @@ public final class ActionInterpreter {
     volatile boolean cancelRequested;
     volatile boolean suspendRequested;
     volatile int epoch;
+    /** The VirtualMachineError that failed this goal, once one did. */
+    private volatile VirtualMachineError fatal;
     final Map<Thread, ActionContext> blocked = new ConcurrentHashMap<>();
     private final Map<Long, AsyncHandle> asyncs = new ConcurrentHashMap<>();
     private final List<ActionContext> hooked = new CopyOnWriteArrayList<>();
@@ -145,6 +147,57 @@ public final class ActionInterpreter {
 
     public boolean isCancelRequested() {
         return cancelRequested;
+    }
+
+    /**
+     * Makes every thread of this goal look at its signals at its next checkpoint (the pool asks a
+     * compute-bound goal to take turns this way); costs the running goal nothing until then.
+     */
+    public void requestCheckpoint() {
+        epoch++;
+    }
+
+    /** {@code body} as a task of this goal, which the goal threads can ask to take turns. */
+    public GoalThreads.Preemptible task(Runnable body) {
+        return new GoalThreads.Preemptible() {
+            @Override
+            public void run() {
+                body.run();
+            }
+
+            @Override
+            public void requestSafePoint() {
+                epoch++;
+            }
+        };
+    }
+
+    /**
+     * A VirtualMachineError ended a part of this goal: the goal fails with it. Its other threads
+     * (async blocks) stop as on a cancel; the first error is kept.
+     */
+    void abort(VirtualMachineError e) {
+        if (fatal == null) {
+            fatal = e;
+        }
+        cancel();
+    }
+
+    /** The VirtualMachineError that failed this goal, or null. */
+    public VirtualMachineError getFatalError() {
+        return fatal;
+    }
+
+    /**
+     * After a VirtualMachineError: lets go of what the goal still holds, so that the next goals get
+     * the memory back: its context tree below the goal node (call arguments), its async handles,
+     * its interrupt hooks, the locks its actions still hold.
+     */
+    public void releaseAfterError() {
+        root.dropChildren();
+        asyncs.clear();
+        hooked.clear();
+        env.locks.releaseAll(this);
     }
 
     /** Interrupts what the contexts under {@code target} are blocked in (timeouts, overall conditions). */
@@ -355,6 +408,14 @@ public final class ActionInterpreter {
             condition = f.getCondition();
             applyQuietly(ctx, code.failure);
             throw f;
+        } catch (VirtualMachineError e) {
+            // fails the goal, not this step: no script code runs on the way out (no catch, finally,
+            // hooks or effects: the JVM is short of memory or stack); the variables go first
+            java.util.Arrays.fill(slots, null);
+            status = ActionStatus.FAIL;
+            abort(e);
+            condition = errorCondition(e);
+            throw e;
         } finally {
             if (timer != null) {
                 timer.cancel(false);
@@ -381,6 +442,15 @@ public final class ActionInterpreter {
             if (!env.listeners.isEmpty()) {
                 tell(rec, false);
             }
+        }
+    }
+
+    /** The fail condition naming {@code e}, or null when even that cannot be made. */
+    private static Term errorCondition(VirtualMachineError e) {
+        try {
+            return VmErrors.condition(e);
+        } catch (VirtualMachineError again) {
+            return null;
         }
     }
 
@@ -722,6 +792,7 @@ public final class ActionInterpreter {
             if (cause instanceof ActionFailure) {
                 throw (ActionFailure) cause;
             }
+            VmErrors.rethrowIfFatal(cause); // out of memory or stack on the primitive thread: fails the goal
             throw ActionFailure.exception(cause);
         } catch (RuntimeException e) {
             f.cancel(true); // cancelled, timed out, or overall conditions violated: stop the primitive
@@ -741,6 +812,7 @@ public final class ActionInterpreter {
             if (cause instanceof CancelSignal) {
                 throw (CancelSignal) cause;
             }
+            VmErrors.rethrowIfFatal(cause);
             throw ActionFailure.exception(cause);
         } catch (IllegalAccessException e) {
             throw ActionFailure.exception(e);
@@ -781,7 +853,7 @@ public final class ActionInterpreter {
         asyncs.put(id, h);
         String goal = String.valueOf(goalId);
         rec.setStatus(ActionStatus.PROGRESS);
-        env.executor.execute(() -> {
+        env.executor.execute(task(() -> {
             ThreadContext.put("goal", goal);
             ActionStatus s = ActionStatus.SUCCESS;
             Term cond = null;
@@ -802,12 +874,19 @@ public final class ActionInterpreter {
             } catch (RuntimeException e) {
                 s = ActionStatus.FAIL;
                 cond = ActionFailure.exception(e).getCondition();
+            } catch (VirtualMachineError e) {
+                // fails the whole goal: its other threads stop, the goal layer names the error
+                java.util.Arrays.fill(child.slots, null);
+                s = ActionStatus.FAIL;
+                abort(e);
+                cond = errorCondition(e);
+                awaitChildrenQuietly(child);
             } finally {
                 rec.end(s, cond);
                 h.complete(s);
                 ThreadContext.remove("goal");
             }
-        });
+        }));
         return id;
     }
 

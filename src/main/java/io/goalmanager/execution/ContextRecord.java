@@ -52,6 +52,14 @@ public final class ContextRecord {
         return c;
     }
 
+    /** Forgets every child (counted as dropped): what they refer to (call arguments) can be collected. */
+    void dropChildren() {
+        synchronized (children) {
+            dropped += children.size();
+            children.clear();
+        }
+    }
+
     void setStatus(ActionStatus s) {
         status = s;
     }

@@ -31,6 +31,8 @@ import java.util.List;
 public final class ExecutionEnvironment implements AutoCloseable {
     /** Default limit of nested action calls (recursion). */
     public static final int DEFAULT_MAX_DEPTH = 1000;
+    /** Default bound of goal threads (running, blocked or compute-bound goals and async blocks). */
+    public static final int DEFAULT_GOAL_THREADS = 20_000;
 
     final ActionDatabase db;
     final OperatorDatabase ops;
@@ -40,7 +42,7 @@ public final class ExecutionEnvironment implements AutoCloseable {
     final ClassLoader classLoader;
     final Random random = new Random();
     final int maxDepth;
-    final GoalExecutor executor;
+    final GoalThreads executor;
     final ExecutorService primitives;
     final ScheduledThreadPoolExecutor timer;
     final LockManager locks = new LockManager();
@@ -54,6 +56,13 @@ public final class ExecutionEnvironment implements AutoCloseable {
 
     public ExecutionEnvironment(String name, ActionDatabase db, OperatorDatabase ops, StateMachine state,
                                 ActionConstraints constraints, String agentName, ClassLoader classLoader, int maxDepth) {
+        this(name, db, ops, state, constraints, agentName, classLoader, maxDepth, DEFAULT_GOAL_THREADS);
+    }
+
+    /** @param goalThreads the most goal threads at once (at least 1); beyond it, goals wait for a free thread */
+    public ExecutionEnvironment(String name, ActionDatabase db, OperatorDatabase ops, StateMachine state,
+                                ActionConstraints constraints, String agentName, ClassLoader classLoader, int maxDepth,
+                                int goalThreads) {
         this.db = db;
         this.ops = ops;
         this.state = state;
@@ -62,7 +71,8 @@ public final class ExecutionEnvironment implements AutoCloseable {
         this.classLoader = classLoader;
         this.maxDepth = maxDepth;
         int cores = Runtime.getRuntime().availableProcessors();
-        this.executor = new GoalExecutor(name + "-goal", Math.max(2, cores), 20_000, 32L << 20);
+        int max = Math.max(1, goalThreads);
+        this.executor = new GoalExecutor(name + "-goal", Math.min(Math.max(2, cores), max), max, 32L << 20);
         this.primitives = new ThreadPoolExecutor(0, Integer.MAX_VALUE, 30, TimeUnit.SECONDS, new SynchronousQueue<>(),
                 named(name + "-primitive"));
         this.timer = new ScheduledThreadPoolExecutor(1, named(name + "-timer"));
@@ -99,8 +109,8 @@ public final class ExecutionEnvironment implements AutoCloseable {
         return agentName;
     }
 
-    /** The pool goals run on. */
-    public GoalExecutor getExecutor() {
+    /** The threads goals run on. */
+    public GoalThreads getExecutor() {
         return executor;
     }
 

@@ -1,47 +1,92 @@
 package io.goalmanager.execution;
 
+import org.apache.logging.log4j.LogManager;
+
+import java.lang.invoke.MethodHandles;
+import java.lang.invoke.VarHandle;
+import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.ConcurrentLinkedDeque;
 import java.util.concurrent.ConcurrentLinkedQueue;
-import java.util.concurrent.Executor;
 import java.util.concurrent.RejectedExecutionException;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.locks.LockSupport;
 
 /**
- * The threads goals and async blocks run on: a few core workers that take tasks back to back
- * (cheap for many short goals: an idle worker spins a moment before it parks, so a stream of
- * goals does not pay a thread wake-up each), plus spare workers started while tasks wait and
- * workers are blocked (sleeping, joining, waiting for a lock or a primitive), so that 2,000
- * sleeping goals do not queue behind each other. Spare workers end after a short idle time.
- * Threads are named {@code NAME-N}, have a large stack (deep recursion in scripts), and all end
- * on {@link #close()}.
+ * The platform threads goals and async blocks run on.
+ *
+ * <ul>
+ * <li><b>Core workers</b> (as many as cores, at least 2) take tasks back to back; an idle worker
+ * spins a moment before it parks, so a stream of goals does not pay a thread wake-up each.</li>
+ * <li><b>Blocked workers</b> (sleeping, joining, waiting for a lock or a primitive) let spare
+ * workers start while tasks wait, at most as many as are blocked, so that 2,000 sleeping goals do
+ * not queue behind each other. Spares end after two idle seconds.</li>
+ * <li><b>Compute-bound workers</b>: a scheduler thread ({@code NAME-ticker}, awake only while tasks
+ * wait or turns are taken) marks a worker that has run one task for a time slice
+ * ({@link #SLICE_MILLIS} ms) without blocking, while tasks wait for a thread, as compute-bound;
+ * it then no longer counts as a core worker, and a spare starts for the waiting task. So a goal
+ * in {@code while (true) { }} delays others by about one slice, not for ever. Compute-bound
+ * workers take turns: at most {@code turns} of them (as many as core workers) run at once, the
+ * others wait at their next safe point ({@link #awaitTurn()}, a script's checkpoint) in arrival
+ * order, each turn lasting a slice. The tasks themselves pay nothing for this: the scheduler asks
+ * a {@link GoalThreads.Preemptible} task to look ({@code requestSafePoint()}) only when its turn
+ * is over.</li>
+ * <li><b>The bound</b>: at most {@code maxWorkers} threads in all (running, blocked, compute-bound).
+ * Beyond it, new tasks wait in the queue, in order, until a thread is free.</li>
+ * </ul>
+ *
+ * Threads are named {@code NAME-N}, have a large stack (deep recursion in scripts), and all end on
+ * {@link #close()}. An error thrown by a task (even a {@link VirtualMachineError}) never kills its
+ * worker.
  */
-public final class GoalExecutor implements Executor, AutoCloseable {
+public final class GoalExecutor implements GoalThreads {
+    /** How long a task may compute without blocking while others wait for a thread; also the length of a turn. */
+    public static final long SLICE_MILLIS = 10;
+    private static final long SLICE_NANOS = TimeUnit.MILLISECONDS.toNanos(SLICE_MILLIS);
+    private static final long TICK_NANOS = SLICE_NANOS / 2;
+    private static final long TICKER_IDLE_NANOS = TimeUnit.SECONDS.toNanos(1);
     private static final long SPARE_IDLE_NANOS = TimeUnit.SECONDS.toNanos(2);
     private static final int SPINS = 200;
+    private static final VarHandle STATE;
+
+    static {
+        try {
+            STATE = MethodHandles.lookup().findVarHandle(Worker.class, "state", long.class);
+        } catch (ReflectiveOperationException e) {
+            throw new ExceptionInInitializerError(e);
+        }
+    }
 
     private final String name;
     private final int coreWorkers;
     private final int maxWorkers;
+    private final int turns;
     private final long stackSize;
     private final ConcurrentLinkedQueue<Runnable> queue = new ConcurrentLinkedQueue<>();
     private final AtomicInteger queued = new AtomicInteger();
     private final AtomicInteger spinning = new AtomicInteger();
     private final ConcurrentLinkedDeque<Worker> parked = new ConcurrentLinkedDeque<>();
-    private final List<Thread> threads = new ArrayList<>();
+    private final List<Worker> threads = new ArrayList<>();
     // guarded by this
     private int workers;
     private int blocked;
     private int starting;
     private int serial;
+    /** Workers marked compute-bound (running or waiting for a turn). */
+    private int sliced;
+    /** Compute-bound workers running (not waiting for a turn). */
+    private int turnHolders;
+    private final ArrayDeque<Worker> turnQueue = new ArrayDeque<>();
+    private Thread ticker;
+    private boolean threadLimitLogged;
+    private volatile boolean tickerParked;
     private volatile boolean closed;
 
     /**
      * @param name        thread name prefix
-     * @param coreWorkers workers kept even when idle
+     * @param coreWorkers workers kept even when idle; also how many compute-bound tasks run at once
      * @param maxWorkers  upper bound of workers (core plus spares)
      * @param stackSize   bytes of stack per worker
      */
@@ -49,6 +94,7 @@ public final class GoalExecutor implements Executor, AutoCloseable {
         this.name = name;
         this.coreWorkers = Math.max(1, coreWorkers);
         this.maxWorkers = Math.max(this.coreWorkers, maxWorkers);
+        this.turns = this.coreWorkers;
         this.stackSize = stackSize;
     }
 
@@ -59,6 +105,9 @@ public final class GoalExecutor implements Executor, AutoCloseable {
         }
         queue.offer(task);
         queued.incrementAndGet();
+        if (tickerParked) {
+            wakeTicker(); // it watches how long the running tasks take while this one waits
+        }
         if (spinning.get() > 0) {
             return; // a spinning worker takes it
         }
@@ -68,47 +117,93 @@ public final class GoalExecutor implements Executor, AutoCloseable {
             return;
         }
         synchronized (this) {
-            if (workers - blocked < coreWorkers && workers < maxWorkers && !closed) {
-                startWorker(); // too few runnable workers: the others are blocked (or none yet)
+            if (runnable() < coreWorkers && workers < maxWorkers && !closed) {
+                startWorker(); // too few runnable workers: the others are blocked or compute-bound (or none yet)
             }
         }
+    }
+
+    /** Workers that count as running for the core (guarded by this). */
+    private int runnable() {
+        return workers - blocked - sliced;
+    }
+
+    private static Worker current(GoalExecutor pool) {
+        Thread t = Thread.currentThread();
+        return t instanceof Worker && ((Worker) t).pool == pool ? (Worker) t : null;
     }
 
     /**
      * Tells the pool that the calling worker is about to block; a spare worker takes waiting tasks
      * meanwhile. Must be paired with {@link #endBlocking()}. A no-op on other threads.
      */
+    @Override
     public void beginBlocking() {
-        if (!(Thread.currentThread() instanceof Worker) || ((Worker) Thread.currentThread()).pool != this) {
+        Worker w = current(this);
+        if (w == null) {
             return;
         }
         synchronized (this) {
+            unslice(w, System.nanoTime()); // a task that blocks is not compute-bound
+            w.blocking = true;
             blocked++;
             // Start spares for the waiting tasks, at most as many as are blocked now: when every
             // task blocks (2,000 sleeping goals) the pool doubles quickly; short tasks start none.
-            int waiting = queued.get() - starting - parked.size() - spinning.get();
-            int start = Math.min(waiting, Math.min(blocked, maxWorkers - workers));
+            int start = Math.min(waiting(), Math.min(blocked, maxWorkers - workers));
             for (int i = 0; i < start && !closed; i++) {
-                startWorker();
+                if (!startWorker()) {
+                    break;
+                }
             }
         }
     }
 
+    @Override
     public void endBlocking() {
-        if (!(Thread.currentThread() instanceof Worker) || ((Worker) Thread.currentThread()).pool != this) {
+        Worker w = current(this);
+        if (w == null) {
             return;
         }
         synchronized (this) {
             blocked--;
+            w.blocking = false;
+            w.newRun(); // computing again from now: a fresh slice
         }
     }
 
-    private void startWorker() {
-        Worker w = new Worker(this, name + "-" + (++serial));
+    /** Tasks queued that no starting, parked or spinning worker is about to take (guarded by this). */
+    private int waiting() {
+        return queued.get() - starting - parked.size() - spinning.get();
+    }
+
+    /** Starts a worker (guarded by this); false when the thread could not be made. */
+    private boolean startWorker() {
+        Worker w;
+        try {
+            w = new Worker(this, name + "-" + (serial + 1));
+            threads.add(w);
+        } catch (OutOfMemoryError e) {
+            return false; // no memory for one more: tasks wait for a free worker
+        }
+        try {
+            w.start();
+        } catch (OutOfMemoryError | InternalError e) {
+            // the system refuses more threads: tasks wait for a free one (the ticker tries again)
+            threads.remove(w);
+            if (!threadLimitLogged) {
+                threadLimitLogged = true;
+                LogManager.getLogger(GoalExecutor.class).warn("{}: cannot start another thread ({} running): {}",
+                        name, workers, e.toString());
+            }
+            return false;
+        }
+        serial++;
         workers++;
         starting++;
-        threads.add(w);
-        w.start();
+        if (ticker == null) {
+            startTicker();
+        }
+        return true;
     }
 
     private Runnable poll() {
@@ -177,6 +272,221 @@ public final class GoalExecutor implements Executor, AutoCloseable {
         return null;
     }
 
+    /** After a task: the worker is idle; a compute-bound mark ends with the task. */
+    private void endRun(Worker w) {
+        w.current = null;
+        long s = (long) STATE.getAndSet(w, 0L);
+        if ((s & Worker.SLICED) != 0) {
+            synchronized (this) {
+                release(w, System.nanoTime());
+            }
+        }
+    }
+
+    /** Clears the compute-bound mark of a running worker (guarded by this). */
+    private void unslice(Worker w, long now) {
+        long s = w.state;
+        if ((s & Worker.SLICED) != 0) {
+            w.state = s & ~Worker.SLICED;
+            release(w, now);
+        }
+    }
+
+    /** Accounting for a worker that stops being compute-bound (guarded by this). */
+    private void release(Worker w, long now) {
+        sliced--;
+        turnHolders--; // it was running: a worker waiting for a turn cannot end or block
+        w.turnRequested = false;
+        grantTurns(now);
+    }
+
+    private void grantTurns(long now) {
+        while (turnHolders < turns && !turnQueue.isEmpty()) {
+            Worker next = turnQueue.pollFirst();
+            next.waitingTurn = false;
+            next.turnStart = now;
+            turnHolders++;
+            LockSupport.unpark(next);
+        }
+    }
+
+    @Override
+    public boolean turnRequested() {
+        Worker w = current(this);
+        return w != null && w.turnRequested;
+    }
+
+    @Override
+    public void awaitTurn() throws InterruptedException {
+        Worker w = current(this);
+        if (w == null || !w.turnRequested) {
+            return;
+        }
+        synchronized (this) {
+            w.turnRequested = false;
+            if ((w.state & Worker.SLICED) == 0) {
+                return;
+            }
+            turnHolders--;
+            w.waitingTurn = true;
+            turnQueue.addLast(w);
+            grantTurns(System.nanoTime());
+        }
+        boolean interrupted = false;
+        try {
+            while (true) {
+                synchronized (this) {
+                    if (!w.waitingTurn) {
+                        return;
+                    }
+                }
+                if (closed || Thread.interrupted()) {
+                    interrupted = true;
+                    return;
+                }
+                LockSupport.park(this);
+            }
+        } finally {
+            synchronized (this) {
+                if (w.waitingTurn) {
+                    // interrupted (a cancel, a timeout): it runs again at once to see what happened
+                    turnQueue.remove(w);
+                    w.waitingTurn = false;
+                    w.turnStart = System.nanoTime();
+                    turnHolders++;
+                }
+            }
+            if (interrupted) {
+                throw new InterruptedException();
+            }
+        }
+    }
+
+    // ------------------------------------------------------------------ the scheduler
+
+    private void startTicker() {
+        Thread t = new Thread(this::tickLoop, name + "-ticker");
+        t.setDaemon(true);
+        try {
+            t.start();
+            ticker = t;
+        } catch (OutOfMemoryError | InternalError e) {
+            // without the ticker compute-bound goals are not sliced; tried again with the next worker
+        }
+    }
+
+    private void wakeTicker() {
+        tickerParked = false;
+        Thread t = ticker;
+        if (t != null) {
+            LockSupport.unpark(t);
+        }
+    }
+
+    private void tickLoop() {
+        long idleSince = 0;
+        while (!closed) {
+            try {
+                long now = System.nanoTime();
+                boolean busy;
+                synchronized (this) {
+                    busy = tick(now);
+                }
+                if (busy) {
+                    idleSince = 0;
+                } else if (idleSince == 0) {
+                    idleSince = now;
+                } else if (now - idleSince >= TICKER_IDLE_NANOS) {
+                    tickerParked = true;
+                    if (queued.get() == 0 && !closed) { // re-check after announcing: execute() wakes us
+                        LockSupport.park(this);
+                    }
+                    tickerParked = false;
+                    idleSince = 0;
+                    continue;
+                }
+                LockSupport.parkNanos(this, TICK_NANOS);
+            } catch (Throwable e) {
+                // an OutOfMemoryError here must not end the slicing for good
+                LockSupport.parkNanos(this, TICK_NANOS);
+            }
+        }
+    }
+
+    /**
+     * One look at the workers (guarded by this): marks those that have computed for a slice while
+     * tasks wait, starts spares for the waiting tasks, and passes turns on. True while there is
+     * something to watch.
+     */
+    private boolean tick(long now) {
+        if (closed) {
+            return false;
+        }
+        int waiting = waiting();
+        // tasks that wait although spares could start without marking anyone
+        int toSlice = waiting - Math.max(0, Math.min(coreWorkers - runnable(), maxWorkers - workers));
+        boolean waitingTurns = !turnQueue.isEmpty() || turnHolders > turns;
+        for (int i = 0, n = threads.size(); i < n; i++) {
+            Worker w = threads.get(i);
+            long s = w.state;
+            if (s == 0 || w.blocking) {
+                continue;
+            }
+            if (s != w.seenState) {
+                w.seenState = s; // a new run since the last look
+                w.seenAt = now;
+                continue;
+            }
+            if ((s & Worker.SLICED) == 0) {
+                // compute-bound while tasks wait for a thread, or while compute-bound ones wait for a
+                // turn (so that every compute-bound task takes turns, not just the first ones)
+                if ((toSlice > 0 || waitingTurns) && now - w.seenAt >= SLICE_NANOS
+                        && STATE.compareAndSet(w, s, s | Worker.SLICED)) {
+                    toSlice--;
+                    w.seenState = s | Worker.SLICED;
+                    sliced++;
+                    turnHolders++;
+                    w.turnStart = now;
+                    waitingTurns |= turnHolders > turns;
+                }
+            }
+        }
+        if (waitingTurns) {
+            // the compute-bound workers whose turn is over wait for the next one at their next safe point
+            int excess = turnHolders - turns;
+            int others = turnQueue.size();
+            for (int i = 0, n = threads.size(); i < n && (excess > 0 || others > 0); i++) {
+                Worker w = threads.get(i);
+                if ((w.state & Worker.SLICED) == 0 || w.waitingTurn || w.turnRequested || w.blocking
+                        || now - w.turnStart < SLICE_NANOS || !(w.current instanceof Preemptible)) {
+                    continue;
+                }
+                w.turnRequested = true;
+                try {
+                    ((Preemptible) w.current).requestSafePoint();
+                } catch (RuntimeException e) {
+                    w.turnRequested = false;
+                    continue;
+                }
+                if (excess > 0) {
+                    excess--;
+                } else {
+                    others--;
+                }
+            }
+            grantTurns(now);
+        }
+        if (waiting > 0) {
+            int start = Math.min(waiting, Math.min(coreWorkers - runnable(), maxWorkers - workers));
+            for (int i = 0; i < start; i++) {
+                if (!startWorker()) {
+                    break;
+                }
+            }
+        }
+        return queued.get() > 0 || !turnQueue.isEmpty() || turnHolders > turns;
+    }
+
     private void exit(Worker w) {
         synchronized (this) {
             workers--;
@@ -186,6 +496,7 @@ public final class GoalExecutor implements Executor, AutoCloseable {
     }
 
     /** Number of live worker threads. */
+    @Override
     public synchronized int getWorkerCount() {
         return workers;
     }
@@ -197,6 +508,9 @@ public final class GoalExecutor implements Executor, AutoCloseable {
         synchronized (this) {
             closed = true;
             copy = new ArrayList<>(threads);
+            if (ticker != null) {
+                copy.add(ticker);
+            }
         }
         queue.clear();
         for (Thread t : copy) {
@@ -218,6 +532,7 @@ public final class GoalExecutor implements Executor, AutoCloseable {
     }
 
     /** Waits until every worker has ended (after close), up to {@code timeout}. */
+    @Override
     public boolean awaitTermination(long timeout, TimeUnit unit) throws InterruptedException {
         long deadline = System.nanoTime() + unit.toNanos(timeout);
         synchronized (this) {
@@ -233,8 +548,28 @@ public final class GoalExecutor implements Executor, AutoCloseable {
     }
 
     private static final class Worker extends Thread {
+        /** Low bit of {@link #state}: marked compute-bound. */
+        static final long SLICED = 1;
+
         final GoalExecutor pool;
         boolean fresh = true;
+        /**
+         * 0 between tasks; else the run's number shifted left by one, plus {@link #SLICED}. A run
+         * starts with each task and again after each blocking step. Written by the worker (the
+         * mark also by the ticker, by compare-and-set), read by the ticker.
+         */
+        volatile long state;
+        private long runs;
+        /** The task running (published by the write of {@link #state}). */
+        Runnable current;
+        // guarded by pool
+        boolean blocking;
+        boolean waitingTurn;
+        long turnStart;
+        volatile boolean turnRequested;
+        // the ticker's own
+        long seenState;
+        long seenAt;
 
         Worker(GoalExecutor pool, String name) {
             super(null, null, name, pool.stackSize);
@@ -242,25 +577,47 @@ public final class GoalExecutor implements Executor, AutoCloseable {
             setDaemon(true);
         }
 
+        /** A new run of the current task (guarded by pool, or before the task starts). */
+        void newRun() {
+            state = (++runs) << 1;
+        }
+
         @Override
         public void run() {
             try {
                 while (true) {
-                    Runnable task = pool.take(this);
+                    Runnable task;
+                    try {
+                        task = pool.take(this);
+                    } catch (VirtualMachineError e) {
+                        LockSupport.parkNanos(TICK_NANOS); // out of memory in the queue itself: try again
+                        continue;
+                    }
                     if (task == null) {
                         return;
                     }
+                    current = task;
+                    newRun();
                     try {
                         task.run();
                     } catch (Throwable t) {
-                        // a task must never kill its worker: report and go on
-                        org.apache.logging.log4j.LogManager.getLogger(GoalExecutor.class)
-                                .error("task failed on " + getName(), t);
+                        report(t);
+                    } finally {
+                        pool.endRun(this);
                     }
                     Thread.interrupted(); // clear a stray interrupt before the next task
                 }
             } finally {
                 pool.exit(this);
+            }
+        }
+
+        /** A task must never kill its worker: report (if there is memory for it) and go on. */
+        private void report(Throwable t) {
+            try {
+                LogManager.getLogger(GoalExecutor.class).error("task failed on " + getName(), t);
+            } catch (Throwable ignored) {
+                // nothing left to report with
             }
         }
     }

@@ -59,6 +59,29 @@ final class LockManager {
         }
     }
 
+    /**
+     * Releases every lock the actions of {@code interp} hold or wait for: after a VirtualMachineError,
+     * when the goal's own release on the way out may not have run.
+     */
+    synchronized void releaseAll(ActionInterpreter interp) {
+        boolean changed = false;
+        for (java.util.Iterator<Map.Entry<String, Lock>> it = locks.entrySet().iterator(); it.hasNext(); ) {
+            Lock lock = it.next().getValue();
+            changed |= lock.waiting.removeIf(c -> c.interp == interp);
+            if (lock.owner != null && lock.owner.interp == interp) {
+                lock.owner = null;
+                lock.holds = 0;
+                changed = true;
+            }
+            if (lock.owner == null && lock.waiting.isEmpty()) {
+                it.remove();
+            }
+        }
+        if (changed) {
+            notifyAll();
+        }
+    }
+
     /** Releases one hold of {@code name} by {@code ctx} (or by the caller it took it through). */
     synchronized void release(ActionContext ctx, String name) {
         Lock lock = locks.get(name);

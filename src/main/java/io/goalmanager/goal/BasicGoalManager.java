@@ -4,6 +4,7 @@ import io.goalmanager.execution.ActionFailure;
 import io.goalmanager.execution.ActionInterpreter;
 import io.goalmanager.execution.CancelSignal;
 import io.goalmanager.execution.ExecutionEnvironment;
+import io.goalmanager.execution.VmErrors;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
@@ -79,9 +80,11 @@ public final class BasicGoalManager implements AutoCloseable {
         goals.put(id, g);
         transition(g, () -> true); // PENDING
         try {
-            env.getExecutor().execute(() -> run(g, sig));
+            env.getExecutor().execute(interp.task(() -> run(g, sig)));
         } catch (RejectedExecutionException e) {
             finish(g, GoalStatus.CANCELED, ActionStatus.CANCEL, null);
+        } catch (VirtualMachineError e) {
+            failFatally(g, e); // no memory even to queue it
         }
         return id;
     }
@@ -124,19 +127,60 @@ public final class BasicGoalManager implements AutoCloseable {
             } else {
                 resolver.achieve(interp.getRootContext(), g.getPredicate(), g.getActor());
             }
-            finish(g, GoalStatus.SUCCEEDED, ActionStatus.SUCCESS, null);
+            end(g, GoalStatus.SUCCEEDED, ActionStatus.SUCCESS, null);
         } catch (ActionFailure f) {
-            finish(g, GoalStatus.FAILED, f.getStatus(), f.getCondition());
+            end(g, GoalStatus.FAILED, f.getStatus(), f.getCondition());
         } catch (CancelSignal c) {
-            finish(g, GoalStatus.CANCELED, ActionStatus.CANCEL, null);
-        } catch (RuntimeException | StackOverflowError e) {
+            end(g, GoalStatus.CANCELED, ActionStatus.CANCEL, null);
+        } catch (VirtualMachineError e) {
+            failFatally(g, e);
+        } catch (RuntimeException e) {
             LOG.error("goal {} ({}) ended by an internal error", g.getId(), g.getPredicate(), e);
-            finish(g, GoalStatus.FAILED, ActionStatus.FAIL, new Predicate("exception",
+            end(g, GoalStatus.FAILED, ActionStatus.FAIL, new Predicate("exception",
                     new Symbol(e.getClass().getName()), new Symbol(String.valueOf(e.getMessage()))));
         } finally {
             if (ThreadContext.containsKey("goal")) {
                 ThreadContext.remove("goal");
             }
+        }
+    }
+
+    /** Ends a goal that ran: as said, unless a VirtualMachineError in one of its threads failed it. */
+    private void end(Goal g, GoalStatus s, ActionStatus a, Term condition) {
+        VirtualMachineError fatal = g.interpreter().getFatalError();
+        if (fatal != null) {
+            failFatally(g, fatal);
+        } else {
+            finish(g, s, a, condition);
+        }
+    }
+
+    /**
+     * A VirtualMachineError (out of memory, stack overflow, ...) failed the goal: what it still holds
+     * is let go first (the next goals need the memory back), then it ends FAILED with
+     * {@code error(Class,"message")}. Tried again a few times when there is no memory even for that.
+     */
+    private void failFatally(Goal g, VirtualMachineError e) {
+        ActionInterpreter interp = g.interpreter();
+        for (int attempt = 1; ; attempt++) {
+            try {
+                interp.releaseAfterError();
+                finish(g, GoalStatus.FAILED, ActionStatus.FAIL, VmErrors.condition(e));
+                break;
+            } catch (VirtualMachineError again) {
+                if (attempt == 3) {
+                    finish(g, GoalStatus.FAILED, ActionStatus.FAIL, null);
+                    return;
+                }
+                java.util.concurrent.locks.LockSupport.parkNanos(50_000_000L);
+            }
+        }
+        try {
+            LOG.warn("goal {} ({}) failed with {}; what it held is released, the other goals go on",
+                    g.getId(), g.getPredicate(), e.toString());
+            LOG.debug("where goal {} failed", g.getId(), e);
+        } catch (VirtualMachineError ignored) {
+            // nothing left to log with: the goal's status says it
         }
     }
 
@@ -192,8 +236,13 @@ public final class BasicGoalManager implements AutoCloseable {
         for (GoalListener l : listeners) {
             try {
                 l.goalChanged(info);
-            } catch (RuntimeException e) {
-                LOG.warn("goal listener failed", e);
+            } catch (RuntimeException | VirtualMachineError e) {
+                // one listener (out of memory, say) must not keep the others from hearing of it
+                try {
+                    LOG.warn("goal listener failed", e);
+                } catch (VirtualMachineError ignored) {
+                    // nothing left to log with
+                }
             }
         }
     }

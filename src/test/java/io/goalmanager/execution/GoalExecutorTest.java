@@ -2,9 +2,14 @@ package io.goalmanager.execution;
 
 import org.junit.jupiter.api.Test;
 
+import io.goalmanager.testing.LogCapture;
+
+import java.util.Arrays;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicInteger;
+import java.util.concurrent.atomic.AtomicLong;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
@@ -57,7 +62,8 @@ class GoalExecutorTest {
 
     @Test
     void aThrowingTaskDoesNotKillItsWorker() throws Exception {
-        try (GoalExecutor ex = new GoalExecutor("gx-throw", 1, 1, 1 << 20)) {
+        try (LogCapture log = LogCapture.of(GoalExecutor.class);
+             GoalExecutor ex = new GoalExecutor("gx-throw", 1, 1, 1 << 20)) {
             AtomicInteger after = new AtomicInteger();
             CountDownLatch done = new CountDownLatch(1);
             ex.execute(() -> {
@@ -70,7 +76,190 @@ class GoalExecutorTest {
             assertThat(done.await(5, TimeUnit.SECONDS)).isTrue();
             assertThat(after.get()).isEqualTo(1);
             assertThat(ex.getWorkerCount()).isEqualTo(1);
+            assertThat(log.messages()).containsExactly("ERROR task failed on gx-throw-1");
         }
+    }
+
+    @Test
+    void aVirtualMachineErrorDoesNotKillItsWorkerEither() throws Exception {
+        try (LogCapture log = LogCapture.of(GoalExecutor.class);
+             GoalExecutor ex = new GoalExecutor("gx-vme", 1, 1, 1 << 20)) {
+            CountDownLatch done = new CountDownLatch(1);
+            ex.execute(() -> {
+                throw new OutOfMemoryError("simulated (expected by the test)");
+            });
+            ex.execute(done::countDown);
+            assertThat(done.await(5, TimeUnit.SECONDS)).isTrue();
+            assertThat(ex.getWorkerCount()).isEqualTo(1);
+            assertThat(log.messages()).containsExactly("ERROR task failed on gx-vme-1");
+        }
+    }
+
+    /** A task that computes until told to stop, never blocking; at each step a safe point when it can be preempted. */
+    private static Runnable spinner(GoalExecutor ex, AtomicBoolean stop, AtomicLong progress, AtomicInteger running,
+                                    boolean preemptible) {
+        Runnable body = () -> {
+            running.incrementAndGet();
+            try {
+                while (!stop.get() && !Thread.currentThread().isInterrupted()) {
+                    progress.incrementAndGet();
+                    if (ex.turnRequested()) {
+                        running.decrementAndGet();
+                        try {
+                            ex.awaitTurn();
+                        } catch (InterruptedException e) {
+                            return;
+                        } finally {
+                            running.incrementAndGet();
+                        }
+                    }
+                }
+            } finally {
+                running.decrementAndGet();
+            }
+        };
+        if (!preemptible) {
+            return body;
+        }
+        return new GoalThreads.Preemptible() {
+            @Override
+            public void run() {
+                body.run();
+            }
+
+            @Override
+            public void requestSafePoint() {
+                // the spinner looks at every step
+            }
+        };
+    }
+
+    @Test
+    void computeBoundTasksDoNotKeepWaitingTasksFromStarting() throws Exception {
+        for (boolean preemptible : new boolean[] {false, true}) {
+            AtomicBoolean stop = new AtomicBoolean();
+            try (GoalExecutor ex = new GoalExecutor("gx-busy", 2, 100, 1 << 20)) {
+                for (int i = 0; i < 8; i++) {
+                    ex.execute(spinner(ex, stop, new AtomicLong(), new AtomicInteger(), preemptible));
+                }
+                CountDownLatch quick = new CountDownLatch(1);
+                long t0 = System.nanoTime();
+                ex.execute(quick::countDown);
+                // a few time slices of 10 ms are expected; 1 s is the requirement
+                assertThat(quick.await(1, TimeUnit.SECONDS)).as("preemptible: %s", preemptible).isTrue();
+                assertThat((System.nanoTime() - t0) / 1_000_000).isLessThan(1_000);
+                assertThat(ex.getWorkerCount()).isBetween(9, 12);
+            } finally {
+                stop.set(true);
+            }
+        }
+    }
+
+    @Test
+    void computeBoundTasksTakeTurnsAndEachMakesProgress() throws Exception {
+        AtomicBoolean stop = new AtomicBoolean();
+        AtomicInteger running = new AtomicInteger();
+        AtomicLong[] progress = new AtomicLong[8];
+        try (GoalExecutor ex = new GoalExecutor("gx-turns", 2, 100, 1 << 20)) {
+            for (int i = 0; i < progress.length; i++) {
+                progress[i] = new AtomicLong();
+                ex.execute(spinner(ex, stop, progress[i], running, true));
+            }
+            assertThat(waitFor(() -> Arrays.stream(progress).allMatch(p -> p.get() > 0), 5_000)).isTrue();
+            Thread.sleep(300);
+            long[] before = Arrays.stream(progress).mapToLong(AtomicLong::get).toArray();
+            int samples = 0;
+            int withinTurns = 0;
+            for (long end = System.currentTimeMillis() + 1_000; System.currentTimeMillis() < end; samples++) {
+                if (running.get() <= 2) {
+                    withinTurns++;
+                }
+                Thread.sleep(5);
+            }
+            for (int i = 0; i < progress.length; i++) {
+                assertThat(progress[i].get()).as("task %d went on in its turns", i).isGreaterThan(before[i]);
+            }
+            // 8 compute-bound tasks, 2 turns: mostly 2 run at once (a turn is handed on within a tick)
+            assertThat(withinTurns).as("samples with at most 2 running, of %d", samples).isGreaterThan(samples * 3 / 4);
+        } finally {
+            stop.set(true);
+        }
+    }
+
+    @Test
+    void anInterruptEndsTheWaitForATurn() throws Exception {
+        AtomicBoolean stop = new AtomicBoolean();
+        try (GoalExecutor ex = new GoalExecutor("gx-wake", 1, 10, 1 << 20)) {
+            AtomicInteger running = new AtomicInteger();
+            for (int i = 0; i < 3; i++) {
+                ex.execute(spinner(ex, stop, new AtomicLong(), running, true));
+            }
+            assertThat(waitFor(() -> liveThreads("gx-wake-") >= 4, 5_000)).isTrue(); // 3 workers and the ticker
+            // with one turn, two of the three wait for theirs; interrupted, they end (the spinner returns)
+            assertThat(waitFor(() -> running.get() <= 1, 5_000)).isTrue();
+            for (Thread t : Thread.getAllStackTraces().keySet()) {
+                if (t.getName().startsWith("gx-wake-") && !t.getName().endsWith("ticker")
+                        && t.getState() == Thread.State.WAITING) {
+                    t.interrupt();
+                }
+            }
+            assertThat(waitFor(() -> running.get() == 1 && idleWorkers("gx-wake-") >= 2, 5_000)).isTrue();
+        } finally {
+            stop.set(true);
+        }
+    }
+
+    @Test
+    void beyondTheBoundTasksWaitForAFreeThread() throws Exception {
+        AtomicBoolean stop = new AtomicBoolean();
+        try (GoalExecutor ex = new GoalExecutor("gx-bound", 2, 3, 1 << 20)) {
+            AtomicBoolean stopOne = new AtomicBoolean();
+            ex.execute(spinner(ex, stopOne, new AtomicLong(), new AtomicInteger(), true));
+            ex.execute(spinner(ex, stop, new AtomicLong(), new AtomicInteger(), true));
+            ex.execute(spinner(ex, stop, new AtomicLong(), new AtomicInteger(), true));
+            CountDownLatch quick = new CountDownLatch(1);
+            ex.execute(quick::countDown);
+            assertThat(quick.await(300, TimeUnit.MILLISECONDS)).as("every thread is taken").isFalse();
+            assertThat(ex.getWorkerCount()).isEqualTo(3);
+            stopOne.set(true);
+            assertThat(quick.await(5, TimeUnit.SECONDS)).isTrue();
+        } finally {
+            stop.set(true);
+        }
+    }
+
+    @Test
+    void theTickerSleepsWhileNothingWaits() throws Exception {
+        try (GoalExecutor ex = new GoalExecutor("gx-idle", 2, 10, 1 << 20)) {
+            CountDownLatch done = new CountDownLatch(1);
+            ex.execute(done::countDown);
+            assertThat(done.await(5, TimeUnit.SECONDS)).isTrue();
+            // an idle Goal Manager costs no wake-ups: the ticker parks without a timeout after a second
+            assertThat(waitFor(() -> Thread.getAllStackTraces().keySet().stream()
+                    .anyMatch(t -> t.getName().equals("gx-idle-ticker") && t.getState() == Thread.State.WAITING), 5_000))
+                    .isTrue();
+            CountDownLatch again = new CountDownLatch(1);
+            ex.execute(again::countDown);
+            assertThat(again.await(5, TimeUnit.SECONDS)).isTrue();
+        }
+    }
+
+    private static long idleWorkers(String prefix) {
+        return Thread.getAllStackTraces().keySet().stream()
+                .filter(t -> t.getName().startsWith(prefix) && !t.getName().endsWith("ticker"))
+                .filter(t -> t.getState() == Thread.State.WAITING || t.getState() == Thread.State.TIMED_WAITING)
+                .count();
+    }
+
+    private static boolean waitFor(java.util.function.BooleanSupplier c, long millis) throws InterruptedException {
+        long end = System.currentTimeMillis() + millis;
+        while (!c.getAsBoolean()) {
+            if (System.currentTimeMillis() > end) {
+                return false;
+            }
+            Thread.sleep(5);
+        }
+        return true;
     }
 
     @Test

@@ -33,11 +33,21 @@ class GoalControlTest {
         return out;
     }
 
-    /** Fills the goal pool with busy goals (they never block, so no spare worker starts). */
+    private static final int WORKERS = Math.max(2, Runtime.getRuntime().availableProcessors());
+
+    /** A Goal Manager with as many goal threads as core workers, so that busy goals can hold them all. */
+    private ScriptRun startBounded() {
+        return ScriptRun.with().resource("asl/goal/control.asl").component(robot).component(gate)
+                .configure(b -> b.goalThreads(WORKERS)).start();
+    }
+
+    /**
+     * Fills every goal thread with busy goals (of a Goal Manager from {@link #startBounded()}: with the
+     * default bound, goals behind busy ones get threads of their own after a time slice).
+     */
     private static List<Long> fillPool(ScriptRun run) {
         List<Long> spinners = new ArrayList<>();
-        int workers = Math.max(2, Runtime.getRuntime().availableProcessors());
-        for (int i = 0; i < workers; i++) {
+        for (int i = 0; i < WORKERS; i++) {
             long id = run.submit("spin()");
             spinners.add(id);
         }
@@ -96,7 +106,7 @@ class GoalControlTest {
 
     @Test
     void cancellingAPendingGoalMeansItNeverRuns() {
-        try (ScriptRun run = start()) {
+        try (ScriptRun run = startBounded()) {
             List<Long> spinners = fillPool(run);
             long id = run.submit("firstStepLogs()");
             assertThat(run.gm().getGoalStatus(id)).isEqualTo(GoalStatus.PENDING);
@@ -316,7 +326,7 @@ class GoalControlTest {
 
     @Test
     void suspendingAndResumingAPendingGoal() {
-        try (ScriptRun run = start()) {
+        try (ScriptRun run = startBounded()) {
             List<Long> spinners = fillPool(run);
             long id = run.submit("steps(self,3)");
             assertThat(run.gm().getGoalStatus(id)).isEqualTo(GoalStatus.PENDING);
@@ -335,7 +345,7 @@ class GoalControlTest {
 
     @Test
     void aPendingGoalIsSuspendedAsSoonAsSuspendReturns() {
-        try (ScriptRun run = start()) {
+        try (ScriptRun run = startBounded()) {
             List<Long> spinners = fillPool(run);
             long id = run.submit("steps(self,3)");
             assertThat(run.gm().suspendGoal(id)).isTrue();

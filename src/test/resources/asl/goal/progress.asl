@@ -1,0 +1,39 @@
+// Goals that compute without blocking, next to goals that must still start (docs/goals.md, "Goals
+// that compute").
+
+() = busy() {
+  while (true) {
+  }
+}
+
+() = busyCounting() {
+  !n = 0;
+  while (true) {
+    !n = op:+(!n, 1);
+  }
+}
+
+() = busyWithFinally() {
+  try {
+    while (true) {
+      !x = op:+(1, 1);
+    }
+  } finally {
+    op:log("info", "busy finally ran");
+  }
+}
+
+() = quick() {
+  op:log("info", "quick ran");
+}
+
+() = busyReporting() {
+  !n = 0;
+  while (true) {
+    !n = op:++(!n);
+    if (op:==(!n, 20000)) {
+      op:log("info", "progress");
+      !n = 0;
+    }
+  }
+}
