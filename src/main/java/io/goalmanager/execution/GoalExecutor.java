@@ -178,24 +178,18 @@ public final class GoalExecutor implements GoalThreads {
 
     /** Starts a worker (guarded by this); false when the thread could not be made. */
     private boolean startWorker() {
+        Worker w = reserveWorker();
+        return w != null && launch(w);
+    }
+
+    /** A worker counted as starting, not started yet (guarded by this); null without memory for it. */
+    private Worker reserveWorker() {
         Worker w;
         try {
             w = new Worker(this, name + "-" + (serial + 1));
             threads.add(w);
         } catch (OutOfMemoryError e) {
-            return false; // no memory for one more: tasks wait for a free worker
-        }
-        try {
-            w.start();
-        } catch (OutOfMemoryError | InternalError e) {
-            // the system refuses more threads: tasks wait for a free one (the ticker tries again)
-            threads.remove(w);
-            if (!threadLimitLogged) {
-                threadLimitLogged = true;
-                LogManager.getLogger(GoalExecutor.class).warn("{}: cannot start another thread ({} running): {}",
-                        name, workers, e.toString());
-            }
-            return false;
+            return null; // tasks wait for a free worker
         }
         serial++;
         workers++;
@@ -203,7 +197,28 @@ public final class GoalExecutor implements GoalThreads {
         if (ticker == null) {
             startTicker();
         }
-        return true;
+        return w;
+    }
+
+    /** Starts a reserved worker (with or without the lock); false, and uncounted, when the system refuses. */
+    private boolean launch(Worker w) {
+        try {
+            w.start();
+            return true;
+        } catch (OutOfMemoryError | InternalError e) {
+            // the system refuses more threads: tasks wait for a free one (the ticker tries again)
+            synchronized (this) {
+                threads.remove(w);
+                workers--;
+                starting--;
+                if (!threadLimitLogged) {
+                    threadLimitLogged = true;
+                    LogManager.getLogger(GoalExecutor.class).warn("{}: cannot start another thread ({} running): {}",
+                            name, workers, e.toString());
+                }
+            }
+            return false;
+        }
     }
 
     private Runnable poll() {
@@ -389,8 +404,14 @@ public final class GoalExecutor implements GoalThreads {
             try {
                 long now = System.nanoTime();
                 boolean busy;
+                List<Worker> spares;
                 synchronized (this) {
-                    busy = tick(now);
+                    spares = tick(now);
+                    busy = queued.get() > 0 || !turnQueue.isEmpty() || turnHolders > turns;
+                }
+                // started without the lock: under load a thread start takes a while
+                for (Worker w : spares) {
+                    launch(w);
                 }
                 if (busy) {
                     idleSince = 0;
@@ -415,16 +436,16 @@ public final class GoalExecutor implements GoalThreads {
 
     /**
      * One look at the workers (guarded by this): marks those that have computed for a slice while
-     * tasks wait, starts spares for the waiting tasks, and passes turns on. True while there is
-     * something to watch.
+     * tasks wait, passes turns on, and reserves spares for the waiting tasks (returned, to be
+     * started).
      */
-    private boolean tick(long now) {
+    private List<Worker> tick(long now) {
         if (closed) {
-            return false;
+            return List.of();
         }
         int waiting = waiting();
-        // tasks that wait although spares could start without marking anyone
-        int toSlice = waiting - Math.max(0, Math.min(coreWorkers - runnable(), maxWorkers - workers));
+        // the waiting tasks that spares could not take without marking more workers compute-bound
+        int toSlice = waiting - spareRoom();
         boolean waitingTurns = !turnQueue.isEmpty() || turnHolders > turns;
         for (int i = 0, n = threads.size(); i < n; i++) {
             Worker w = threads.get(i);
@@ -432,18 +453,13 @@ public final class GoalExecutor implements GoalThreads {
             if (s == 0 || w.blocking) {
                 continue;
             }
-            if (s != w.seenState) {
-                w.seenState = s; // a new run since the last look
-                w.seenAt = now;
-                continue;
-            }
             if ((s & Worker.SLICED) == 0) {
                 // compute-bound while tasks wait for a thread, or while compute-bound ones wait for a
-                // turn (so that every compute-bound task takes turns, not just the first ones)
-                if ((toSlice > 0 || waitingTurns) && now - w.seenAt >= SLICE_NANOS
+                // turn (so that every compute-bound task takes turns, not just the first ones). The
+                // start read after the state is that run's or a later one's: never too early.
+                if ((toSlice > 0 || waitingTurns) && now - w.started >= SLICE_NANOS
                         && STATE.compareAndSet(w, s, s | Worker.SLICED)) {
                     toSlice--;
-                    w.seenState = s | Worker.SLICED;
                     sliced++;
                     turnHolders++;
                     w.turnStart = now;
@@ -458,7 +474,12 @@ public final class GoalExecutor implements GoalThreads {
             for (int i = 0, n = threads.size(); i < n && (excess > 0 || others > 0); i++) {
                 Worker w = threads.get(i);
                 if ((w.state & Worker.SLICED) == 0 || w.waitingTurn || w.turnRequested || w.blocking
-                        || now - w.turnStart < SLICE_NANOS || !(w.current instanceof Preemptible)) {
+                        || !(w.current instanceof Preemptible)) {
+                    continue;
+                }
+                // more running than turns: any of them waits (the just marked ones too), so that the
+                // compute-bound threads do not crowd the processors; else those whose turn is over
+                if (excess <= 0 && now - w.turnStart < SLICE_NANOS) {
                     continue;
                 }
                 w.turnRequested = true;
@@ -476,15 +497,30 @@ public final class GoalExecutor implements GoalThreads {
             }
             grantTurns(now);
         }
-        if (waiting > 0) {
-            int start = Math.min(waiting, Math.min(coreWorkers - runnable(), maxWorkers - workers));
-            for (int i = 0; i < start; i++) {
-                if (!startWorker()) {
-                    break;
-                }
+        List<Worker> spares = List.of();
+        int start = waiting > 0 ? Math.min(waiting, spareRoom()) : 0;
+        for (int i = 0; i < start; i++) {
+            Worker w = reserveWorker();
+            if (w == null) {
+                break;
             }
+            if (spares.isEmpty()) {
+                spares = new ArrayList<>(start);
+            }
+            spares.add(w);
         }
-        return queued.get() > 0 || !turnQueue.isEmpty() || turnHolders > turns;
+        return spares;
+    }
+
+    /**
+     * How many spares may start for waiting tasks now (guarded by this): as many as make the
+     * runnable workers as many as cores. Not more: a waiting task shows that it computes only by
+     * computing for a slice, and more threads doing so at once crowd the processors (this thread
+     * included) and get through a queue of busy goals later, not sooner (measured: 40 busy goals
+     * ahead of a quick one, 1.0 s against 1.4 s with four per core and 2.1 s when doubling).
+     */
+    private int spareRoom() {
+        return Math.max(0, Math.min(coreWorkers - runnable(), maxWorkers - workers));
     }
 
     private void exit(Worker w) {
@@ -560,16 +596,14 @@ public final class GoalExecutor implements GoalThreads {
          */
         volatile long state;
         private long runs;
-        /** The task running (published by the write of {@link #state}). */
+        /** The task running, and when its run began (both published by the write of {@link #state}). */
         Runnable current;
+        long started;
         // guarded by pool
         boolean blocking;
         boolean waitingTurn;
         long turnStart;
         volatile boolean turnRequested;
-        // the ticker's own
-        long seenState;
-        long seenAt;
 
         Worker(GoalExecutor pool, String name) {
             super(null, null, name, pool.stackSize);
@@ -579,6 +613,7 @@ public final class GoalExecutor implements GoalThreads {
 
         /** A new run of the current task (guarded by pool, or before the task starts). */
         void newRun() {
+            started = System.nanoTime();
             state = (++runs) << 1;
         }
 

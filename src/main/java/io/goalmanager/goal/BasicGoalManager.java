@@ -4,6 +4,7 @@ import io.goalmanager.execution.ActionFailure;
 import io.goalmanager.execution.ActionInterpreter;
 import io.goalmanager.execution.CancelSignal;
 import io.goalmanager.execution.ExecutionEnvironment;
+import io.goalmanager.execution.GoalThreads;
 import io.goalmanager.execution.VmErrors;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
@@ -80,13 +81,34 @@ public final class BasicGoalManager implements AutoCloseable {
         goals.put(id, g);
         transition(g, () -> true); // PENDING
         try {
-            env.getExecutor().execute(interp.task(() -> run(g, sig)));
+            env.getExecutor().execute(new GoalTask(g, sig));
         } catch (RejectedExecutionException e) {
             finish(g, GoalStatus.CANCELED, ActionStatus.CANCEL, null);
         } catch (VirtualMachineError e) {
             failFatally(g, e); // no memory even to queue it
         }
         return id;
+    }
+
+    /** A goal as a task of the goal threads, which may ask it to take turns while it computes. */
+    private final class GoalTask implements GoalThreads.Preemptible {
+        private final Goal goal;
+        private final GoalResolver.Signature sig;
+
+        GoalTask(Goal goal, GoalResolver.Signature sig) {
+            this.goal = goal;
+            this.sig = sig;
+        }
+
+        @Override
+        public void run() {
+            BasicGoalManager.this.run(goal, sig);
+        }
+
+        @Override
+        public void requestSafePoint() {
+            goal.interpreter().requestCheckpoint();
+        }
     }
 
     /** The action call a goal stands for, or null for a state goal. */

@@ -4,6 +4,8 @@ import io.goalmanager.testing.ScriptRun;
 import io.goalmanager.testing.ScriptRun.Outcome;
 import org.junit.jupiter.api.Test;
 
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 
@@ -58,6 +60,27 @@ class ProgressTest {
             cancelAndAwait(run, busy);
             assertThat(run.messages()).as("finally blocks of the cancelled busy goals")
                     .filteredOn("busy finally ran"::equals).hasSize(2);
+        }
+    }
+
+    /** The example of docs/goals.md, "Goals that compute": pollers that never sleep, and the goal they wait for. */
+    @Test
+    void theDocsExampleRunsWithEightPollers() throws Exception {
+        String doc = Files.readString(Path.of("docs/goals.md"));
+        String section = doc.substring(doc.indexOf("## Goals that compute"));
+        int start = section.indexOf("```asl\n") + "```asl\n".length();
+        String script = section.substring(start, section.indexOf("```", start));
+        try (ScriptRun run = ScriptRun.with().script(script).start()) {
+            List<Long> pollers = new ArrayList<>();
+            for (int i = 0; i < 8; i++) {
+                pollers.add(run.submit("awaitOpenDoor()"));
+            }
+            run.succeeded("openDoor()");
+            for (long id : pollers) {
+                Outcome o = run.join(id, 10_000);
+                assertThat(o.status()).as(o.toString()).isEqualTo(GoalStatus.SUCCEEDED);
+                assertThat(o.messages()).containsExactly("the door is open");
+            }
         }
     }
 
