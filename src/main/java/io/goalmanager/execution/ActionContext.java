@@ -135,6 +135,27 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
                 throw new CancelSignal();
             }
         }
+        raiseFailures();
+        seenEpoch = epoch;
+    }
+
+    /**
+     * The checkpoint of a wait for something already under way (a primitive running on its own
+     * thread): cancel, timeouts and violated overall conditions stop the wait, a suspension does not
+     * (what runs finishes first, the goal stops before its next step, whose checkpoint still sees it).
+     */
+    private void checkpointWhileRunning() {
+        if ((interp.epoch == seenEpoch && watcher == null) || shield > 0) {
+            return;
+        }
+        if (interp.cancelRequested) {
+            throw new CancelSignal();
+        }
+        raiseFailures();
+    }
+
+    /** Fails the step when an enclosing action timed out or its overall conditions stopped holding. */
+    private void raiseFailures() {
         for (ActionContext c = this; c != null; c = c.parent) {
             if (c.timedOut) {
                 throw ActionFailure.fail("timeout", new Symbol(c.entry == null ? "goal" : c.entry.getName()));
@@ -151,7 +172,6 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
                 throw new ActionFailure(ActionStatus.FAIL_OVERALLCONDITIONS, failed);
             }
         }
-        seenEpoch = epoch;
     }
 
     /**
@@ -187,13 +207,23 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
      * interrupt without a signal (spurious) runs the operation again.
      */
     <T> T block(Blocking<T> op) {
+        return block(op, false);
+    }
+
+    /**
+     * {@link #block(Blocking)}; {@code started}: the operation is already under way (a primitive on
+     * its thread), so a suspension waits for the next step instead of stopping before the wait.
+     */
+    <T> T block(Blocking<T> op, boolean started) {
         Thread t = Thread.currentThread();
         interp.env.executor.beginBlocking();
         interp.blocked.put(t, this);
         try {
             while (true) {
                 try {
-                    if (shield == 0) {
+                    if (started) {
+                        checkpointWhileRunning();
+                    } else if (shield == 0) {
                         checkpoint();
                     }
                     return op.run();

@@ -167,7 +167,7 @@ public final class ActionInterpreter {
 
             @Override
             public void requestSafePoint() {
-                epoch++;
+                requestCheckpoint();
             }
         };
     }
@@ -783,7 +783,7 @@ public final class ActionInterpreter {
                 } catch (ExecutionException e) {
                     throw new PrimitiveFailed(e.getCause());
                 }
-            });
+            }, true); // the primitive runs already: a suspension waits for it to finish
         } catch (PrimitiveFailed e) {
             Throwable cause = e.getCause();
             if (cause instanceof InvocationTargetException) {

@@ -32,7 +32,7 @@ import java.util.concurrent.locks.LockSupport;
  * others wait at their next safe point ({@link #awaitTurn()}, a script's checkpoint) in arrival
  * order, each turn lasting a slice. The tasks themselves pay nothing for this: the scheduler asks
  * a {@link GoalThreads.Preemptible} task to look ({@code requestSafePoint()}) only when its turn
- * is over.</li>
+ * is over, or at once when more than {@code turns} are running.</li>
  * <li><b>The bound</b>: at most {@code maxWorkers} threads in all (running, blocked, compute-bound).
  * Beyond it, new tasks wait in the queue, in order, until a thread is free.</li>
  * </ul>
