@@ -80,6 +80,9 @@ public final class GoalExecutor implements GoalThreads {
     private int turnHolders;
     private final ArrayDeque<Worker> turnQueue = new ArrayDeque<>();
     private Thread ticker;
+    /** Tasks ended, all workers together, at the ticker's last look (the ticker's own). */
+    private long doneSeen;
+    private int stalledLooks;
     private boolean threadLimitLogged;
     private volatile boolean tickerParked;
     private volatile boolean closed;
@@ -290,6 +293,7 @@ public final class GoalExecutor implements GoalThreads {
     /** After a task: the worker is idle; a compute-bound mark ends with the task. */
     private void endRun(Worker w) {
         w.current = null;
+        w.done++;
         long s = (long) STATE.getAndSet(w, 0L);
         if ((s & Worker.SLICED) != 0) {
             synchronized (this) {
@@ -447,6 +451,18 @@ public final class GoalExecutor implements GoalThreads {
         // the waiting tasks that spares could not take without marking more workers compute-bound
         int toSlice = waiting - spareRoom();
         boolean waitingTurns = !turnQueue.isEmpty() || turnHolders > turns;
+        // Did tasks end lately? A worker that seems to have run for a slice while others ended their
+        // tasks was more likely descheduled (a loaded machine) than computing, and one that seems so
+        // after a pause of the whole JVM (a garbage collection: nothing ends then, the next look
+        // sees tasks end again) too. Only a pool where no task ended for two looks in a row is
+        // stalled; otherwise a worker must run four slices to count as compute-bound.
+        long done = 0;
+        for (int i = 0, n = threads.size(); i < n; i++) {
+            done += threads.get(i).done;
+        }
+        stalledLooks = done == doneSeen ? stalledLooks + 1 : 0;
+        doneSeen = done;
+        boolean stalled = stalledLooks >= 2;
         for (int i = 0, n = threads.size(); i < n; i++) {
             Worker w = threads.get(i);
             long s = w.state;
@@ -457,8 +473,9 @@ public final class GoalExecutor implements GoalThreads {
                 // compute-bound while tasks wait for a thread, or while compute-bound ones wait for a
                 // turn (so that every compute-bound task takes turns, not just the first ones). The
                 // start read after the state is that run's or a later one's: never too early.
-                if ((toSlice > 0 || waitingTurns) && now - w.started >= SLICE_NANOS
-                        && STATE.compareAndSet(w, s, s | Worker.SLICED)) {
+                long ran = now - w.started;
+                boolean computes = ran >= SLICE_NANOS && (stalled || waitingTurns || ran >= 4 * SLICE_NANOS);
+                if ((toSlice > 0 || waitingTurns) && computes && STATE.compareAndSet(w, s, s | Worker.SLICED)) {
                     toSlice--;
                     sliced++;
                     turnHolders++;
@@ -599,6 +616,8 @@ public final class GoalExecutor implements GoalThreads {
         /** The task running, and when its run began (both published by the write of {@link #state}). */
         Runnable current;
         long started;
+        /** Tasks ended on this worker (written by it, read by the ticker). */
+        long done;
         // guarded by pool
         boolean blocking;
         boolean waitingTurn;
