@@ -314,7 +314,10 @@ public final class GoalExecutor implements GoalThreads {
     /** Accounting for a worker that stops being compute-bound (guarded by this). */
     private void release(Worker w, long now) {
         sliced--;
-        turnHolders--; // it was running: a worker waiting for a turn cannot end or block
+        if (!w.overdue) {
+            turnHolders--; // it was running: a worker waiting for a turn cannot end or block
+        }
+        w.overdue = false;
         w.turnRequested = false;
         grantTurns(now);
     }
@@ -346,7 +349,10 @@ public final class GoalExecutor implements GoalThreads {
             if ((w.state & Worker.SLICED) == 0) {
                 return;
             }
-            turnHolders--;
+            if (!w.overdue) {
+                turnHolders--;
+            }
+            w.overdue = false;
             w.waitingTurn = true;
             turnQueue.addLast(w);
             grantTurns(System.nanoTime());
@@ -485,12 +491,29 @@ public final class GoalExecutor implements GoalThreads {
             }
         }
         if (waitingTurns) {
+            // A holder that cannot be asked (a task that is not Preemptible), or that was asked two
+            // slices ago and has not come to a safe point (one long step inside Java, a sleep not
+            // announced as blocking), stops counting: its turn goes on to a waiting one, and it
+            // waits for a turn of its own once it reaches a safe point.
+            for (int i = 0, n = threads.size(); i < n; i++) {
+                Worker w = threads.get(i);
+                if ((w.state & Worker.SLICED) == 0 || w.waitingTurn || w.overdue) {
+                    continue;
+                }
+                boolean stuck = w.current instanceof Preemptible
+                        ? w.turnRequested && now - w.requestedAt >= 2 * SLICE_NANOS
+                        : now - w.turnStart >= SLICE_NANOS;
+                if (stuck) {
+                    w.overdue = true;
+                    turnHolders--;
+                }
+            }
             // the compute-bound workers whose turn is over wait for the next one at their next safe point
             int excess = turnHolders - turns;
             int others = turnQueue.size();
             for (int i = 0, n = threads.size(); i < n && (excess > 0 || others > 0); i++) {
                 Worker w = threads.get(i);
-                if ((w.state & Worker.SLICED) == 0 || w.waitingTurn || w.turnRequested || w.blocking
+                if ((w.state & Worker.SLICED) == 0 || w.waitingTurn || w.turnRequested || w.overdue
                         || !(w.current instanceof Preemptible)) {
                     continue;
                 }
@@ -500,6 +523,7 @@ public final class GoalExecutor implements GoalThreads {
                     continue;
                 }
                 w.turnRequested = true;
+                w.requestedAt = now;
                 try {
                     ((Preemptible) w.current).requestSafePoint();
                 } catch (RuntimeException e) {
@@ -622,6 +646,9 @@ public final class GoalExecutor implements GoalThreads {
         boolean blocking;
         boolean waitingTurn;
         long turnStart;
+        long requestedAt;
+        /** Asked to wait for a turn and not come to a safe point in time: no longer counted as holding one. */
+        boolean overdue;
         volatile boolean turnRequested;
 
         Worker(GoalExecutor pool, String name) {

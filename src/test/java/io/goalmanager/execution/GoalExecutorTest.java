@@ -187,6 +187,41 @@ class GoalExecutorTest {
     }
 
     @Test
+    void tasksThatNeverComeToASafePointDoNotHoldTheTurns() throws Exception {
+        AtomicBoolean stop = new AtomicBoolean();
+        AtomicLong[] progress = new AtomicLong[4];
+        try (GoalExecutor ex = new GoalExecutor("gx-stuck", 2, 100, 1 << 20)) {
+            // two preemptible tasks stuck in one long step (a sleep not announced as blocking)
+            for (int i = 0; i < 2; i++) {
+                ex.execute(new GoalThreads.Preemptible() {
+                    @Override
+                    public void run() {
+                        while (!stop.get() && !Thread.currentThread().isInterrupted()) {
+                            Thread.onSpinWait();
+                        }
+                    }
+
+                    @Override
+                    public void requestSafePoint() {
+                    }
+                });
+            }
+            for (int i = 0; i < progress.length; i++) {
+                progress[i] = new AtomicLong();
+                ex.execute(spinner(ex, stop, progress[i], new AtomicInteger(), true));
+            }
+            Thread.sleep(500); // every task marked compute-bound, the turns handed on
+            long[] before = Arrays.stream(progress).mapToLong(AtomicLong::get).toArray();
+            Thread.sleep(1_000);
+            for (int i = 0; i < progress.length; i++) {
+                assertThat(progress[i].get()).as("task %d still gets turns", i).isGreaterThan(before[i]);
+            }
+        } finally {
+            stop.set(true);
+        }
+    }
+
+    @Test
     void anInterruptEndsTheWaitForATurn() throws Exception {
         AtomicBoolean stop = new AtomicBoolean();
         try (GoalExecutor ex = new GoalExecutor("gx-wake", 1, 10, 1 << 20)) {
