@@ -191,7 +191,11 @@ public final class BasicGoalManager implements AutoCloseable {
                 break;
             } catch (VirtualMachineError again) {
                 if (attempt == 3) {
-                    finish(g, GoalStatus.FAILED, ActionStatus.FAIL, null);
+                    try {
+                        finish(g, GoalStatus.FAILED, ActionStatus.FAIL, null); // ends it, told or not
+                    } catch (VirtualMachineError stillNoMemory) {
+                        // the goal has ended (its status is set first); only its listeners missed it
+                    }
                     return;
                 }
                 java.util.concurrent.locks.LockSupport.parkNanos(50_000_000L);
