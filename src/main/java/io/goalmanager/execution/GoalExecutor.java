@@ -46,7 +46,7 @@ public final class GoalExecutor implements GoalThreads {
     public static final long SLICE_MILLIS = 10;
     private static final long SLICE_NANOS = TimeUnit.MILLISECONDS.toNanos(SLICE_MILLIS);
     private static final long TICK_NANOS = SLICE_NANOS / 2;
-    private static final long TICKER_IDLE_NANOS = TimeUnit.SECONDS.toNanos(1);
+    private static final long TICKER_IDLE_NANOS = TimeUnit.MILLISECONDS.toNanos(50);
     private static final long SPARE_IDLE_NANOS = TimeUnit.SECONDS.toNanos(2);
     private static final int SPINS = 200;
     private static final VarHandle STATE;

@@ -269,7 +269,7 @@ class GoalExecutorTest {
             CountDownLatch done = new CountDownLatch(1);
             ex.execute(done::countDown);
             assertThat(done.await(5, TimeUnit.SECONDS)).isTrue();
-            // an idle Goal Manager costs no wake-ups: the ticker parks without a timeout after a second
+            // an idle Goal Manager costs no wake-ups: the ticker parks without a timeout once nothing has waited for 50 ms
             assertThat(waitFor(() -> Thread.getAllStackTraces().keySet().stream()
                     .anyMatch(t -> t.getName().equals("gx-idle-ticker") && t.getState() == Thread.State.WAITING), 5_000))
                     .isTrue();
