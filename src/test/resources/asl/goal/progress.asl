@@ -37,3 +37,8 @@
     }
   }
 }
+
+// a wait inside Java that the Goal Manager cannot see as blocking
+() = sleepInJava() {
+  op:invokeStaticMethod("java.lang.Thread", "sleep", 3000);
+}

@@ -3,6 +3,8 @@ package io.goalmanager.execution;
 import org.apache.logging.log4j.LogManager;
 
 import java.lang.invoke.MethodHandles;
+import java.lang.management.GarbageCollectorMXBean;
+import java.lang.management.ManagementFactory;
 import java.lang.invoke.VarHandle;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
@@ -83,6 +85,8 @@ public final class GoalExecutor implements GoalThreads {
     /** Tasks ended, all workers together, at the ticker's last look (the ticker's own). */
     private long doneSeen;
     private int stalledLooks;
+    private long gcSeen;
+    private final List<GarbageCollectorMXBean> collectors = ManagementFactory.getGarbageCollectorMXBeans();
     private boolean threadLimitLogged;
     private volatile boolean tickerParked;
     private volatile boolean closed;
@@ -457,16 +461,19 @@ public final class GoalExecutor implements GoalThreads {
         // the waiting tasks that spares could not take without marking more workers compute-bound
         int toSlice = waiting - spareRoom();
         boolean waitingTurns = !turnQueue.isEmpty() || turnHolders > turns;
-        // Did tasks end lately? A worker that seems to have run for a slice while others ended their
-        // tasks was more likely descheduled (a loaded machine) than computing, and one that seems so
-        // after a pause of the whole JVM (a garbage collection: nothing ends then, the next look
-        // sees tasks end again) too. Only a pool where no task ended for two looks in a row is
-        // stalled; otherwise a worker must run four slices to count as compute-bound.
+        // A worker seems to have run for a slice, but was it computing? Not if the JVM paused for a
+        // garbage collection meanwhile (then nothing ran: this look marks no one and counts for
+        // nothing). Likely not if tasks ended elsewhere in the meantime (descheduled on a loaded
+        // machine): only a pool where no task ended for two looks in a row is stalled; otherwise
+        // a worker must run four slices to count as compute-bound.
+        long gcMillis = collectionMillis();
+        boolean collected = gcMillis != gcSeen;
+        gcSeen = gcMillis;
         long done = 0;
         for (int i = 0, n = threads.size(); i < n; i++) {
             done += threads.get(i).done;
         }
-        stalledLooks = done == doneSeen ? stalledLooks + 1 : 0;
+        stalledLooks = collected ? 0 : done == doneSeen ? stalledLooks + 1 : 0;
         doneSeen = done;
         boolean stalled = stalledLooks >= 2;
         for (int i = 0, n = threads.size(); i < n; i++) {
@@ -480,7 +487,12 @@ public final class GoalExecutor implements GoalThreads {
                 // turn (so that every compute-bound task takes turns, not just the first ones). The
                 // start read after the state is that run's or a later one's: never too early.
                 long ran = now - w.started;
-                boolean computes = ran >= SLICE_NANOS && (stalled || waitingTurns || ran >= 4 * SLICE_NANOS);
+                // A worker waiting inside Java (for the belief's lock, say, or a sleep not announced as
+                // blocking) is not computing, and a spare would often wait for the same: it counts
+                // only after twenty slices, so that such a wait cannot hold the others up for ever.
+                boolean computes = !collected && ran >= SLICE_NANOS
+                        && ran >= (w.getState() != Thread.State.RUNNABLE ? 20 * SLICE_NANOS
+                                : stalled ? SLICE_NANOS : 4 * SLICE_NANOS);
                 if ((toSlice > 0 || waitingTurns) && computes && STATE.compareAndSet(w, s, s | Worker.SLICED)) {
                     toSlice--;
                     sliced++;
@@ -551,6 +563,15 @@ public final class GoalExecutor implements GoalThreads {
             spares.add(w);
         }
         return spares;
+    }
+
+    /** Milliseconds the JVM spent collecting garbage so far (all collectors). */
+    private long collectionMillis() {
+        long sum = 0;
+        for (int i = 0, n = collectors.size(); i < n; i++) {
+            sum += Math.max(0, collectors.get(i).getCollectionTime());
+        }
+        return sum;
     }
 
     /**

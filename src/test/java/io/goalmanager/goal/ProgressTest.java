@@ -85,6 +85,24 @@ class ProgressTest {
     }
 
     @Test
+    void goalsWaitingInsideJavaDoNotKeepOthersFromStartingEither() {
+        try (ScriptRun run = start()) {
+            List<Long> waiting = new ArrayList<>();
+            for (int i = 0; i < 4; i++) {
+                waiting.add(run.submit("sleepInJava()"));
+            }
+            long t0 = System.nanoTime();
+            Outcome o = run.join(run.submit("quick()"), 5_000);
+            long tookMs = (System.nanoTime() - t0) / 1_000_000;
+            assertThat(o.status()).as("quick goal after %d ms: %s", tookMs, o).isEqualTo(GoalStatus.SUCCEEDED);
+            // such a wait counts as computing after twenty slices (200 ms); the sleeps last 3 s
+            assertThat(tookMs).isLessThan(2_500);
+            // an operator's Java call is not interrupted by a cancel: the goals end after their sleep
+            cancelAndAwait(run, waiting);
+        }
+    }
+
+    @Test
     void quickGoalsKeepStartingWhileBusyGoalsRun() {
         try (ScriptRun run = start()) {
             List<Long> busy = submitBusy(run, 8);
