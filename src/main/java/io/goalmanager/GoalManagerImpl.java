@@ -3,6 +3,8 @@ package io.goalmanager;
 import io.goalmanager.asl.AslLoader;
 import io.goalmanager.asl.LoadResult;
 import io.goalmanager.asl.ast.ActionDefinition;
+import io.goalmanager.belief.PrologBelief;
+import io.goalmanager.belief.PrologLimits;
 import io.goalmanager.cli.Options;
 import io.goalmanager.db.ActionDatabase;
 import io.goalmanager.db.ActionEntry;
@@ -24,9 +26,11 @@ import io.goalmanager.goal.GoalInfo;
 import io.goalmanager.goal.GoalListener;
 import io.goalmanager.goal.GoalResolver;
 import io.goalmanager.goal.GoalStatus;
-import io.goalmanager.planner.Pddl4jPlanner;
 import io.goalmanager.planner.PlannerSettings;
+import io.goalmanager.planner.Planners;
 import io.goalmanager.planner.PlanningGoalSolver;
+import io.goalmanager.remote.RemoteConfig;
+import io.goalmanager.remote.RemoteServer;
 import io.goalmanager.selector.ActionSelector;
 import io.goalmanager.selector.UtilitarianActionSelector;
 import io.goalmanager.state.StateMachine;
@@ -58,11 +62,12 @@ public final class GoalManagerImpl implements GoalManager {
     private final List<LoadResult> loadResults = new ArrayList<>();
     private final List<Path> scriptRoots = new ArrayList<>();
     private final PlannerSettings plannerSettings;
+    private volatile RemoteServer remote;
     private volatile boolean closed;
 
     private GoalManagerImpl(Builder b) {
         this.agentName = b.agentName;
-        this.state = new StateMachine();
+        this.state = new StateMachine(new PrologBelief(b.beliefLimits));
         ClassLoader cl = b.classLoader != null ? b.classLoader : Thread.currentThread().getContextClassLoader();
         if (cl == null) {
             cl = GoalManagerImpl.class.getClassLoader();
@@ -76,12 +81,13 @@ public final class GoalManagerImpl implements GoalManager {
         }
         this.env = new ExecutionEnvironment("gm-" + agentName, db, ops, state, constraints, agentName, cl, b.maxDepth,
                 b.goalThreads);
+        env.setRecordBindings(b.recordBindings);
         ActionSelector selector = b.selector != null ? b.selector : new UtilitarianActionSelector();
         GoalResolver resolver = new GoalResolver(db, constraints, selector);
         this.goals = new BasicGoalManager(env, resolver);
         this.plannerSettings = b.planner;
         if (b.planner.kind() == PlannerSettings.Kind.PDDL4J) {
-            resolver.setPlanner(new PlanningGoalSolver(b.planner, new Pddl4jPlanner(), db, constraints, goals::getGoal));
+            resolver.setPlanner(new PlanningGoalSolver(b.planner, Planners.pddl4j(), db, constraints, goals::getGoal));
         }
         goals.setRetention(b.goalRetention);
         registerComponent(new BuiltinActions(goals));
@@ -215,6 +221,14 @@ public final class GoalManagerImpl implements GoalManager {
         }
     }
 
+    /**
+     * Where components in other processes attach ({@code -grpcport}, {@link Builder#grpc}), or null
+     * when this Goal Manager serves none. See {@code docs/remote.md}.
+     */
+    public RemoteServer getRemoteServer() {
+        return remote;
+    }
+
     // ------------------------------------------------------------------ goals
 
     @Override
@@ -327,7 +341,11 @@ public final class GoalManagerImpl implements GoalManager {
             return;
         }
         closed = true;
-        goals.close();
+        goals.close(); // cancels the goals: their remote calls are told to stop
+        RemoteServer r = remote;
+        if (r != null) {
+            r.close();
+        }
         env.close();
         state.close();
     }
@@ -347,10 +365,43 @@ public final class GoalManagerImpl implements GoalManager {
         private int maxDepth = ExecutionEnvironment.DEFAULT_MAX_DEPTH;
         private int goalThreads = ExecutionEnvironment.DEFAULT_GOAL_THREADS;
         private boolean failOnScriptErrors = true;
+        private boolean recordBindings;
         private int goalRetention = BasicGoalManager.DEFAULT_RETENTION;
         private PlannerSettings planner = PlannerSettings.defaults();
+        private RemoteConfig remote;
+        private PrologLimits beliefLimits = PrologLimits.DEFAULT;
 
         private Builder() {
+        }
+
+        /**
+         * Serves remote components on this port of 127.0.0.1 (0: any free port); see
+         * {@link #grpc(RemoteConfig)} for the other settings.
+         */
+        public Builder grpcPort(int port) {
+            this.remote = RemoteConfig.builder().port(port).build();
+            return this;
+        }
+
+        /**
+         * Serves remote components ({@code -grpcport}): components in other processes attach over
+         * gRPC and their actions are primitives while they stay attached. Null serves none.
+         */
+        public Builder grpc(RemoteConfig config) {
+            this.remote = config;
+            return this;
+        }
+
+        /**
+         * The bounds of the belief's Prolog queries, rule evaluations and directives (time,
+         * inferences, solutions, term sizes, engines); {@link PrologLimits#DEFAULT} unless set.
+         */
+        public Builder beliefLimits(PrologLimits limits) {
+            if (limits == null) {
+                throw new IllegalArgumentException("beliefLimits is null");
+            }
+            this.beliefLimits = limits;
+            return this;
         }
 
         /** The default actor (seed: {@code -agentname}, default {@code self}). */
@@ -438,6 +489,16 @@ public final class GoalManagerImpl implements GoalManager {
             return this;
         }
 
+        /**
+         * Whether every action's context record keeps its bound variables when the action ends
+         * ({@link io.goalmanager.execution.ContextRecord#getBindings()}), for tests and tools that
+         * show them (default false: it costs a print of each value per action).
+         */
+        public Builder recordBindings(boolean on) {
+            this.recordBindings = on;
+            return this;
+        }
+
         /** Whether {@link #build()} throws when a script does not load (default true). */
         public Builder failOnScriptErrors(boolean fail) {
             this.failOnScriptErrors = fail;
@@ -468,6 +529,10 @@ public final class GoalManagerImpl implements GoalManager {
                 }
                 if (!failed.isEmpty() && failOnScriptErrors) {
                     throw new ScriptLoadException(failed);
+                }
+                if (remote != null) {
+                    // last: components that attach find the scripts and local components in place
+                    gm.remote = RemoteServer.start(gm.db, gm.agentName, remote, "gm-" + gm.agentName);
                 }
             } catch (RuntimeException e) {
                 gm.close();

@@ -18,7 +18,7 @@
 }
 
 () = outOfMemoryInOperator() {
-  op:invokeStaticMethod("io.goalmanager.testing.Faulty", "throwOutOfMemory");
+  op:invokeStaticMethod("io.goalmanager.testsupport.Faulty", "throwOutOfMemory");
 }
 
 () = catchDoesNotTakeIt() {

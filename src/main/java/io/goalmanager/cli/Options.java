@@ -1,8 +1,10 @@
 package io.goalmanager.cli;
 
 import io.goalmanager.GoalManagerImpl;
+import io.goalmanager.belief.PrologLimits;
 import io.goalmanager.planner.PlannerSettings;
 import io.goalmanager.selector.ActionSelector;
+import io.goalmanager.service.ServiceConfig;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -43,7 +45,8 @@ public final class Options {
 
     @Option(names = {"-beliefargs", "--beliefargs"}, paramLabel = "ARGS",
             description = "Arguments for the embedded belief, one string: '-k FILE.pl' (or '-init FILE.pl') loads"
-                    + " a Prolog file, repeatable inside the string, like -beliefinit.")
+                    + " a Prolog file, repeatable inside the string, like -beliefinit; '-timeout MS', '-inferences N',"
+                    + " '-solutions N', '-engines N' set the bounds of its Prolog queries (docs/belief.md).")
     String beliefArgs;
 
     @Option(names = {"-beliefcomponent", "--beliefcomponent"}, paramLabel = "NAME",
@@ -80,6 +83,10 @@ public final class Options {
     @Option(names = {"-check", "--check"}, description = "Check the -dbfile scripts, print every problem, run nothing.")
     boolean check;
 
+    @Option(names = {"-strict", "--strict"},
+            description = "With -check: every warning is an error (exit 2), for libraries that must load cleanly.")
+    boolean strict;
+
     @Option(names = {"-port", "--port"}, paramLabel = "N",
             description = "Serve the HTTP API on this port (0: any free port, printed on stderr).")
     Integer port;
@@ -96,6 +103,33 @@ public final class Options {
     @Option(names = {"-allowscripts", "--allowscripts"},
             description = "Allow POST /scripts to load action scripts over HTTP (otherwise it answers 403).")
     boolean allowScripts;
+
+    @Option(names = {"-allowhost", "--allowhost"}, paramLabel = "NAME[:PORT]",
+            description = "Also answer requests whose Host header names NAME (a name the service is reached by through"
+                    + " DNS or a proxy; * for any). Repeatable. Others than the bound address get 403.")
+    List<String> allowHosts = new ArrayList<>();
+
+    @Option(names = {"-alloworigin", "--alloworigin"}, paramLabel = "ORIGIN",
+            description = "Let web pages of ORIGIN (http://ui.local:3000) call the HTTP API, with CORS headers."
+                    + " Repeatable. Requests from other web pages get 403.")
+    List<String> allowOrigins = new ArrayList<>();
+
+    @Option(names = {"-grpcport", "--grpcport"}, paramLabel = "N",
+            description = "Let components in other processes attach over gRPC on this port (0: any free port,"
+                    + " printed on stderr); they need -token when one is set.")
+    Integer grpcPort;
+
+    @Option(names = {"-grpchost", "--grpchost"}, paramLabel = "ADDR", defaultValue = "127.0.0.1",
+            description = "Address -grpcport binds to (default: ${DEFAULT-VALUE}; 0.0.0.0 for components on other machines).")
+    String grpcHost;
+
+    @Option(names = {"-grpccert", "--grpccert"}, paramLabel = "CERT.pem",
+            description = "Serve -grpcport with TLS: the certificate chain (PEM), with -grpckey.")
+    Path grpcCert;
+
+    @Option(names = {"-grpckey", "--grpckey"}, paramLabel = "KEY.pem",
+            description = "The private key (PKCS#8 PEM) of -grpccert.")
+    Path grpcKey;
 
     @Option(names = {"-maxdepth", "--maxdepth"}, paramLabel = "N", defaultValue = "1000",
             description = "Limit of nested action calls (default: ${DEFAULT-VALUE}).")
@@ -125,6 +159,8 @@ public final class Options {
 
     /** The HTTP flags given on the command line (they need -port). */
     private final List<String> serviceFlags = new ArrayList<>();
+    /** The gRPC flags given on the command line (they need -grpcport). */
+    private final List<String> grpcFlags = new ArrayList<>();
 
     /** Parses arguments; throws {@link UsageException} with a precise message on bad usage. */
     public static Options parse(String... args) {
@@ -132,9 +168,27 @@ public final class Options {
         CommandLine cl = commandLine(o);
         try {
             CommandLine.ParseResult r = cl.parseArgs(args);
-            for (String f : List.of("-host", "-token", "-allowscripts")) {
+            for (String f : List.of("-host", "-token", "-allowscripts", "-allowhost", "-alloworigin")) {
                 if (r.hasMatchedOption(f)) {
                     o.serviceFlags.add(f);
+                }
+            }
+            if (o.token != null && o.token.isBlank()) {
+                // an empty secret would silently turn authentication off
+                throw new UsageException("-token needs a secret: an empty token would leave the HTTP API open"
+                        + " (leave -token out for no token)");
+            }
+            ServiceConfig.Builder check = ServiceConfig.builder();
+            try {
+                o.allowHosts.forEach(check::allowHost);
+                o.allowOrigins.forEach(check::allowOrigin);
+            } catch (IllegalArgumentException e) {
+                throw new UsageException(e.getMessage().replace("allowed host", "-allowhost")
+                        .replace("allowed origin", "-alloworigin"));
+            }
+            for (String f : List.of("-grpchost", "-grpccert", "-grpckey")) {
+                if (r.hasMatchedOption(f)) {
+                    o.grpcFlags.add(f);
                 }
             }
         } catch (CommandLine.UnmatchedArgumentException e) {
@@ -176,9 +230,19 @@ public final class Options {
         return goals;
     }
 
-    /** {@code -host}, {@code -token}, {@code -allowscripts} when given (they do nothing without {@code -port}). */
+    /** {@code -host}, {@code -token}, {@code -allowscripts}, {@code -allowhost}, {@code -alloworigin} when given (they do nothing without {@code -port}). */
     public List<String> serviceFlagsGiven() {
+        if (grpcPort != null && serviceFlags.contains("-token")) {
+            List<String> l = new ArrayList<>(serviceFlags);
+            l.remove("-token"); // remote components need it too
+            return l;
+        }
         return serviceFlags;
+    }
+
+    /** {@code -grpchost}, {@code -grpccert}, {@code -grpckey} when given (they do nothing without {@code -grpcport}). */
+    public List<String> grpcFlagsGiven() {
+        return grpcFlags;
     }
 
     /** A builder with everything these options set up (goals are not submitted). */
@@ -197,8 +261,12 @@ public final class Options {
         for (Path p : beliefArgFiles()) {
             b.beliefInit(p);
         }
+        b.beliefLimits(beliefLimits());
         for (Path p : dbFiles) {
             b.dbFile(p);
+        }
+        if (grpcPort != null) {
+            b.grpc(remoteConfig());
         }
         ClassLoader cl = Thread.currentThread().getContextClassLoader();
         b.selector(selectorInstance(cl));
@@ -223,6 +291,20 @@ public final class Options {
         return b;
     }
 
+    /** The gRPC flags as settings; the token is the HTTP API's ({@code -token} or {@code $GOAL_MANAGER_TOKEN}). */
+    io.goalmanager.remote.RemoteConfig remoteConfig() {
+        if ((grpcCert == null) != (grpcKey == null)) {
+            throw new UsageException("-grpccert and -grpckey go together: TLS needs the certificate and its private key");
+        }
+        try {
+            return io.goalmanager.remote.RemoteConfig.builder().host(grpcHost).port(grpcPort)
+                    .token(token != null ? token : System.getenv(ServiceLauncher.TOKEN_ENV))
+                    .tls(grpcCert, grpcKey).build();
+        } catch (IllegalArgumentException e) {
+            throw new UsageException("-grpcport " + grpcPort + ": " + e.getMessage());
+        }
+    }
+
     /** The planner flags as settings. */
     PlannerSettings plannerSettings() {
         PlannerSettings.Kind kind;
@@ -243,27 +325,69 @@ public final class Options {
 
     /**
      * Files named with {@code -k FILE} (or {@code -init FILE}) inside {@code -beliefargs}: the seed's
-     * "arguments for the belief", which in one process can only mean what to load into it. Anything
-     * else is a usage error rather than silently dropped.
+     * "arguments for the belief", which in one process can only mean what to load into it (and
+     * the bounds of its Prolog, below). Anything else is a usage error rather than silently dropped.
      */
     List<Path> beliefArgFiles() {
         List<Path> out = new ArrayList<>();
+        parseBeliefArgs(out);
+        return out;
+    }
+
+    /**
+     * The bounds of the belief's Prolog queries: the defaults, changed by {@code -timeout MS},
+     * {@code -inferences N}, {@code -solutions N} and {@code -engines N} inside {@code -beliefargs}.
+     */
+    PrologLimits beliefLimits() {
+        return parseBeliefArgs(new ArrayList<>());
+    }
+
+    private PrologLimits parseBeliefArgs(List<Path> files) {
+        PrologLimits limits = PrologLimits.DEFAULT;
         if (beliefArgs == null || beliefArgs.isBlank()) {
-            return out;
+            return limits;
         }
         String[] parts = beliefArgs.trim().split("\\s+");
         for (int i = 0; i < parts.length; i++) {
-            if (parts[i].equals("-k") || parts[i].equals("-init")) {
+            String a = parts[i];
+            if (a.equals("-k") || a.equals("-init")) {
                 if (i + 1 >= parts.length) {
-                    throw new UsageException("-beliefargs: " + parts[i] + " needs a file name (-k FILE.pl)");
+                    throw new UsageException("-beliefargs: " + a + " needs a file name (-k FILE.pl)");
                 }
-                out.add(Path.of(parts[++i]));
+                files.add(Path.of(parts[++i]));
+            } else if (a.equals("-timeout") || a.equals("-inferences") || a.equals("-solutions") || a.equals("-engines")) {
+                if (i + 1 >= parts.length) {
+                    throw new UsageException("-beliefargs: " + a + " needs a positive whole number");
+                }
+                long n;
+                try {
+                    n = Long.parseLong(parts[++i]);
+                } catch (NumberFormatException e) {
+                    n = 0;
+                }
+                if (n < 1 || (!a.equals("-timeout") && !a.equals("-inferences") && n > Integer.MAX_VALUE)) {
+                    throw new UsageException("-beliefargs: " + a + " needs a positive whole number, got '" + parts[i] + "'");
+                }
+                switch (a) {
+                    case "-timeout":
+                        limits = limits.withTimeoutMillis(n);
+                        break;
+                    case "-inferences":
+                        limits = limits.withMaxInferences(n);
+                        break;
+                    case "-solutions":
+                        limits = limits.withMaxSolutions((int) n);
+                        break;
+                    default:
+                        limits = limits.withEngines((int) n);
+                }
             } else {
-                throw new UsageException("-beliefargs: unknown belief argument " + parts[i]
-                        + " (the embedded belief takes -k FILE.pl or -init FILE.pl)");
+                throw new UsageException("-beliefargs: unknown belief argument " + a
+                        + " (the embedded belief takes -k FILE.pl, -init FILE.pl, -timeout MS, -inferences N,"
+                        + " -solutions N, -engines N)");
             }
         }
-        return out;
+        return limits;
     }
 
     private ActionSelector selectorInstance(ClassLoader cl) {

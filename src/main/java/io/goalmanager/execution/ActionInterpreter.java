@@ -4,6 +4,7 @@ import io.goalmanager.asl.ast.Observability;
 import io.goalmanager.db.ActionEntry;
 import io.goalmanager.db.ObserverDatabase;
 import io.goalmanager.db.PrimitiveEntry;
+import io.goalmanager.db.PrimitiveInvoker;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
@@ -53,6 +54,8 @@ public final class ActionInterpreter {
     final Map<Thread, ActionContext> blocked = new ConcurrentHashMap<>();
     private final Map<Long, AsyncHandle> asyncs = new ConcurrentHashMap<>();
     private final List<ActionContext> hooked = new CopyOnWriteArrayList<>();
+    /** Delegated primitive calls that can pause, by the thread waiting for them. */
+    private final Map<Thread, PrimitiveInvoker.Call> pausable = new ConcurrentHashMap<>();
     private volatile SuspendListener suspendListener;
     private boolean suspended;
 
@@ -134,6 +137,11 @@ public final class ActionInterpreter {
     public void suspend() {
         suspendRequested = true;
         epoch++;
+        // a call that can pause is paused, and its waiting thread woken to stop at its checkpoint
+        for (Map.Entry<Thread, PrimitiveInvoker.Call> e : pausable.entrySet()) {
+            e.getValue().suspend();
+            e.getKey().interrupt();
+        }
     }
 
     /** Lets a suspended goal go on. */
@@ -143,6 +151,9 @@ public final class ActionInterpreter {
             notifyAll();
         }
         epoch++;
+        for (PrimitiveInvoker.Call c : pausable.values()) {
+            c.resume();
+        }
     }
 
     public boolean isCancelRequested() {
@@ -284,6 +295,16 @@ public final class ActionInterpreter {
      * return value (a {@link Nodes.MultiValue} for several), throws {@link ActionFailure}.
      */
     Object invoke(ActionContext caller, ActionEntry entry, Object[] args, Symbol actor) {
+        return invoke(caller, entry, args, actor, null);
+    }
+
+    /**
+     * As {@link #invoke(ActionContext, ActionEntry, Object[], Symbol)}; {@code observed} (may be
+     * null) binds the variables of an observer script's {@code observes} predicate to what it is
+     * asked to observe, before its conditions are checked.
+     */
+    private Object invoke(ActionContext caller, ActionEntry entry, Object[] args, Symbol actor,
+                          Map<Variable, Symbol> observed) {
         caller.checkpoint();
         if (caller.depth + 1 > env.maxDepth) {
             throw ActionFailure.fail("stackDepthExceeded", new Symbol(String.valueOf(env.maxDepth)));
@@ -307,6 +328,9 @@ public final class ActionInterpreter {
         }
         try {
             bindInputs(ctx, code, args);
+            if (observed != null) {
+                bindObserved(ctx, code, observed);
+            }
             // 1. forbidden (bad action, or effects reaching a bad state: checked again once the
             //    conditions have bound the effects' free variables)
             Term why = forbidden(ctx, code);
@@ -434,6 +458,9 @@ public final class ActionInterpreter {
                     env.locks.release(ctx, held.get(i));
                 }
             }
+            if (env.recordBindings) {
+                rec.setBindings(BoundVariables.of(ctx));
+            }
             rec.end(status, condition);
             if (TRACE.isDebugEnabled()) {
                 TRACE.debug("goal {} {} -> {}{} {}", goalId, rec.getText(), status,
@@ -535,6 +562,25 @@ public final class ActionInterpreter {
             if (code.returnDefaults[i] != null) {
                 slots[code.returnSlots[i]] = convertArg(code, code.entry.getReturns().get(i).name(),
                         Nodes.single(code.returnDefaults[i].eval(ctx)), code.slotTypes[code.returnSlots[i]]);
+            }
+        }
+    }
+
+    /**
+     * An observer script declared {@code observes : touching(!arg)} and is asked about
+     * {@code touching(mug)}: {@code !arg} is mug. Asked about {@code touching(!x)} with the caller's
+     * {@code !x} free, {@code !arg} holds that variable, so that the script can return a binding
+     * for it ({@code op:put(!bindings, !arg, mug)}).
+     */
+    private static void bindObserved(ActionContext ctx, CompiledAction code, Map<Variable, Symbol> observed) {
+        for (Map.Entry<Variable, Symbol> e : observed.entrySet()) {
+            Integer slot = code.slotIndex.get(e.getKey().getName());
+            if (slot != null && ctx.slots[slot] == null) {
+                try {
+                    ctx.slots[slot] = Values.convert(e.getValue(), code.slotTypes[slot]);
+                } catch (ClassCastException ignored) {
+                    ctx.slots[slot] = e.getValue();
+                }
             }
         }
     }
@@ -671,7 +717,7 @@ public final class ActionInterpreter {
             if (simulate && o.observer().isPrimitive()) {
                 continue;
             }
-            List<Map<Variable, Symbol>> r = callObserver(ctx, o.observer(), Predicate.of(q));
+            List<Map<Variable, Symbol>> r = callObserver(ctx, o.observer(), o.observes(), Predicate.of(q));
             if (!r.isEmpty()) {
                 result = r;
                 break;
@@ -693,14 +739,19 @@ public final class ActionInterpreter {
     }
 
     @SuppressWarnings("unchecked")
-    private List<Map<Variable, Symbol>> callObserver(ActionContext ctx, ActionEntry observer, Predicate q) {
+    private List<Map<Variable, Symbol>> callObserver(ActionContext ctx, ActionEntry observer, Predicate pattern,
+                                                     Predicate q) {
         ContextRecord rec = ctx.record.child(ContextRecord.Kind.OBSERVATION, observer.getName() + "(" + q + ")");
         Object r;
         try {
             if (observer instanceof PrimitiveEntry) {
                 r = callPrimitive(ctx, (PrimitiveEntry) observer, new Object[] {q}, ctx.actor);
             } else {
-                r = Nodes.single(invoke(ctx, observer, new Object[] {q}, ctx.actor));
+                Map<Variable, Symbol> observed = new HashMap<>();
+                if (!io.goalmanager.fol.Unifier.match(pattern.untyped(), q.untyped(), observed)) {
+                    observed.clear();
+                }
+                r = Nodes.single(invoke(ctx, observer, new Object[] {q}, ctx.actor, observed));
             }
         } catch (ActionFailure f) {
             rec.end(f.getStatus(), f.getCondition());
@@ -739,6 +790,19 @@ public final class ActionInterpreter {
      * when the primitive ignores interrupts. Not invoked in a simulation.
      */
     Object callPrimitive(ActionContext ctx, PrimitiveEntry p, Object[] args, Symbol actor) {
+        return callPrimitive(ctx, p, args, actor, p.passesActor());
+    }
+
+    /**
+     * As {@link #callPrimitive(ActionContext, PrimitiveEntry, Object[], Symbol)}; {@code passActor}
+     * false gives the method exactly {@code args} (a {@code tsc:} call), even when its first
+     * parameter is named {@code actor}.
+     */
+    Object callPrimitive(ActionContext ctx, PrimitiveEntry p, Object[] args, Symbol actor, boolean passActor) {
+        if (p.getInvoker() != null) {
+            // a component in another process: its own side passes the actor as its method asks
+            return callDelegated(ctx, p, args, actor);
+        }
         java.lang.reflect.Method m = p.getMethod();
         Class<?>[] types = m.getParameterTypes();
         Object[] javaArgs = new Object[types.length];
@@ -747,7 +811,7 @@ public final class ActionInterpreter {
             if (p.passesContext()) {
                 javaArgs[k++] = ctx;
             }
-            if (p.passesActor()) {
+            if (passActor) {
                 javaArgs[k] = Values.convert(actor, types[k]);
                 k++;
             }
@@ -797,6 +861,39 @@ public final class ActionInterpreter {
         } catch (RuntimeException e) {
             f.cancel(true); // cancelled, timed out, or overall conditions violated: stop the primitive
             throw e;
+        }
+    }
+
+    /**
+     * A primitive of a component in another process: started from this thread, waited for like a
+     * method (cancels, timeouts and violated overall conditions cancel the call); a suspendable
+     * call pauses while the goal is suspended.
+     */
+    private Object callDelegated(ActionContext ctx, PrimitiveEntry p, Object[] args, Symbol actor) {
+        if (simulate) {
+            return p.getReturns().isEmpty() ? null : defaultValue(p.getReturns().get(0).type().type());
+        }
+        PrimitiveInvoker.Call call = p.getInvoker().start(goalId, actor, args);
+        Thread me = Thread.currentThread();
+        if (call.isSuspendable()) {
+            pausable.put(me, call);
+        }
+        try {
+            return ctx.block(() -> {
+                try {
+                    return call.get();
+                } catch (ExecutionException e) {
+                    throw e.getCause() instanceof ActionFailure ? (ActionFailure) e.getCause()
+                            : ActionFailure.exception(e.getCause());
+                }
+            });
+        } catch (RuntimeException e) {
+            call.cancel(true); // nothing when it has ended; else the component is told to stop
+            throw e;
+        } finally {
+            if (call.isSuspendable()) {
+                pausable.remove(me);
+            }
         }
     }
 

@@ -2,7 +2,7 @@ package io.goalmanager.execution;
 
 import org.junit.jupiter.api.Test;
 
-import io.goalmanager.testing.LogCapture;
+import io.goalmanager.testsupport.LogCapture;
 
 import java.util.Arrays;
 import java.util.concurrent.CountDownLatch;

@@ -1,7 +1,7 @@
 package io.goalmanager.goal;
 
-import io.goalmanager.testing.Faulty;
-import io.goalmanager.testing.LogCapture;
+import io.goalmanager.testsupport.Faulty;
+import io.goalmanager.testsupport.LogCapture;
 import io.goalmanager.testing.ScriptRun;
 import io.goalmanager.testing.ScriptRun.Outcome;
 import org.junit.jupiter.api.AfterEach;
