@@ -1,7 +1,7 @@
 package io.goalmanager.goal;
 
-import io.goalmanager.testing.ScriptRun;
-import io.goalmanager.testing.ScriptRun.Outcome;
+import io.goalmanager.testsupport.ScriptRun;
+import io.goalmanager.testsupport.ScriptRun.Outcome;
 import org.junit.jupiter.api.Test;
 
 import java.nio.file.Files;

@@ -2,8 +2,8 @@ package io.goalmanager.goal;
 
 import io.goalmanager.testsupport.Faulty;
 import io.goalmanager.testsupport.LogCapture;
-import io.goalmanager.testing.ScriptRun;
-import io.goalmanager.testing.ScriptRun.Outcome;
+import io.goalmanager.testsupport.ScriptRun;
+import io.goalmanager.testsupport.ScriptRun.Outcome;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
