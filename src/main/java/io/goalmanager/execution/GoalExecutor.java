@@ -1,47 +1,99 @@
 package io.goalmanager.execution;
 
+import org.apache.logging.log4j.LogManager;
+
+import java.lang.invoke.MethodHandles;
+import java.lang.management.GarbageCollectorMXBean;
+import java.lang.management.ManagementFactory;
+import java.lang.invoke.VarHandle;
+import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.ConcurrentLinkedDeque;
 import java.util.concurrent.ConcurrentLinkedQueue;
-import java.util.concurrent.Executor;
 import java.util.concurrent.RejectedExecutionException;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.locks.LockSupport;
 
 /**
- * The threads goals and async blocks run on: a few core workers that take tasks back to back
- * (cheap for many short goals: an idle worker spins a moment before it parks, so a stream of
- * goals does not pay a thread wake-up each), plus spare workers started while tasks wait and
- * workers are blocked (sleeping, joining, waiting for a lock or a primitive), so that 2,000
- * sleeping goals do not queue behind each other. Spare workers end after a short idle time.
- * Threads are named {@code NAME-N}, have a large stack (deep recursion in scripts), and all end
- * on {@link #close()}.
+ * The platform threads goals and async blocks run on.
+ *
+ * <ul>
+ * <li><b>Core workers</b> (as many as cores, at least 2) take tasks back to back; an idle worker
+ * spins a moment before it parks, so a stream of goals does not pay a thread wake-up each.</li>
+ * <li><b>Blocked workers</b> (sleeping, joining, waiting for a lock or a primitive) let spare
+ * workers start while tasks wait, at most as many as are blocked, so that 2,000 sleeping goals do
+ * not queue behind each other. Spares end after two idle seconds.</li>
+ * <li><b>Compute-bound workers</b>: a scheduler thread ({@code NAME-ticker}, awake only while tasks
+ * wait or turns are taken) marks a worker that has run one task for a time slice
+ * ({@link #SLICE_MILLIS} ms) without blocking, while tasks wait for a thread, as compute-bound;
+ * it then no longer counts as a core worker, and a spare starts for the waiting task. So a goal
+ * in {@code while (true) { }} delays others by about one slice, not for ever. Compute-bound
+ * workers take turns: at most {@code turns} of them (as many as core workers) run at once, the
+ * others wait at their next safe point ({@link #awaitTurn()}, a script's checkpoint) in arrival
+ * order, each turn lasting a slice. The tasks themselves pay nothing for this: the scheduler asks
+ * a {@link GoalThreads.Preemptible} task to look ({@code requestSafePoint()}) only when its turn
+ * is over, or at once when more than {@code turns} are running.</li>
+ * <li><b>The bound</b>: at most {@code maxWorkers} threads in all (running, blocked, compute-bound).
+ * Beyond it, new tasks wait in the queue, in order, until a thread is free.</li>
+ * </ul>
+ *
+ * Threads are named {@code NAME-N}, have a large stack (deep recursion in scripts), and all end on
+ * {@link #close()}. An error thrown by a task (even a {@link VirtualMachineError}) never kills its
+ * worker.
  */
-public final class GoalExecutor implements Executor, AutoCloseable {
+public final class GoalExecutor implements GoalThreads {
+    /** How long a task may compute without blocking while others wait for a thread; also the length of a turn. */
+    public static final long SLICE_MILLIS = 10;
+    private static final long SLICE_NANOS = TimeUnit.MILLISECONDS.toNanos(SLICE_MILLIS);
+    private static final long TICK_NANOS = SLICE_NANOS / 2;
+    private static final long TICKER_IDLE_NANOS = TimeUnit.MILLISECONDS.toNanos(50);
     private static final long SPARE_IDLE_NANOS = TimeUnit.SECONDS.toNanos(2);
     private static final int SPINS = 200;
+    private static final VarHandle STATE;
+
+    static {
+        try {
+            STATE = MethodHandles.lookup().findVarHandle(Worker.class, "state", long.class);
+        } catch (ReflectiveOperationException e) {
+            throw new ExceptionInInitializerError(e);
+        }
+    }
 
     private final String name;
     private final int coreWorkers;
     private final int maxWorkers;
+    private final int turns;
     private final long stackSize;
     private final ConcurrentLinkedQueue<Runnable> queue = new ConcurrentLinkedQueue<>();
     private final AtomicInteger queued = new AtomicInteger();
     private final AtomicInteger spinning = new AtomicInteger();
     private final ConcurrentLinkedDeque<Worker> parked = new ConcurrentLinkedDeque<>();
-    private final List<Thread> threads = new ArrayList<>();
+    private final List<Worker> threads = new ArrayList<>();
     // guarded by this
     private int workers;
     private int blocked;
     private int starting;
     private int serial;
+    /** Workers marked compute-bound (running or waiting for a turn). */
+    private int sliced;
+    /** Compute-bound workers running (not waiting for a turn). */
+    private int turnHolders;
+    private final ArrayDeque<Worker> turnQueue = new ArrayDeque<>();
+    private Thread ticker;
+    /** Tasks ended, all workers together, at the ticker's last look (the ticker's own). */
+    private long doneSeen;
+    private int stalledLooks;
+    private long gcSeen;
+    private final List<GarbageCollectorMXBean> collectors = ManagementFactory.getGarbageCollectorMXBeans();
+    private boolean threadLimitLogged;
+    private volatile boolean tickerParked;
     private volatile boolean closed;
 
     /**
      * @param name        thread name prefix
-     * @param coreWorkers workers kept even when idle
+     * @param coreWorkers workers kept even when idle; also how many compute-bound tasks run at once
      * @param maxWorkers  upper bound of workers (core plus spares)
      * @param stackSize   bytes of stack per worker
      */
@@ -49,6 +101,7 @@ public final class GoalExecutor implements Executor, AutoCloseable {
         this.name = name;
         this.coreWorkers = Math.max(1, coreWorkers);
         this.maxWorkers = Math.max(this.coreWorkers, maxWorkers);
+        this.turns = this.coreWorkers;
         this.stackSize = stackSize;
     }
 
@@ -59,6 +112,9 @@ public final class GoalExecutor implements Executor, AutoCloseable {
         }
         queue.offer(task);
         queued.incrementAndGet();
+        if (tickerParked) {
+            wakeTicker(); // it watches how long the running tasks take while this one waits
+        }
         if (spinning.get() > 0) {
             return; // a spinning worker takes it
         }
@@ -68,47 +124,108 @@ public final class GoalExecutor implements Executor, AutoCloseable {
             return;
         }
         synchronized (this) {
-            if (workers - blocked < coreWorkers && workers < maxWorkers && !closed) {
-                startWorker(); // too few runnable workers: the others are blocked (or none yet)
+            if (runnable() < coreWorkers && workers < maxWorkers && !closed) {
+                startWorker(); // too few runnable workers: the others are blocked or compute-bound (or none yet)
             }
         }
+    }
+
+    /** Workers that count as running for the core (guarded by this). */
+    private int runnable() {
+        return workers - blocked - sliced;
+    }
+
+    private static Worker current(GoalExecutor pool) {
+        Thread t = Thread.currentThread();
+        return t instanceof Worker && ((Worker) t).pool == pool ? (Worker) t : null;
     }
 
     /**
      * Tells the pool that the calling worker is about to block; a spare worker takes waiting tasks
      * meanwhile. Must be paired with {@link #endBlocking()}. A no-op on other threads.
      */
+    @Override
     public void beginBlocking() {
-        if (!(Thread.currentThread() instanceof Worker) || ((Worker) Thread.currentThread()).pool != this) {
+        Worker w = current(this);
+        if (w == null) {
             return;
         }
         synchronized (this) {
+            unslice(w, System.nanoTime()); // a task that blocks is not compute-bound
+            w.blocking = true;
             blocked++;
             // Start spares for the waiting tasks, at most as many as are blocked now: when every
             // task blocks (2,000 sleeping goals) the pool doubles quickly; short tasks start none.
-            int waiting = queued.get() - starting - parked.size() - spinning.get();
-            int start = Math.min(waiting, Math.min(blocked, maxWorkers - workers));
+            int start = Math.min(waiting(), Math.min(blocked, maxWorkers - workers));
             for (int i = 0; i < start && !closed; i++) {
-                startWorker();
+                if (!startWorker()) {
+                    break;
+                }
             }
         }
     }
 
+    @Override
     public void endBlocking() {
-        if (!(Thread.currentThread() instanceof Worker) || ((Worker) Thread.currentThread()).pool != this) {
+        Worker w = current(this);
+        if (w == null) {
             return;
         }
         synchronized (this) {
             blocked--;
+            w.blocking = false;
+            w.newRun(); // computing again from now: a fresh slice
         }
     }
 
-    private void startWorker() {
-        Worker w = new Worker(this, name + "-" + (++serial));
+    /** Tasks queued that no starting, parked or spinning worker is about to take (guarded by this). */
+    private int waiting() {
+        return queued.get() - starting - parked.size() - spinning.get();
+    }
+
+    /** Starts a worker (guarded by this); false when the thread could not be made. */
+    private boolean startWorker() {
+        Worker w = reserveWorker();
+        return w != null && launch(w);
+    }
+
+    /** A worker counted as starting, not started yet (guarded by this); null without memory for it. */
+    private Worker reserveWorker() {
+        Worker w;
+        try {
+            w = new Worker(this, name + "-" + (serial + 1));
+            threads.add(w);
+        } catch (OutOfMemoryError e) {
+            return null; // tasks wait for a free worker
+        }
+        serial++;
         workers++;
         starting++;
-        threads.add(w);
-        w.start();
+        if (ticker == null) {
+            startTicker();
+        }
+        return w;
+    }
+
+    /** Starts a reserved worker (with or without the lock); false, and uncounted, when the system refuses. */
+    private boolean launch(Worker w) {
+        try {
+            w.start();
+            return true;
+        } catch (OutOfMemoryError | InternalError e) {
+            // the system refuses more threads: tasks wait for a free one (the ticker tries again)
+            synchronized (this) {
+                threads.remove(w);
+                workers--;
+                starting--;
+                if (!threadLimitLogged) {
+                    threadLimitLogged = true;
+                    LogManager.getLogger(GoalExecutor.class).warn("{}: cannot start another thread ({} running): {}",
+                            name, workers, e.toString());
+                }
+            }
+            return false;
+        }
     }
 
     private Runnable poll() {
@@ -177,6 +294,297 @@ public final class GoalExecutor implements Executor, AutoCloseable {
         return null;
     }
 
+    /** After a task: the worker is idle; a compute-bound mark ends with the task. */
+    private void endRun(Worker w) {
+        w.current = null;
+        w.done++;
+        long s = (long) STATE.getAndSet(w, 0L);
+        if ((s & Worker.SLICED) != 0) {
+            synchronized (this) {
+                release(w, System.nanoTime());
+            }
+        }
+    }
+
+    /** Clears the compute-bound mark of a running worker (guarded by this). */
+    private void unslice(Worker w, long now) {
+        long s = w.state;
+        if ((s & Worker.SLICED) != 0) {
+            w.state = s & ~Worker.SLICED;
+            release(w, now);
+        }
+    }
+
+    /** Accounting for a worker that stops being compute-bound (guarded by this). */
+    private void release(Worker w, long now) {
+        sliced--;
+        if (!w.overdue) {
+            turnHolders--; // it was running: a worker waiting for a turn cannot end or block
+        }
+        w.overdue = false;
+        w.turnRequested = false;
+        grantTurns(now);
+    }
+
+    private void grantTurns(long now) {
+        while (turnHolders < turns && !turnQueue.isEmpty()) {
+            Worker next = turnQueue.pollFirst();
+            next.waitingTurn = false;
+            next.turnStart = now;
+            turnHolders++;
+            LockSupport.unpark(next);
+        }
+    }
+
+    @Override
+    public boolean turnRequested() {
+        Worker w = current(this);
+        return w != null && w.turnRequested;
+    }
+
+    @Override
+    public void awaitTurn() throws InterruptedException {
+        Worker w = current(this);
+        if (w == null || !w.turnRequested) {
+            return;
+        }
+        synchronized (this) {
+            w.turnRequested = false;
+            if ((w.state & Worker.SLICED) == 0) {
+                return;
+            }
+            if (!w.overdue) {
+                turnHolders--;
+            }
+            w.overdue = false;
+            w.waitingTurn = true;
+            turnQueue.addLast(w);
+            grantTurns(System.nanoTime());
+        }
+        boolean interrupted = false;
+        try {
+            while (true) {
+                synchronized (this) {
+                    if (!w.waitingTurn) {
+                        return;
+                    }
+                }
+                if (closed || Thread.interrupted()) {
+                    interrupted = true;
+                    return;
+                }
+                LockSupport.park(this);
+            }
+        } finally {
+            synchronized (this) {
+                if (w.waitingTurn) {
+                    // interrupted (a cancel, a timeout): it runs again at once to see what happened
+                    turnQueue.remove(w);
+                    w.waitingTurn = false;
+                    w.turnStart = System.nanoTime();
+                    turnHolders++;
+                }
+            }
+            if (interrupted) {
+                throw new InterruptedException();
+            }
+        }
+    }
+
+    // ------------------------------------------------------------------ the scheduler
+
+    private void startTicker() {
+        Thread t = new Thread(this::tickLoop, name + "-ticker");
+        t.setDaemon(true);
+        try {
+            t.start();
+            ticker = t;
+        } catch (OutOfMemoryError | InternalError e) {
+            // without the ticker compute-bound goals are not sliced; tried again with the next worker
+        }
+    }
+
+    private void wakeTicker() {
+        tickerParked = false;
+        Thread t = ticker;
+        if (t != null) {
+            LockSupport.unpark(t);
+        }
+    }
+
+    private void tickLoop() {
+        long idleSince = 0;
+        while (!closed) {
+            try {
+                long now = System.nanoTime();
+                boolean busy;
+                List<Worker> spares;
+                synchronized (this) {
+                    spares = tick(now);
+                    busy = queued.get() > 0 || !turnQueue.isEmpty() || turnHolders > turns;
+                }
+                // started without the lock: under load a thread start takes a while
+                for (Worker w : spares) {
+                    launch(w);
+                }
+                if (busy) {
+                    idleSince = 0;
+                } else if (idleSince == 0) {
+                    idleSince = now;
+                } else if (now - idleSince >= TICKER_IDLE_NANOS) {
+                    tickerParked = true;
+                    if (queued.get() == 0 && !closed) { // re-check after announcing: execute() wakes us
+                        LockSupport.park(this);
+                    }
+                    tickerParked = false;
+                    idleSince = 0;
+                    continue;
+                }
+                LockSupport.parkNanos(this, TICK_NANOS);
+            } catch (Throwable e) {
+                // an OutOfMemoryError here must not end the slicing for good
+                LockSupport.parkNanos(this, TICK_NANOS);
+            }
+        }
+    }
+
+    /**
+     * One look at the workers (guarded by this): marks those that have computed for a slice while
+     * tasks wait, passes turns on, and reserves spares for the waiting tasks (returned, to be
+     * started).
+     */
+    private List<Worker> tick(long now) {
+        if (closed) {
+            return List.of();
+        }
+        int waiting = waiting();
+        // the waiting tasks that spares could not take without marking more workers compute-bound
+        int toSlice = waiting - spareRoom();
+        boolean waitingTurns = !turnQueue.isEmpty() || turnHolders > turns;
+        // A worker seems to have run for a slice, but was it computing? Not if the JVM paused for a
+        // garbage collection meanwhile (then nothing ran: this look marks no one and counts for
+        // nothing). Likely not if tasks ended elsewhere in the meantime (descheduled on a loaded
+        // machine): only a pool where no task ended for two looks in a row is stalled; otherwise
+        // a worker must run four slices to count as compute-bound.
+        long gcMillis = collectionMillis();
+        boolean collected = gcMillis != gcSeen;
+        gcSeen = gcMillis;
+        long done = 0;
+        for (int i = 0, n = threads.size(); i < n; i++) {
+            done += threads.get(i).done;
+        }
+        stalledLooks = collected ? 0 : done == doneSeen ? stalledLooks + 1 : 0;
+        doneSeen = done;
+        boolean stalled = stalledLooks >= 2;
+        for (int i = 0, n = threads.size(); i < n; i++) {
+            Worker w = threads.get(i);
+            long s = w.state;
+            if (s == 0 || w.blocking) {
+                continue;
+            }
+            if ((s & Worker.SLICED) == 0) {
+                // compute-bound while tasks wait for a thread, or while compute-bound ones wait for a
+                // turn (so that every compute-bound task takes turns, not just the first ones). The
+                // start read after the state is that run's or a later one's: never too early.
+                long ran = now - w.started;
+                // A worker waiting inside Java (for the belief's lock, say, or a sleep not announced as
+                // blocking) is not computing, and a spare would often wait for the same: it counts
+                // only after twenty slices, so that such a wait cannot hold the others up for ever.
+                boolean computes = !collected && ran >= SLICE_NANOS
+                        && ran >= (w.getState() != Thread.State.RUNNABLE ? 20 * SLICE_NANOS
+                                : stalled ? SLICE_NANOS : 4 * SLICE_NANOS);
+                if ((toSlice > 0 || waitingTurns) && computes && STATE.compareAndSet(w, s, s | Worker.SLICED)) {
+                    toSlice--;
+                    sliced++;
+                    turnHolders++;
+                    w.turnStart = now;
+                    waitingTurns |= turnHolders > turns;
+                }
+            }
+        }
+        if (waitingTurns) {
+            // A holder that cannot be asked (a task that is not Preemptible), or that was asked two
+            // slices ago and has not come to a safe point (one long step inside Java, a sleep not
+            // announced as blocking), stops counting: its turn goes on to a waiting one, and it
+            // waits for a turn of its own once it reaches a safe point.
+            for (int i = 0, n = threads.size(); i < n; i++) {
+                Worker w = threads.get(i);
+                if ((w.state & Worker.SLICED) == 0 || w.waitingTurn || w.overdue) {
+                    continue;
+                }
+                boolean stuck = w.current instanceof Preemptible
+                        ? w.turnRequested && now - w.requestedAt >= 2 * SLICE_NANOS
+                        : now - w.turnStart >= SLICE_NANOS;
+                if (stuck) {
+                    w.overdue = true;
+                    turnHolders--;
+                }
+            }
+            // the compute-bound workers whose turn is over wait for the next one at their next safe point
+            int excess = turnHolders - turns;
+            int others = turnQueue.size();
+            for (int i = 0, n = threads.size(); i < n && (excess > 0 || others > 0); i++) {
+                Worker w = threads.get(i);
+                if ((w.state & Worker.SLICED) == 0 || w.waitingTurn || w.turnRequested || w.overdue
+                        || !(w.current instanceof Preemptible)) {
+                    continue;
+                }
+                // more running than turns: any of them waits (the just marked ones too), so that the
+                // compute-bound threads do not crowd the processors; else those whose turn is over
+                if (excess <= 0 && now - w.turnStart < SLICE_NANOS) {
+                    continue;
+                }
+                w.turnRequested = true;
+                w.requestedAt = now;
+                try {
+                    ((Preemptible) w.current).requestSafePoint();
+                } catch (RuntimeException e) {
+                    w.turnRequested = false;
+                    continue;
+                }
+                if (excess > 0) {
+                    excess--;
+                } else {
+                    others--;
+                }
+            }
+            grantTurns(now);
+        }
+        List<Worker> spares = List.of();
+        int start = waiting > 0 ? Math.min(waiting, spareRoom()) : 0;
+        for (int i = 0; i < start; i++) {
+            Worker w = reserveWorker();
+            if (w == null) {
+                break;
+            }
+            if (spares.isEmpty()) {
+                spares = new ArrayList<>(start);
+            }
+            spares.add(w);
+        }
+        return spares;
+    }
+
+    /** Milliseconds the JVM spent collecting garbage so far (all collectors). */
+    private long collectionMillis() {
+        long sum = 0;
+        for (int i = 0, n = collectors.size(); i < n; i++) {
+            sum += Math.max(0, collectors.get(i).getCollectionTime());
+        }
+        return sum;
+    }
+
+    /**
+     * How many spares may start for waiting tasks now (guarded by this): as many as make the
+     * runnable workers as many as cores. Not more: a waiting task shows that it computes only by
+     * computing for a slice, and more threads doing so at once crowd the processors (this thread
+     * included) and get through a queue of busy goals later, not sooner (measured: 40 busy goals
+     * ahead of a quick one, 1.0 s against 1.4 s with four per core and 2.1 s when doubling).
+     */
+    private int spareRoom() {
+        return Math.max(0, Math.min(coreWorkers - runnable(), maxWorkers - workers));
+    }
+
     private void exit(Worker w) {
         synchronized (this) {
             workers--;
@@ -186,6 +594,7 @@ public final class GoalExecutor implements Executor, AutoCloseable {
     }
 
     /** Number of live worker threads. */
+    @Override
     public synchronized int getWorkerCount() {
         return workers;
     }
@@ -197,6 +606,9 @@ public final class GoalExecutor implements Executor, AutoCloseable {
         synchronized (this) {
             closed = true;
             copy = new ArrayList<>(threads);
+            if (ticker != null) {
+                copy.add(ticker);
+            }
         }
         queue.clear();
         for (Thread t : copy) {
@@ -218,6 +630,7 @@ public final class GoalExecutor implements Executor, AutoCloseable {
     }
 
     /** Waits until every worker has ended (after close), up to {@code timeout}. */
+    @Override
     public boolean awaitTermination(long timeout, TimeUnit unit) throws InterruptedException {
         long deadline = System.nanoTime() + unit.toNanos(timeout);
         synchronized (this) {
@@ -233,8 +646,31 @@ public final class GoalExecutor implements Executor, AutoCloseable {
     }
 
     private static final class Worker extends Thread {
+        /** Low bit of {@link #state}: marked compute-bound. */
+        static final long SLICED = 1;
+
         final GoalExecutor pool;
         boolean fresh = true;
+        /**
+         * 0 between tasks; else the run's number shifted left by one, plus {@link #SLICED}. A run
+         * starts with each task and again after each blocking step. Written by the worker (the
+         * mark also by the ticker, by compare-and-set), read by the ticker.
+         */
+        volatile long state;
+        private long runs;
+        /** The task running, and when its run began (both published by the write of {@link #state}). */
+        Runnable current;
+        long started;
+        /** Tasks ended on this worker (written by it, read by the ticker). */
+        long done;
+        // guarded by pool
+        boolean blocking;
+        boolean waitingTurn;
+        long turnStart;
+        long requestedAt;
+        /** Asked to wait for a turn and not come to a safe point in time: no longer counted as holding one. */
+        boolean overdue;
+        volatile boolean turnRequested;
 
         Worker(GoalExecutor pool, String name) {
             super(null, null, name, pool.stackSize);
@@ -242,25 +678,48 @@ public final class GoalExecutor implements Executor, AutoCloseable {
             setDaemon(true);
         }
 
+        /** A new run of the current task (guarded by pool, or before the task starts). */
+        void newRun() {
+            started = System.nanoTime();
+            state = (++runs) << 1;
+        }
+
         @Override
         public void run() {
             try {
                 while (true) {
-                    Runnable task = pool.take(this);
+                    Runnable task;
+                    try {
+                        task = pool.take(this);
+                    } catch (VirtualMachineError e) {
+                        LockSupport.parkNanos(TICK_NANOS); // out of memory in the queue itself: try again
+                        continue;
+                    }
                     if (task == null) {
                         return;
                     }
+                    current = task;
+                    newRun();
                     try {
                         task.run();
                     } catch (Throwable t) {
-                        // a task must never kill its worker: report and go on
-                        org.apache.logging.log4j.LogManager.getLogger(GoalExecutor.class)
-                                .error("task failed on " + getName(), t);
+                        report(t);
+                    } finally {
+                        pool.endRun(this);
                     }
                     Thread.interrupted(); // clear a stray interrupt before the next task
                 }
             } finally {
                 pool.exit(this);
+            }
+        }
+
+        /** A task must never kill its worker: report (if there is memory for it) and go on. */
+        private void report(Throwable t) {
+            try {
+                LogManager.getLogger(GoalExecutor.class).error("task failed on " + getName(), t);
+            } catch (Throwable ignored) {
+                // nothing left to report with
             }
         }
     }
