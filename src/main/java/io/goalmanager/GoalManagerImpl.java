@@ -14,6 +14,7 @@ import io.goalmanager.db.OperatorDatabase;
 import io.goalmanager.db.PrimitiveEntry;
 import io.goalmanager.db.ScriptEntry;
 import io.goalmanager.execution.ExecutionEnvironment;
+import io.goalmanager.execution.GoalThreads;
 import io.goalmanager.fol.Fol;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.goal.ActionConstraints;
@@ -80,7 +81,7 @@ public final class GoalManagerImpl implements GoalManager {
             constraints.forbidState(p);
         }
         this.env = new ExecutionEnvironment("gm-" + agentName, db, ops, state, constraints, agentName, cl, b.maxDepth,
-                b.goalThreads);
+                b.goalThreads, b.goalThreadKind);
         env.setRecordBindings(b.recordBindings);
         ActionSelector selector = b.selector != null ? b.selector : new UtilitarianActionSelector();
         GoalResolver resolver = new GoalResolver(db, constraints, selector);
@@ -363,7 +364,9 @@ public final class GoalManagerImpl implements GoalManager {
         private ActionSelector selector;
         private ClassLoader classLoader;
         private int maxDepth = ExecutionEnvironment.DEFAULT_MAX_DEPTH;
-        private int goalThreads = ExecutionEnvironment.DEFAULT_GOAL_THREADS;
+        /** 0: the default of the threads' kind. */
+        private int goalThreads;
+        private GoalThreads.Kind goalThreadKind;
         private boolean failOnScriptErrors = true;
         private boolean recordBindings;
         private int goalRetention = BasicGoalManager.DEFAULT_RETENTION;
@@ -456,7 +459,8 @@ public final class GoalManagerImpl implements GoalManager {
         }
 
         /**
-         * The most threads goals and async blocks run on at once (default 20,000): running, blocked
+         * The most threads goals and async blocks run on at once (default 20,000 platform threads, or
+         * 1,000,000 virtual threads, see {@link #goalThreadKind}): running, blocked
          * and compute-bound ones together. Beyond it, new goals stay {@code PENDING} until a thread is
          * free. See {@code docs/goals.md}, "Goals that compute".
          */
@@ -465,6 +469,17 @@ public final class GoalManagerImpl implements GoalManager {
                 throw new IllegalArgumentException("goalThreads must be at least 1: " + max);
             }
             this.goalThreads = max;
+            return this;
+        }
+
+        /**
+         * Which threads goals, async blocks and primitives run on: {@code VIRTUAL} (JDK 21 and newer),
+         * {@code PLATFORM} (a pool, any JDK) or {@code AUTO} (virtual when the JDK has them). Without
+         * this, the system property {@code goalmanager.goalThreads} decides ({@code auto} by
+         * default). See {@code docs/goals.md}, "Goal threads".
+         */
+        public Builder goalThreadKind(GoalThreads.Kind kind) {
+            this.goalThreadKind = kind;
             return this;
         }
 

@@ -33,6 +33,8 @@ public final class ExecutionEnvironment implements AutoCloseable {
     public static final int DEFAULT_MAX_DEPTH = 1000;
     /** Default bound of goal threads (running, blocked or compute-bound goals and async blocks). */
     public static final int DEFAULT_GOAL_THREADS = 20_000;
+    /** Default bound of goal threads when they are virtual threads (each costs a few KB of heap while it waits). */
+    public static final int DEFAULT_VIRTUAL_GOAL_THREADS = 1_000_000;
 
     final ActionDatabase db;
     final OperatorDatabase ops;
@@ -65,6 +67,17 @@ public final class ExecutionEnvironment implements AutoCloseable {
     public ExecutionEnvironment(String name, ActionDatabase db, OperatorDatabase ops, StateMachine state,
                                 ActionConstraints constraints, String agentName, ClassLoader classLoader, int maxDepth,
                                 int goalThreads) {
+        this(name, db, ops, state, constraints, agentName, classLoader, maxDepth, goalThreads, null);
+    }
+
+    /**
+     * @param goalThreads the most goal threads at once (at least 1), or 0 for the kind's default
+     *                    ({@link #DEFAULT_GOAL_THREADS}, {@link #DEFAULT_VIRTUAL_GOAL_THREADS})
+     * @param kind        platform or virtual threads; null or {@code AUTO}: see {@link GoalThreads.Kind#resolve}
+     */
+    public ExecutionEnvironment(String name, ActionDatabase db, OperatorDatabase ops, StateMachine state,
+                                ActionConstraints constraints, String agentName, ClassLoader classLoader, int maxDepth,
+                                int goalThreads, GoalThreads.Kind kind) {
         this.db = db;
         this.ops = ops;
         this.state = state;
@@ -73,10 +86,16 @@ public final class ExecutionEnvironment implements AutoCloseable {
         this.classLoader = classLoader;
         this.maxDepth = maxDepth;
         int cores = Runtime.getRuntime().availableProcessors();
-        int max = Math.max(1, goalThreads);
-        this.executor = new GoalExecutor(name + "-goal", Math.min(Math.max(2, cores), max), max, 32L << 20);
-        this.primitives = new ThreadPoolExecutor(0, Integer.MAX_VALUE, 30, TimeUnit.SECONDS, new SynchronousQueue<>(),
-                named(name + "-primitive"));
+        if (GoalThreads.Kind.resolve(kind) == GoalThreads.Kind.VIRTUAL) {
+            // JDK 21+: a virtual thread per goal, async block and primitive call (docs/architecture.md, "Threads")
+            this.executor = new VirtualGoalThreads(name + "-goal", goalThreads > 0 ? goalThreads : DEFAULT_VIRTUAL_GOAL_THREADS);
+            this.primitives = VirtualGoalThreads.perTaskExecutor(name + "-primitive-");
+        } else {
+            int max = goalThreads > 0 ? goalThreads : DEFAULT_GOAL_THREADS;
+            this.executor = new GoalExecutor(name + "-goal", Math.min(Math.max(2, cores), max), max, 32L << 20);
+            this.primitives = new ThreadPoolExecutor(0, Integer.MAX_VALUE, 30, TimeUnit.SECONDS, new SynchronousQueue<>(),
+                    named(name + "-primitive"));
+        }
         this.timer = new ScheduledThreadPoolExecutor(1, named(name + "-timer"));
         this.timer.setRemoveOnCancelPolicy(true);
     }

@@ -106,6 +106,11 @@ public final class GoalExecutor implements GoalThreads {
     }
 
     @Override
+    public Kind kind() {
+        return Kind.PLATFORM;
+    }
+
+    @Override
     public void execute(Runnable task) {
         if (closed) {
             throw new RejectedExecutionException(name + " is closed");

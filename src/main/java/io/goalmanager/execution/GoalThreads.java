@@ -6,11 +6,52 @@ import java.util.concurrent.TimeUnit;
 /**
  * Where goals and async blocks run, as the interpreter sees it: tasks to run, blocking steps
  * announced around their wait, and turns that a compute-bound task takes at its safe points (a
- * script's checkpoint). {@link GoalExecutor} implements it on platform threads; an implementation
- * on virtual threads (JDK 21+) would start a thread per task, ignore the blocking calls and give
- * up its carrier in {@link #awaitTurn()}.
+ * script's checkpoint). {@link GoalExecutor} implements it on platform threads (any JDK); on JDK 21
+ * and newer a pool of virtual threads implements it with a thread per task, which gives up its
+ * carrier in {@link #awaitTurn()}. Which one a Goal Manager uses is its {@link Kind}.
  */
 public interface GoalThreads extends Executor, AutoCloseable {
+    /** System property that chooses the kind when the builder does not: {@code auto}, {@code platform}, {@code virtual}. */
+    String KIND_PROPERTY = "goalmanager.goalThreads";
+
+    /** Which threads goals, async blocks and primitives run on. */
+    enum Kind {
+        /** Virtual threads when the JDK has them (21 and newer), else platform threads. */
+        AUTO,
+        /** A pool of platform threads ({@link GoalExecutor}), on any JDK. */
+        PLATFORM,
+        /** A virtual thread per task; fails to start on a JDK without them. */
+        VIRTUAL;
+
+        /** {@code requested}, or the system property {@link #KIND_PROPERTY} when null, resolved to PLATFORM or VIRTUAL. */
+        public static Kind resolve(Kind requested) {
+            Kind k = requested;
+            if (k == null) {
+                String p = System.getProperty(KIND_PROPERTY, "auto").trim();
+                try {
+                    k = Kind.valueOf(p.toUpperCase(java.util.Locale.ROOT));
+                } catch (IllegalArgumentException e) {
+                    throw new IllegalArgumentException(KIND_PROPERTY + " must be auto, platform or virtual: '" + p + "'");
+                }
+            }
+            if (k == AUTO) {
+                return virtualAvailable() ? VIRTUAL : PLATFORM;
+            }
+            if (k == VIRTUAL && !virtualAvailable()) {
+                throw new IllegalStateException("virtual goal threads need JDK 21 or newer; this is " + Runtime.version());
+            }
+            return k;
+        }
+
+        /** Whether this JVM has virtual threads. */
+        public static boolean virtualAvailable() {
+            return VirtualGoalThreads.available();
+        }
+    }
+
+    /** The kind of these threads: {@link Kind#PLATFORM} or {@link Kind#VIRTUAL}. */
+    Kind kind();
+
     /**
      * A task that can be asked to reach a safe point soon, where it calls {@link #turnRequested()}
      * (a goal: its next checkpoint).

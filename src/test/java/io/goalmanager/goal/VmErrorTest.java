@@ -1,5 +1,6 @@
 package io.goalmanager.goal;
 
+import io.goalmanager.execution.GoalThreads;
 import io.goalmanager.testsupport.Faulty;
 import io.goalmanager.testsupport.LogCapture;
 import io.goalmanager.testsupport.ScriptRun;
@@ -119,7 +120,10 @@ class VmErrorTest {
                 run.succeeded("fine()");
             }
             assertThat(faulty.fine.get()).isEqualTo(20);
-            assertThat(run.gm().getEnvironment().getExecutor().getWorkerCount()).isPositive();
+            GoalThreads threads = run.gm().getEnvironment().getExecutor();
+            if (threads.kind() == GoalThreads.Kind.PLATFORM) {
+                assertThat(threads.getWorkerCount()).as("the pool's core workers live on").isPositive();
+            }
         }
     }
 }
