@@ -208,6 +208,20 @@
       <artifactId>junit-platform-launcher</artifactId>
       <scope>test</scope>
     </dependency>
+    <!-- the benchmarks' baseline only (bin/bench goals runs Jason's many-goals scenario beside ours);
+         no test uses it. Its JADE dependency is for Jason's own multi-agent platform, not needed here. -->
+    <dependency>
+      <groupId>io.github.jason-lang</groupId>
+      <artifactId>jason-interpreter</artifactId>
+      <version>3.2.1</version>
+      <scope>test</scope>
+      <exclusions>
+        <exclusion>
+          <groupId>net.sf.ingenias</groupId>
+          <artifactId>jade</artifactId>
+        </exclusion>
+      </exclusions>
+    </dependency>
     <dependency>
       <groupId>org.assertj</groupId>
       <artifactId>assertj-core</artifactId>

@@ -1,6 +1,7 @@
 package io.goalmanager.bench;
 
 import io.goalmanager.GoalManagerImpl;
+import io.goalmanager.execution.GoalThreads;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.goal.GoalInfo;
@@ -14,9 +15,11 @@ import java.util.List;
 
 /**
  * {@code bin/bench goals}: 10,000 small goals (one precondition, one body step, one effect)
- * submitted at once, end to end, every status and effect checked (target at least 150,000
- * goals/s; Jason 3.2.1 runs comparable goals at about 136,000/s here); and 2,000 goals that
- * each sleep 1 s at the same time (target: all done within 3 s, memory reported).
+ * submitted at once, end to end, every status and effect checked, as text and as predicates,
+ * beside Jason 3.2.1's many-goals scenario in the same run (targets: at least 300,000 goals/s as
+ * text, and 3x Jason); bytes allocated per goal; and goals that each sleep 1 s at the same time
+ * (2,000 on platform threads, 100,000 on virtual threads; target: all done within 3 s, memory
+ * reported).
  */
 public final class GoalsBench implements Bench.Benchmark {
     private static final String SCRIPT = String.join("\n",
@@ -51,19 +54,60 @@ public final class GoalsBench implements Bench.Benchmark {
     static void measure(Report report, String[] args) throws Exception {
         int goals = args.length > 0 ? Integer.parseInt(args[0]) : 10_000;
         int runs = args.length > 1 ? Integer.parseInt(args[1]) : 7;
-        int sleepers = args.length > 2 ? Integer.parseInt(args[2]) : 2_000;
-        double[] rates = new double[runs];
+        GoalThreads.Kind kind = GoalThreads.Kind.resolve(null);
+        // on virtual threads the target is 100,000 sleepers at once; on a pool of platform threads 2,000
+        int sleepers = args.length > 2 ? Integer.parseInt(args[2])
+                : Integer.getInteger("bench.sleepers", kind == GoalThreads.Kind.VIRTUAL ? 100_000 : 2_000);
+        report.note("goals: JDK " + Runtime.version() + ", " + kind + " goal threads, collector "
+                + ManagementFactory.getGarbageCollectorMXBeans().get(0).getName()
+                + ", max heap " + Runtime.getRuntime().maxMemory() / 1048576 + " MiB");
+        if (Boolean.parseBoolean(System.getProperty("bench.small", "true"))) {
+            smallGoals(report, goals, runs);
+        }
+        sleepingGoals(report, sleepers);
+    }
+
+    /**
+     * Our goals as text ({@code submitGoal(String)}, the headline) and as predicates, and Jason's
+     * many-goals scenario, interleaved round by round so that the machine's load falls on all three
+     * alike; medians of {@code runs} rounds after warm-up rounds.
+     */
+    private static void smallGoals(Report report, int goals, int runs) throws Exception {
+        double[] text = new double[runs];
+        double[] built = new double[runs];
+        double[] jason = new double[runs];
+        double[] bytesText = new double[runs];
+        double[] bytesBuilt = new double[runs];
+        double[] bytesJason = new double[runs];
         for (int r = -5; r < runs; r++) {
-            double rate = smallGoals(goals);
+            long a0 = Allocation.total();
+            double t = smallGoals(goals, true);
+            long a1 = Allocation.total();
+            double b = smallGoals(goals, false);
+            long a2 = Allocation.total();
+            double j = JasonBaseline.goalsPerSecond(goals);
+            long a3 = Allocation.total();
             if (r >= 0) {
-                rates[r] = rate;
+                text[r] = t;
+                built[r] = b;
+                jason[r] = j;
+                bytesText[r] = (a1 - a0) / (double) goals;
+                bytesBuilt[r] = (a2 - a1) / (double) goals;
+                bytesJason[r] = (a3 - a2) / (double) goals;
             }
         }
-        double median = Report.median(rates);
-        report.line("goals.small_goals." + goals + ".goals_per_second", median, "goals/s");
-        report.line("goals.small_goals.ratio_vs_target_150000", median / 150_000.0, "x");
-        report.line("goals.small_goals.ratio_vs_jason_136000", median / 136_000.0, "x");
-        sleepingGoals(report, sleepers);
+        double t = Report.median(text);
+        double j = Report.median(jason);
+        report.line("goals.small_goals." + goals + ".text.goals_per_second", t, "goals/s");
+        report.line("goals.small_goals." + goals + ".predicates.goals_per_second", Report.median(built), "goals/s");
+        report.line("goals.small_goals." + goals + ".jason.goals_per_second", j, "goals/s");
+        report.line("goals.small_goals.text.ratio_vs_jason", t / j, "x");
+        report.line("goals.small_goals.text.ratio_vs_target_300000", t / 300_000.0, "x");
+        // the figure the issue quotes for Jason's many-goals scenario on this machine (a quieter moment)
+        report.line("goals.small_goals.text.ratio_vs_jason_quoted_92000", t / 92_000.0, "x");
+        report.line("goals.small_goals.text.bytes_per_goal", Report.median(bytesText), "B");
+        report.line("goals.small_goals.predicates.bytes_per_goal", Report.median(bytesBuilt), "B");
+        report.line("goals.small_goals.jason.bytes_per_goal", Report.median(bytesJason), "B");
     }
 
     private static GoalManagerImpl newManager() {
@@ -75,18 +119,32 @@ public final class GoalsBench implements Bench.Benchmark {
         return gm;
     }
 
-    /** Goals per second for {@code n} goals submitted at once, checked afterwards. */
-    private static double smallGoals(int n) {
+    /**
+     * Goals per second for {@code n} goals submitted at once from one thread, checked afterwards:
+     * as text ({@code tick(self,gI)}, parsed by {@code submitGoal(String)}) or as predicates built
+     * beforehand (as a component would give them).
+     */
+    private static double smallGoals(int n, boolean asText) {
         try (GoalManagerImpl gm = newManager()) {
             long[] ids = new long[n];
-            // goals given as predicates (as a component would): the text parser is measured elsewhere
             Predicate[] goals = new Predicate[n];
+            String[] texts = new String[n];
             for (int i = 0; i < n; i++) {
-                goals[i] = new Predicate("tick", SELF, new Symbol("g" + i));
+                if (asText) {
+                    texts[i] = "tick(self,g" + i + ")";
+                } else {
+                    goals[i] = new Predicate("tick", SELF, new Symbol("g" + i));
+                }
             }
             long t0 = System.nanoTime();
-            for (int i = 0; i < n; i++) {
-                ids[i] = gm.submitGoal(goals[i]);
+            if (asText) {
+                for (int i = 0; i < n; i++) {
+                    ids[i] = gm.submitGoal(texts[i]);
+                }
+            } else {
+                for (int i = 0; i < n; i++) {
+                    ids[i] = gm.submitGoal(goals[i]);
+                }
             }
             for (long id : ids) {
                 if (gm.joinOnGoal(id, 120_000) != GoalStatus.SUCCEEDED) {
@@ -115,9 +173,11 @@ public final class GoalsBench implements Bench.Benchmark {
                 ids[i] = gm.submitGoal("nap(self)");
             }
             int peakThreads = 0;
+            int peakGoalThreads = 0;
             for (long id : ids) {
                 while (gm.joinOnGoal(id, 50) != GoalStatus.SUCCEEDED) {
                     peakThreads = Math.max(peakThreads, ManagementFactory.getThreadMXBean().getThreadCount());
+                    peakGoalThreads = Math.max(peakGoalThreads, gm.getEnvironment().getExecutor().getWorkerCount());
                     GoalStatus s = gm.getGoalStatus(id);
                     if (s.isTerminated() && s != GoalStatus.SUCCEEDED) {
                         throw new IllegalStateException("sleeping goal " + id + " failed");
@@ -129,7 +189,10 @@ public final class GoalsBench implements Bench.Benchmark {
             report.line("goals.sleeping_goals." + n + ".wall_time", seconds, "s");
             report.line("goals.sleeping_goals.ratio_vs_target_3s", seconds / 3.0, "x");
             report.line("goals.sleeping_goals.peak_threads", peakThreads, "threads");
-            report.line("goals.sleeping_goals.peak_rss", peakRssMiB(), "MiB");
+            report.line("goals.sleeping_goals.peak_goal_threads", peakGoalThreads, "threads");
+            double rss = peakRssMiB();
+            report.line("goals.sleeping_goals.peak_rss", rss, "MiB");
+            report.line("goals.sleeping_goals.ratio_vs_target_1GiB", rss / 1024.0, "x");
             Runtime rt = Runtime.getRuntime();
             System.gc(); // what the 2,000 ended goals still hold, not the garbage they left
             report.line("goals.sleeping_goals.heap_live_after_gc", (rt.totalMemory() - rt.freeMemory()) / 1048576.0, "MiB");

@@ -7,6 +7,8 @@ import java.util.Locale;
 /** Prints benchmark figures as {@code name: value unit} lines, and the statistics they come from. */
 public final class Report {
     private final PrintStream out;
+    /** Put before every figure's name ({@code -Dbench.label=parallel_gc.}): tells runs with other JVM flags apart. */
+    private final String label = System.getProperty("bench.label", "");
 
     /** A report printing to {@code out}. */
     public Report(PrintStream out) {
@@ -15,7 +17,7 @@ public final class Report {
 
     /** Prints one figure with three significant digits (more for large values). */
     public void line(String name, double value, String unit) {
-        out.println(name + ": " + format(value) + " " + unit);
+        out.println(label + name + ": " + format(value) + " " + unit);
         out.flush();
     }
 

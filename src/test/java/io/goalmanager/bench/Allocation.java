@@ -1,0 +1,40 @@
+package io.goalmanager.bench;
+
+import java.lang.management.ManagementFactory;
+import java.lang.reflect.Method;
+
+/** Bytes allocated by the whole JVM so far (every thread, ended ones included where the JDK counts them). */
+final class Allocation {
+    private static final com.sun.management.ThreadMXBean THREADS =
+            (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
+    /** {@code getTotalThreadAllocatedBytes()}: newer than the Java 17 API the project compiles against. */
+    private static final Method TOTAL = find();
+
+    private Allocation() {
+    }
+
+    private static Method find() {
+        try {
+            Method m = com.sun.management.ThreadMXBean.class.getMethod("getTotalThreadAllocatedBytes");
+            return (long) m.invoke(THREADS) >= 0 ? m : null;
+        } catch (ReflectiveOperationException | RuntimeException e) {
+            return null;
+        }
+    }
+
+    /** The total so far; without the JDK's counter, the sum over the live threads (ended ones missing). */
+    static long total() {
+        if (TOTAL != null) {
+            try {
+                return (long) TOTAL.invoke(THREADS);
+            } catch (ReflectiveOperationException e) {
+                // fall through
+            }
+        }
+        long sum = 0;
+        for (long b : THREADS.getThreadAllocatedBytes(THREADS.getAllThreadIds())) {
+            sum += Math.max(0, b);
+        }
+        return sum;
+    }
+}

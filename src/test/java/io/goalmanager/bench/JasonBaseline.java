@@ -1,0 +1,72 @@
+package io.goalmanager.bench;
+
+import jason.architecture.AgArch;
+import jason.asSemantics.Agent;
+import jason.asSemantics.Circumstance;
+import jason.asSemantics.Intention;
+import jason.asSemantics.TransitionSystem;
+import jason.asSyntax.Literal;
+import jason.util.Config;
+
+import java.io.StringReader;
+import java.util.logging.Level;
+import java.util.logging.Logger;
+
+/**
+ * The Jason 3.2.1 baseline of {@code bin/bench goals}: Jason's many-goals scenario, one agent given
+ * {@code n} achievement goals {@code !tick(gI)} at once, each handled by the plan below (a context
+ * check, one arithmetic step, one belief addition, the same work as our small goal), reasoning
+ * cycles run back to back on the calling thread until every intention has ended. Run in the same
+ * JVM as our figure, so both see the same machine and load.
+ */
+final class JasonBaseline extends AgArch {
+    private static final String PLANS = String.join("\n",
+            "ready(self).",
+            "+!tick(N) : ready(A) <- X = 1 + 1; +ticked(N).");
+
+    private final TransitionSystem ts;
+
+    private JasonBaseline() throws Exception {
+        Logger.getLogger("").setLevel(Level.WARNING); // Jason logs each agent's start at INFO
+        // without this each agent registers with a web "mind inspector" (an HTTP server, history kept)
+        Config.get().setProperty(Config.START_WEB_MI, "false");
+        Agent ag = new Agent();
+        ts = new TransitionSystem(ag, null, null, this);
+        ag.initAg();
+        ag.parseAS(new StringReader(PLANS), "bench-goals.asl");
+        ag.addInitialBelsInBB();
+    }
+
+    @Override
+    public String getAgName() {
+        return "self";
+    }
+
+    @Override
+    public boolean isRunning() {
+        return true;
+    }
+
+    /** Goals per second for {@code n} goals given at once to a fresh agent, checked afterwards. */
+    static double goalsPerSecond(int n) throws Exception {
+        JasonBaseline a = new JasonBaseline();
+        Literal[] goals = new Literal[n];
+        for (int i = 0; i < n; i++) {
+            goals[i] = Literal.parseLiteral("tick(g" + i + ")");
+        }
+        Circumstance c = a.ts.getC();
+        long t0 = System.nanoTime();
+        for (int i = 0; i < n; i++) {
+            c.addAchvGoal(goals[i], Intention.EmptyInt);
+        }
+        while (c.hasEvent() || c.hasRunningIntention()) {
+            a.ts.reasoningCycle();
+        }
+        long t = System.nanoTime() - t0;
+        int ticked = a.ts.getAg().getBB().size() - 1;
+        if (ticked != n) {
+            throw new IllegalStateException("Jason baseline: " + ticked + " of " + n + " goals ticked");
+        }
+        return n / (t / 1e9);
+    }
+}
