@@ -27,6 +27,9 @@ public final class Values {
 
     /** The wrapper class of a primitive type, or the type itself. */
     public static Class<?> boxed(Class<?> type) {
+        if (!type.isPrimitive()) {
+            return type; // every store of a typed variable asks: no map lookup for the usual case
+        }
         Class<?> b = BOXES.get(type);
         return b == null ? type : b;
     }

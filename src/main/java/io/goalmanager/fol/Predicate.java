@@ -38,6 +38,11 @@ public class Predicate extends Term {
 
     /** Views any term as a predicate (the same term when it already is one). */
     public static Predicate of(Term t) {
-        return t instanceof Predicate ? (Predicate) t : new Predicate(t.getName(), t.getArgs());
+        return t instanceof Predicate ? (Predicate) t : new Predicate(t);
+    }
+
+    /** The predicate of a term's name and arguments (shared: both are immutable). */
+    private Predicate(Term t) {
+        super(t);
     }
 }

@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
+import java.util.RandomAccess;
 import java.util.Set;
 
 /**
@@ -23,20 +24,48 @@ public class Term extends Symbol {
 
     public Term(String name, List<? extends Symbol> args) {
         super(name, null);
-        Symbol[] copy = new Symbol[args.size()];
-        boolean g = true;
-        int i = 0;
-        for (Symbol a : args) {
-            if (a == null) {
-                throw new IllegalArgumentException("null argument in term " + name);
-            }
-            copy[i++] = a;
-            g &= a.isGround();
-        }
+        List<? extends Symbol> in = args instanceof RandomAccess ? args : new ArrayList<>(args);
+        int n = in.size();
         // List.of: one compact object (fields inline up to two elements) instead of wrapper + list +
-        // array; fewer objects to chase when terms are compared in large hash sets
-        this.args = List.of(copy);
-        this.ground = g;
+        // array; fewer objects to chase when terms are compared in large hash sets. Up to two
+        // arguments (nearly every goal and fact) without a copy array or an iterator in between.
+        if (n == 0) {
+            this.args = List.of();
+            this.ground = true;
+        } else if (n == 1) {
+            Symbol a = argument(name, in, 0);
+            this.args = List.of(a);
+            this.ground = a.isGround();
+        } else if (n == 2) {
+            Symbol a = argument(name, in, 0);
+            Symbol b = argument(name, in, 1);
+            this.args = List.of(a, b);
+            this.ground = a.isGround() && b.isGround();
+        } else {
+            Symbol[] copy = new Symbol[n];
+            boolean g = true;
+            for (int i = 0; i < n; i++) {
+                copy[i] = argument(name, in, i);
+                g &= copy[i].isGround();
+            }
+            this.args = List.of(copy);
+            this.ground = g;
+        }
+    }
+
+    /** A term with the name and arguments of {@code source}, sharing its (immutable) argument list. */
+    Term(Term source) {
+        super(source.name, null);
+        this.args = source.args;
+        this.ground = source.ground;
+    }
+
+    private static Symbol argument(String name, List<? extends Symbol> args, int i) {
+        Symbol a = args.get(i);
+        if (a == null) {
+            throw new IllegalArgumentException("null argument in term " + name);
+        }
+        return a;
     }
 
     /** The arguments, in order (unmodifiable). */
@@ -92,18 +121,22 @@ public class Term extends Symbol {
         if (ground || bindings.isEmpty()) {
             return this;
         }
-        List<Symbol> out = null;
-        for (int i = 0; i < args.size(); i++) {
+        Symbol[] out = null;
+        int n = args.size();
+        for (int i = 0; i < n; i++) {
             Symbol a = args.get(i);
             Symbol b = a.substitute(bindings);
             if (b != a && out == null) {
-                out = new ArrayList<>(args.subList(0, i));
+                out = new Symbol[n];
+                for (int j = 0; j < i; j++) {
+                    out[j] = args.get(j);
+                }
             }
             if (out != null) {
-                out.add(b);
+                out[i] = b;
             }
         }
-        return out == null ? this : withArgs(out);
+        return out == null ? this : withArgs(Arrays.asList(out));
     }
 
     @Override

@@ -32,6 +32,8 @@ public final class BasicGoalManager implements AutoCloseable {
 
     private final ExecutionEnvironment env;
     private final GoalResolver resolver;
+    /** The agent's name as a symbol: the actor of goals that name none. */
+    private final Symbol agent;
     private final AtomicLong ids = new AtomicLong();
     private final ConcurrentHashMap<Long, Goal> goals = new ConcurrentHashMap<>();
     private final List<GoalListener> listeners = new CopyOnWriteArrayList<>();
@@ -45,6 +47,7 @@ public final class BasicGoalManager implements AutoCloseable {
     public BasicGoalManager(ExecutionEnvironment env, GoalResolver resolver) {
         this.env = env;
         this.resolver = resolver;
+        this.agent = new Symbol(env.getAgentName());
         env.setGoalSolver(resolver);
     }
 
@@ -67,21 +70,12 @@ public final class BasicGoalManager implements AutoCloseable {
         StateMachine state = type == ExecutionType.SIMULATE ? env.getState().copy() : env.getState();
         ActionInterpreter interp = new ActionInterpreter(env, id, goal, state, type == ExecutionType.SIMULATE, actor);
         Goal g = new Goal(id, goal, actor, type, interp);
-        interp.setSuspendListener(new ActionInterpreter.SuspendListener() {
-            @Override
-            public void suspended() {
-                transition(g, g::markSuspended);
-            }
-
-            @Override
-            public void resumed() {
-                transition(g, g::markResumed);
-            }
-        });
+        GoalTask task = new GoalTask(g, sig);
+        interp.setSuspendListener(task);
         goals.put(id, g);
         transition(g, () -> true); // PENDING
         try {
-            env.getExecutor().execute(new GoalTask(g, sig));
+            env.getExecutor().execute(task);
         } catch (RejectedExecutionException e) {
             finish(g, GoalStatus.CANCELED, ActionStatus.CANCEL, null);
         } catch (VirtualMachineError e) {
@@ -90,8 +84,11 @@ public final class BasicGoalManager implements AutoCloseable {
         return id;
     }
 
-    /** A goal as a task of the goal threads, which may ask it to take turns while it computes. */
-    private final class GoalTask implements GoalThreads.Preemptible {
+    /**
+     * A goal as a task of the goal threads, which may ask it to take turns while it computes; also
+     * what hears of its suspension (one object per goal for both).
+     */
+    private final class GoalTask implements GoalThreads.Preemptible, ActionInterpreter.SuspendListener {
         private final Goal goal;
         private final GoalResolver.Signature sig;
 
@@ -109,6 +106,16 @@ public final class BasicGoalManager implements AutoCloseable {
         public void requestSafePoint() {
             goal.interpreter().requestCheckpoint();
         }
+
+        @Override
+        public void suspended() {
+            transition(goal, goal::markSuspended);
+        }
+
+        @Override
+        public void resumed() {
+            transition(goal, goal::markResumed);
+        }
     }
 
     /** The action call a goal stands for, or null for a state goal. */
@@ -116,7 +123,7 @@ public final class BasicGoalManager implements AutoCloseable {
         if (GoalResolver.stateOf(goal) != null) {
             return null;
         }
-        return resolver.signatureOf(goal, new Symbol(env.getAgentName()));
+        return resolver.signatureOf(goal, agent);
     }
 
     /** The actor a {@code goal(actor,state)} names, else the agent name. */
@@ -124,7 +131,7 @@ public final class BasicGoalManager implements AutoCloseable {
         if (GoalResolver.stateOf(goal) != null && !goal.get(0).isVariable() && !(goal.get(0) instanceof Term)) {
             return goal.get(0);
         }
-        return new Symbol(env.getAgentName());
+        return agent;
     }
 
     private void run(Goal g, GoalResolver.Signature sig) {

@@ -3,7 +3,7 @@ package io.goalmanager.bench;
 import java.lang.management.ManagementFactory;
 import java.lang.reflect.Method;
 
-/** Bytes allocated by the whole JVM so far (every thread, ended ones included where the JDK counts them). */
+/** Bytes allocated by the whole JVM so far (every thread, ended ones included where the JDK counts them), and its CPU time. */
 final class Allocation {
     private static final com.sun.management.ThreadMXBean THREADS =
             (com.sun.management.ThreadMXBean) ManagementFactory.getThreadMXBean();
@@ -20,6 +20,13 @@ final class Allocation {
         } catch (ReflectiveOperationException | RuntimeException e) {
             return null;
         }
+    }
+
+    /** CPU time of the whole process so far, in ns (every thread: steadier than wall time on a loaded machine). */
+    static long processCpuNanos() {
+        java.lang.management.OperatingSystemMXBean os = ManagementFactory.getOperatingSystemMXBean();
+        return os instanceof com.sun.management.OperatingSystemMXBean
+                ? ((com.sun.management.OperatingSystemMXBean) os).getProcessCpuTime() : -1;
     }
 
     /** The total so far; without the JDK's counter, the sum over the live threads (ended ones missing). */

@@ -76,21 +76,34 @@ public final class GoalsBench implements Bench.Benchmark {
         double[] text = new double[runs];
         double[] built = new double[runs];
         double[] jason = new double[runs];
+        double[] jasonAll = new double[runs];
+        boolean withJason = Boolean.parseBoolean(System.getProperty("bench.jason", "true"));
         double[] bytesText = new double[runs];
         double[] bytesBuilt = new double[runs];
         double[] bytesJason = new double[runs];
+        double[] cpuText = new double[runs];
+        double[] cpuJason = new double[runs];
         for (int r = -5; r < runs; r++) {
             long a0 = Allocation.total();
+            long c0 = Allocation.processCpuNanos();
             double t = smallGoals(goals, true);
+            long c1 = Allocation.processCpuNanos();
             long a1 = Allocation.total();
             double b = smallGoals(goals, false);
             long a2 = Allocation.total();
-            double j = JasonBaseline.goalsPerSecond(goals);
+            long c2 = Allocation.processCpuNanos();
+            double j = withJason ? JasonBaseline.goalsPerSecond(goals, 100) : Double.NaN;
+            long c3 = Allocation.processCpuNanos();
             long a3 = Allocation.total();
+            // Jason with every goal at once, as ours: quadratic there (see JasonBaseline), so fewer rounds
+            double jAll = withJason && (r == -1 || r == runs / 2) ? JasonBaseline.goalsPerSecond(goals, goals) : Double.NaN;
             if (r >= 0) {
                 text[r] = t;
                 built[r] = b;
                 jason[r] = j;
+                jasonAll[r] = jAll;
+                cpuText[r] = (c1 - c0) / 1e3 / goals;
+                cpuJason[r] = (c3 - c2) / 1e3 / goals;
                 bytesText[r] = (a1 - a0) / (double) goals;
                 bytesBuilt[r] = (a2 - a1) / (double) goals;
                 bytesJason[r] = (a3 - a2) / (double) goals;
@@ -101,10 +114,18 @@ public final class GoalsBench implements Bench.Benchmark {
         report.line("goals.small_goals." + goals + ".text.goals_per_second", t, "goals/s");
         report.line("goals.small_goals." + goals + ".predicates.goals_per_second", Report.median(built), "goals/s");
         report.line("goals.small_goals." + goals + ".jason.goals_per_second", j, "goals/s");
+        report.line("goals.small_goals." + goals + ".jason_all_at_once.goals_per_second",
+                java.util.Arrays.stream(jasonAll).filter(x -> !Double.isNaN(x)).max().orElse(Double.NaN), "goals/s");
         report.line("goals.small_goals.text.ratio_vs_jason", t / j, "x");
         report.line("goals.small_goals.text.ratio_vs_target_300000", t / 300_000.0, "x");
         // the figure the issue quotes for Jason's many-goals scenario on this machine (a quieter moment)
         report.line("goals.small_goals.text.ratio_vs_jason_quoted_92000", t / 92_000.0, "x");
+        // the process's CPU time per goal (every thread: JIT, GC, the idle workers' spinning), steadier under load
+        double ct = Report.median(cpuText);
+        double cj = Report.median(cpuJason);
+        report.line("goals.small_goals.text.cpu_us_per_goal", ct, "us");
+        report.line("goals.small_goals.jason.cpu_us_per_goal", cj, "us");
+        report.line("goals.small_goals.text.cpu_ratio_vs_jason", cj / ct, "x");
         report.line("goals.small_goals.text.bytes_per_goal", Report.median(bytesText), "B");
         report.line("goals.small_goals.predicates.bytes_per_goal", Report.median(bytesBuilt), "B");
         report.line("goals.small_goals.jason.bytes_per_goal", Report.median(bytesJason), "B");

@@ -8,7 +8,7 @@ import java.lang.reflect.Method;
 /**
  * {@code bin/bench interpreter}: a 1,000,000-iteration ASL {@code for} loop with one {@code op:+}
  * per iteration, against the same loop in Java calling the operator reflectively, in the same run.
- * Targets: at most 200 ns per iteration, and within 20x of the reflective Java loop.
+ * Targets (default JVM flags): at most 25 ns per iteration, and within 5x of the reflective Java loop.
  */
 public final class InterpreterBench implements Bench.Benchmark {
     private static final String SCRIPT = String.join("\n",
@@ -44,16 +44,34 @@ public final class InterpreterBench implements Bench.Benchmark {
             }
             double[] asl = new double[runs];
             double[] java = new double[runs];
+            double[] aslCpu = new double[runs];
+            double[] javaCpu = new double[runs];
             for (int r = 0; r < runs; r++) {
-                asl[r] = runAsl(gm, n) / n;
-                java[r] = runJava(n) / n;
+                // alternate which goes first, so that a change of load falls on both alike
+                for (int k = 0; k < 2; k++) {
+                    long c0 = Allocation.processCpuNanos();
+                    if ((k == 0) == (r % 2 == 0)) {
+                        asl[r] = runAsl(gm, n) / n;
+                        aslCpu[r] = (Allocation.processCpuNanos() - c0) / (double) n;
+                    } else {
+                        java[r] = runJava(n) / n;
+                        javaCpu[r] = (Allocation.processCpuNanos() - c0) / (double) n;
+                    }
+                }
             }
             double a = Report.median(asl);
             double j = Report.median(java);
+            double ac = Report.median(aslCpu);
+            double jc = Report.median(javaCpu);
             report.line("interpreter.for_loop_op_plus.ns_per_iteration", a, "ns");
             report.line("interpreter.for_loop_op_plus.iterations_per_second", 1e9 / a, "it/s");
             report.line("interpreter.java_reflective_loop.ns_per_iteration", j, "ns");
             report.line("interpreter.ratio_vs_java_reflective", a / j, "x");
+            report.line("interpreter.ratio_vs_target_25ns", a / 25.0, "x");
+            // the process's CPU time per iteration (JIT and GC threads included): less moved by the load
+            report.line("interpreter.for_loop_op_plus.cpu_ns_per_iteration", ac, "ns");
+            report.line("interpreter.java_reflective_loop.cpu_ns_per_iteration", jc, "ns");
+            report.line("interpreter.cpu_ratio_vs_java_reflective", ac / jc, "x");
             report.line("interpreter.ratio_vs_target_200ns", a / 200.0, "x");
             report.line("interpreter.ratio_vs_jason_530ns", a / 530.0, "x");
         }

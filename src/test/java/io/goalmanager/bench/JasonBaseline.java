@@ -47,8 +47,14 @@ final class JasonBaseline extends AgArch {
         return true;
     }
 
-    /** Goals per second for {@code n} goals given at once to a fresh agent, checked afterwards. */
-    static double goalsPerSecond(int n) throws Exception {
+    /**
+     * Goals per second for {@code n} goals given to a fresh agent, checked afterwards: all at once
+     * ({@code window} = n), or at most {@code window} at a time (more as earlier ones end). Jason
+     * drops an ended intention by a linear search of the running ones, so with 10,000 at once most
+     * of its time goes there (measured: 80% of its samples in {@code Intention.equals}); the
+     * windowed run is its best case.
+     */
+    static double goalsPerSecond(int n, int window) throws Exception {
         JasonBaseline a = new JasonBaseline();
         Literal[] goals = new Literal[n];
         for (int i = 0; i < n; i++) {
@@ -56,10 +62,12 @@ final class JasonBaseline extends AgArch {
         }
         Circumstance c = a.ts.getC();
         long t0 = System.nanoTime();
-        for (int i = 0; i < n; i++) {
-            c.addAchvGoal(goals[i], Intention.EmptyInt);
-        }
-        while (c.hasEvent() || c.hasRunningIntention()) {
+        int given = 0;
+        while (given < n || c.hasEvent() || c.hasRunningIntention()) {
+            int room = window - c.getNbRunningIntentions() - c.getEvents().size();
+            for (; room > 0 && given < n; room--) {
+                c.addAchvGoal(goals[given++], Intention.EmptyInt);
+            }
             a.ts.reasoningCycle();
         }
         long t = System.nanoTime() - t0;

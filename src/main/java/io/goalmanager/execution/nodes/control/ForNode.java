@@ -12,9 +12,12 @@ import io.goalmanager.operators.Comparisons;
 public final class ForNode extends StmtNode {
     private final int slot;
     private final ExprNode init;
-    private final String comparison;
+    // the comparison and update as small codes, not strings: a string switch hashes every iteration
+    private static final int EQ = 0, NE = 1, LT = 2, LE = 3, GT = 4, GE = 5;
+    private static final int INC = 0, DEC = 1, ADD = 2, SUB = 3, MUL = 4, DIV = 5, SET = 6;
+    private final int comparison;
     private final ExprNode bound;
-    private final String update;
+    private final int update;
     private final ExprNode step;
     private final StmtNode body;
 
@@ -24,9 +27,9 @@ public final class ForNode extends StmtNode {
         super(pos);
         this.slot = slot;
         this.init = init;
-        this.comparison = comparison;
+        this.comparison = comparisonCode(comparison);
         this.bound = bound;
-        this.update = update;
+        this.update = updateCode(update);
         this.step = step;
         this.body = body;
     }
@@ -45,22 +48,22 @@ public final class ForNode extends StmtNode {
             body.exec(ctx);
             int i = asInt(s[slot]);
             switch (update) {
-                case "++":
+                case INC:
                     s[slot] = i + 1;
                     break;
-                case "--":
+                case DEC:
                     s[slot] = i - 1;
                     break;
-                case "+=":
+                case ADD:
                     s[slot] = i + asInt(single(step.eval(ctx)));
                     break;
-                case "-=":
+                case SUB:
                     s[slot] = i - asInt(single(step.eval(ctx)));
                     break;
-                case "*=":
+                case MUL:
                     s[slot] = i * asInt(single(step.eval(ctx)));
                     break;
-                case "/=": {
+                case DIV: {
                     int d = asInt(single(step.eval(ctx)));
                     if (d == 0) {
                         throw failure("divisionByZero", new Symbol(slotName(ctx, slot)));
@@ -74,20 +77,56 @@ public final class ForNode extends StmtNode {
         }
     }
 
+    private static int comparisonCode(String c) {
+        switch (c) {
+            case "==":
+                return EQ;
+            case "!=":
+                return NE;
+            case "lt":
+                return LT;
+            case "le":
+                return LE;
+            case "gt":
+                return GT;
+            default:
+                return GE;
+        }
+    }
+
+    private static int updateCode(String u) {
+        switch (u) {
+            case "++":
+                return INC;
+            case "--":
+                return DEC;
+            case "+=":
+                return ADD;
+            case "-=":
+                return SUB;
+            case "*=":
+                return MUL;
+            case "/=":
+                return DIV;
+            default:
+                return SET;
+        }
+    }
+
     private boolean compare(Object a, Object b) {
         switch (comparison) {
-            case "==":
+            case EQ:
                 return Comparisons.same(a, b);
-            case "!=":
+            case NE:
                 return !Comparisons.same(a, b);
             default:
                 int c = Comparisons.compare(a, b);
                 switch (comparison) {
-                    case "lt":
+                    case LT:
                         return c < 0;
-                    case "le":
+                    case LE:
                         return c <= 0;
-                    case "gt":
+                    case GT:
                         return c > 0;
                     default:
                         return c >= 0;
