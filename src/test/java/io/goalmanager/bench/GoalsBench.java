@@ -95,8 +95,8 @@ public final class GoalsBench implements Bench.Benchmark {
             double j = withJason ? JasonBaseline.goalsPerSecond(goals, 100) : Double.NaN;
             long c3 = Allocation.processCpuNanos();
             long a3 = Allocation.total();
-            // Jason with every goal at once, as ours: quadratic there (see JasonBaseline), so fewer rounds
-            double jAll = withJason && (r == -1 || r == runs / 2) ? JasonBaseline.goalsPerSecond(goals, goals) : Double.NaN;
+            // Jason with every goal at once, as ours: quadratic there (see JasonBaseline), so one round only
+            double jAll = withJason && r == 0 ? JasonBaseline.goalsPerSecond(goals, goals) : Double.NaN;
             if (r >= 0) {
                 text[r] = t;
                 built[r] = b;
