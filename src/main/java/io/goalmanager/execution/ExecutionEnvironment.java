@@ -73,7 +73,7 @@ public final class ExecutionEnvironment implements AutoCloseable {
     /**
      * @param goalThreads the most goal threads at once (at least 1), or 0 for the kind's default
      *                    ({@link #DEFAULT_GOAL_THREADS}, {@link #DEFAULT_VIRTUAL_GOAL_THREADS})
-     * @param kind        platform or virtual threads; null or {@code AUTO}: see {@link GoalThreads.Kind#resolve}
+     * @param kind        platform or virtual threads, or {@code AUTO}; null: the system property, see {@link GoalThreads.Kind#resolve}
      */
     public ExecutionEnvironment(String name, ActionDatabase db, OperatorDatabase ops, StateMachine state,
                                 ActionConstraints constraints, String agentName, ClassLoader classLoader, int maxDepth,

@@ -11,7 +11,10 @@ import java.util.concurrent.TimeUnit;
  * carrier in {@link #awaitTurn()}. Which one a Goal Manager uses is its {@link Kind}.
  */
 public interface GoalThreads extends Executor, AutoCloseable {
-    /** System property that chooses the kind when the builder does not: {@code auto}, {@code platform}, {@code virtual}. */
+    /**
+     * System property that chooses the kind when the builder does not: {@code platform} (the
+     * default), {@code auto} (virtual threads when the JDK has them), {@code virtual}.
+     */
     String KIND_PROPERTY = "goalmanager.goalThreads";
 
     /** Which threads goals, async blocks and primitives run on. */
@@ -23,11 +26,15 @@ public interface GoalThreads extends Executor, AutoCloseable {
         /** A virtual thread per task; fails to start on a JDK without them. */
         VIRTUAL;
 
-        /** {@code requested}, or the system property {@link #KIND_PROPERTY} when null, resolved to PLATFORM or VIRTUAL. */
+        /**
+         * {@code requested}, or the system property {@link #KIND_PROPERTY} when null (default
+         * {@code platform}: on virtual threads two remote-component tests do not pass yet, see
+         * docs/goals.md), resolved to PLATFORM or VIRTUAL.
+         */
         public static Kind resolve(Kind requested) {
             Kind k = requested;
             if (k == null) {
-                String p = System.getProperty(KIND_PROPERTY, "auto").trim();
+                String p = System.getProperty(KIND_PROPERTY, "platform").trim();
                 try {
                     k = Kind.valueOf(p.toUpperCase(java.util.Locale.ROOT));
                 } catch (IllegalArgumentException e) {

@@ -178,12 +178,10 @@ final class VirtualGoalThreads implements GoalThreads {
             thread = Thread.currentThread();
             current.set(this);
             try {
-                boolean first = true;
                 while (task != null) {
-                    if (!first) {
-                        started = System.nanoTime();
-                    }
-                    first = false;
+                    // a slice counts from when the thread runs, not from when it was started: a task that
+                    // waited for a carrier must not be asked to take turns before its first step
+                    started = System.nanoTime();
                     running.add(this);
                     if (tickerParked) {
                         wakeTicker();

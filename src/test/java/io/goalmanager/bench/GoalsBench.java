@@ -187,6 +187,17 @@ public final class GoalsBench implements Bench.Benchmark {
     }
 
     private static void sleepingGoals(Report report, int n) throws IOException {
+        // the peak RSS is the sleepers': give back what the small goals' rounds grew (a full GC shrinks
+        // the heap), then reset the kernel's high-water mark (Linux: 5 to clear_refs)
+        System.gc();
+        Path clear = Path.of("/proc/self/clear_refs");
+        if (Files.isWritable(clear)) {
+            try {
+                Files.writeString(clear, "5");
+            } catch (IOException e) {
+                report.note("goals: peak RSS not reset (" + e.getMessage() + "): it includes the rounds before");
+            }
+        }
         try (GoalManagerImpl gm = newManager()) {
             long[] ids = new long[n];
             long t0 = System.nanoTime();
