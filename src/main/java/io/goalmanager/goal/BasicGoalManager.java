@@ -213,9 +213,13 @@ public final class BasicGoalManager implements AutoCloseable {
     private void finish(Goal g, GoalStatus s, ActionStatus a, Term condition) {
         boolean ended;
         synchronized (g.events) {
-            ended = g.finish(s, a, condition);
+            // the context tree's root ends first: whoever the goal's end wakes sees it ended too
+            ended = !g.getStatus().isTerminated();
             if (ended) {
                 g.interpreter().endRoot(a, condition);
+                ended = g.finish(s, a, condition);
+            }
+            if (ended) {
                 publish(g);
             }
         }

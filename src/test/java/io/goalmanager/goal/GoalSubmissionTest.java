@@ -355,6 +355,20 @@ class GoalSubmissionTest {
     }
 
     @Test
+    void whenAJoinReturnsTheRootOfTheContextTreeHasEndedToo() {
+        try (ScriptRun run = start()) {
+            for (int i = 0; i < 300; i++) {
+                long id = run.submit(i % 2 == 0 ? "outer()" : "inner(self,0)");
+                GoalStatus s = run.gm().joinOnGoal(id, 10_000);
+                ContextRecord root = run.gm().getGoal(id).getContextTree();
+                assertThat(root.getStatus()).as("goal %d %s: its root record", id, s)
+                        .isEqualTo(s == GoalStatus.SUCCEEDED ? ActionStatus.SUCCESS : ActionStatus.FAIL_PRECONDITIONS);
+                assertThat(root.getEnded()).isPositive();
+            }
+        }
+    }
+
+    @Test
     void aFailingListenerDoesNotDisturbTheGoals() {
         try (ScriptRun run = start()) {
             List<GoalStatus> seen = new CopyOnWriteArrayList<>();
