@@ -41,7 +41,9 @@ final class BeliefEndpoints {
         try {
             r.json(200, views.bindings(state().query(p)));
         } catch (BeliefException e) {
-            throw ApiError.badRequest("query " + q + ": " + e.getMessage());
+            // the belief's messages name the query already ("query halt(): ...")
+            String m = String.valueOf(e.getMessage());
+            throw ApiError.badRequest(m.startsWith("query ") ? m : "query " + q + ": " + m);
         }
     }
 

@@ -65,7 +65,7 @@ class BeliefSandboxApiTest {
     void haltAsAQueryOrAGoalStopsNothing() {
         HttpResponse<String> q = query("halt");
         assertThat(q.statusCode()).isEqualTo(400);
-        assertThat(json(q).get("error").asText()).contains("halt/0 is not available in the belief");
+        assertThat(json(q).get("error").asText()).startsWith("query halt(): ").contains("halt/0 is not available in the belief");
         long id = f.submit("halt");
         JsonNode g = f.awaitGoal(id);
         assertThat(g.get("status").asText()).isEqualTo("FAILED");
