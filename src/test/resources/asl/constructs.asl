@@ -6,7 +6,7 @@ import java.lang.String as Text;
 import edu.tufts.hrilab.fol.Predicate;
 import com.action.ActionStatus;
 
-// the seed's template: return role with default, description, settings, CNF conditions, effects, locks
+// DIARC's documented template: return role with default, description, settings, CNF conditions, effects, locks
 (java.lang.String ?result = "def") = template["a template with \"quotes\""](Symbol ?first, int ?count = 3, Symbol ?obj:physobj, double ?speed = 0.5, Symbol bare) {
     benefit = 4.0;
     cost = 3;

@@ -404,7 +404,7 @@ public final class GoalManagerImpl implements GoalManager {
             return this;
         }
 
-        /** The default actor (seed: {@code -agentname}, default {@code self}). */
+        /** The default actor ({@code -agentname}, default {@code self}). */
         public Builder agentName(String name) {
             this.agentName = name;
             return this;

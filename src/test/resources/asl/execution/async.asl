@@ -1,4 +1,4 @@
-// async and join (SPEC.md section 3).
+// async and join (docs/semantics.md#async).
 
 () = idAtOnce() {
   !id = async {

@@ -1,4 +1,4 @@
-// The action life cycle (SPEC.md section 4).
+// The action life cycle (docs/semantics.md#lifecycle).
 
 // ---------------------------------------------------------------- 1. forbidden
 () = walk() {
@@ -185,7 +185,7 @@
   }
 }
 
-// the !start example of the seed (2.6.3)
+// a local left free, bound by the pre-condition and retracted by an effect (docs/semantics.md#values)
 () = moveTo(Symbol ?destination) {
   Symbol !start;
   conditions : {

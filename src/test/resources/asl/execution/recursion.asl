@@ -1,4 +1,4 @@
-// Recursion (SPEC.md section 3): deep recursion works, beyond the limit it fails cleanly.
+// Recursion (docs/semantics.md#recursion): deep recursion works, beyond the limit it fails cleanly.
 
 () = countdown(int ?n) {
   if (op:gt(?n, 0)) {

@@ -1,4 +1,4 @@
-// Cancel, suspend and resume of goals (SPEC.md section 5).
+// Cancel, suspend and resume of goals (docs/semantics.md#goal-control).
 
 () = steps(int ?n) {
   for (!i = 0; !i lt ?n; !i ++) {

@@ -8,7 +8,7 @@
   op:log("info", "?actor holds ?object");
 }
 
-// an observer decides the pre-condition of pickUp: the second pickUp fails (conformance case c24)
+// an observer decides the pre-condition of pickUp: the second pickUp fails (docs/semantics.md#conditions)
 () = tidy() {
   act:pickUp(mug);
   try {

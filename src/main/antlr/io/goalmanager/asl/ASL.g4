@@ -1,6 +1,6 @@
 // ASL, the action script language of the Goal Manager.
 //
-// Accepts the constructs of the seed documentation (template, specs, control elements, imports and
+// Accepts the constructs of DIARC's Goal Manager documentation (template, specs, control elements, imports and
 // aliases) and the newer public dialect (pre obs/infer, obligation, ~p, typed ?x:type, declarations
 // initialised by calls, actor prefixes, tsc:, onInterrupt, recovery, number suffixes, block
 // comments). Semantic checks (unknown types, statuses, settings, misplaced items) are made by

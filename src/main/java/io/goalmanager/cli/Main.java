@@ -27,7 +27,7 @@ import java.util.List;
 import java.util.Set;
 import java.util.stream.Stream;
 
-/** {@code bin/goal-manager}: the command line of SPEC.md section 6. */
+/** {@code bin/goal-manager}: the command line of {@code docs/semantics.md#cli} and {@code docs/service.md}. */
 public final class Main {
     private Main() {
     }

@@ -14,8 +14,9 @@ import java.util.ArrayList;
 import java.util.List;
 
 /**
- * The command line of the Goal Manager: the seed's flags (section 1.2) and SPEC.md's (sections 6
- * and 7). Flags are written with one dash as in the seed; two dashes work too.
+ * The command line of the Goal Manager: DIARC's flags and this implementation's
+ * ({@code docs/service.md}, {@code docs/semantics.md#cli}). Flags are written with one dash as in DIARC; two
+ * dashes work too.
  */
 @Command(name = "goal-manager", mixinStandardHelpOptions = false, sortOptions = false,
         description = "Manages and executes the goals of robots and other agents.")
@@ -198,7 +199,7 @@ public final class Options {
             String hint = suggestions.isEmpty() ? "" : ", did you mean " + suggestions.get(0) + "?";
             throw new UsageException((first.startsWith("-") ? "unknown flag " : "unexpected argument ") + first + hint);
         } catch (CommandLine.ParameterException e) {
-            // picocli names an option by its longest name (--port); the seed's flags have one dash
+            // picocli names an option by its longest name (--port); DIARC's flags have one dash
             throw new UsageException(e.getMessage().replaceAll("'--([a-z]+)'", "-$1"));
         }
         return o;
@@ -324,7 +325,7 @@ public final class Options {
     }
 
     /**
-     * Files named with {@code -k FILE} (or {@code -init FILE}) inside {@code -beliefargs}: the seed's
+     * Files named with {@code -k FILE} (or {@code -init FILE}) inside {@code -beliefargs}: DIARC's
      * "arguments for the belief", which in one process can only mean what to load into it (and
      * the bounds of its Prolog, below). Anything else is a usage error rather than silently dropped.
      */

@@ -14,7 +14,7 @@ import java.util.concurrent.ConcurrentHashMap;
 public final class OperatorDatabase {
     private final Map<String, List<Operator>> byName = new ConcurrentHashMap<>();
 
-    /** A database with the standard operator library (seed section 2.3 and SPEC.md section 2). */
+    /** A database with the standard operator library ({@code docs/semantics.md#operators}). */
     public static OperatorDatabase standard() {
         OperatorDatabase db = new OperatorDatabase();
         StandardOperators.registerAll(db);

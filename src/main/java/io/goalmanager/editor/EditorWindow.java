@@ -26,7 +26,7 @@ import java.nio.file.Path;
 import java.util.List;
 
 /**
- * The Goal Manager GUI/Editor window (seed section 1.4, figure 1): top left the Action Database,
+ * The Goal Manager GUI/Editor window ({@code docs/editor.md}): top left the Action Database,
  * bottom left the script files, on the right the script editor, the goal viewer and the belief
  * tab; a menu bar and a status line.
  *

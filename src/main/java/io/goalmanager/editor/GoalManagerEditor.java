@@ -10,7 +10,7 @@ import java.lang.reflect.InvocationTargetException;
 import java.util.concurrent.atomic.AtomicReference;
 
 /**
- * The Goal Manager GUI/Editor (seed section 1.4): a window showing the Action Database, the
+ * The Goal Manager GUI/Editor ({@code docs/editor.md}): a window showing the Action Database, the
  * script files and a script editor with live error markers, a goal viewer and the belief.
  *
  * <pre>{@code

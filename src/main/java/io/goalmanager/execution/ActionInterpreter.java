@@ -29,7 +29,7 @@ import java.util.concurrent.ScheduledFuture;
 import java.util.concurrent.TimeUnit;
 
 /**
- * Runs one goal's actions (seed section 3.2.1): the action life cycle of SPEC.md section 4 for
+ * Runs one goal's actions: the action life cycle of {@code docs/semantics.md#lifecycle} for
  * every script and primitive called, async blocks on further threads, and the signals that reach
  * a running goal from outside (cancel, suspend, resume).
  */

@@ -13,7 +13,7 @@ import java.util.Map;
 /**
  * Checks conditions in conjunctive normal form: every clause must hold, a clause holds when one of
  * its predicates holds (observed first when an observer exists, else inferred, unless flagged).
- * The first solution of a predicate binds its free variables (seed section 2.6.3).
+ * The first solution of a predicate binds its free variables ({@code docs/semantics.md#conditions}).
  */
 final class Conditions {
     private Conditions() {

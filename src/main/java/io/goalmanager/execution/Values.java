@@ -32,7 +32,7 @@ public final class Values {
     }
 
     /**
-     * Truth of a statement's value: anything but {@code false} (SPEC.md section 3); a
+     * Truth of a statement's value: anything but {@code false} ({@code docs/semantics.md#truth}); a
      * {@link Justification} is its truth value.
      */
     public static boolean truth(Object v) {

@@ -4,7 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 
 /**
- * Parses first-order text as the seed writes it: {@code on(table,?object)},
+ * Parses first-order text as scripts write it: {@code on(table,?object)},
  * {@code not(at(?object,?locA))}, {@code ~broken(x)}, nested terms, {@code ?x} / {@code !x} /
  * Prolog-style {@code X} variables, typed {@code cup:physobj}, quoted strings, numbers and
  * nullary {@code p()}.

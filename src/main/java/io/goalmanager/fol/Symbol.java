@@ -8,7 +8,7 @@ import java.util.Set;
  * A first-order constant: a name with an optional semantic type ({@code cup:physobj}).
  *
  * <p>Symbols are immutable and compare by value. The type travels with the symbol on the Goal
- * Manager's side; the belief ignores it (SPEC.md section 2). Subclasses: {@link Variable} and
+ * Manager's side; the belief ignores it ({@code docs/semantics.md#values}). Subclasses: {@link Variable} and
  * {@link Term} (compound terms), {@link Predicate}.
  */
 public class Symbol {

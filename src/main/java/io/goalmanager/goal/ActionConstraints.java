@@ -12,7 +12,7 @@ import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.CopyOnWriteArraySet;
 
 /**
- * What the Goal Manager must not do (seed section 1.2): actions it must not use
+ * What the Goal Manager must not do ({@code docs/goals.md#constraints}): actions it must not use
  * ({@code -badaction NAME}) and states it must not end up in ({@code -badstate PREDICATE}).
  * Applied when an action is selected for a goal and at every {@code act:} call. Thread-safe.
  */

@@ -1,6 +1,6 @@
 package io.goalmanager.goal;
 
-/** The state of the execution of an action (seed section 2.2.1). */
+/** The state of the execution of an action ({@code docs/semantics.md#statuses}). */
 public enum ActionStatus {
     /** The action is not found. */
     UNKNOWN,

@@ -23,7 +23,7 @@ import java.util.concurrent.RejectedExecutionException;
 import java.util.concurrent.atomic.AtomicLong;
 
 /**
- * Goal submission and tracking (seed section 3.1.2): each goal gets an {@link ActionInterpreter}
+ * Goal submission and tracking ({@code docs/semantics.md#statuses}, {@code #goal-control}): each goal gets an {@link ActionInterpreter}
  * running on the environment's goal threads, concurrently with the others. A SIMULATE goal runs
  * on a copy of the state machine. Cancel, suspend and resume work on pending and active goals.
  */

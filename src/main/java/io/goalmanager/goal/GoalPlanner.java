@@ -5,8 +5,7 @@ import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 
 /**
- * The hook through which {@link GoalResolver} plans (seed: "when interfaced with a Planner
- * Component, the Goal Manager can plan"): called for a state goal that no single permissible
+ * The hook through which {@link GoalResolver} plans ({@code docs/planning.md}): called for a state goal that no single permissible
  * action reaches now, and for a conjunction {@code and(p, q, ...)}. The implementation lives in
  * {@code io.goalmanager.planner}.
  */
@@ -16,7 +15,7 @@ public interface GoalPlanner {
      * normally when the goal holds.
      *
      * @param noPlanStatus the status to fail with when no plan is found before anything has run:
-     *                     the one SPEC.md gives for the goal without planning
+     *                     the one {@code docs/semantics.md#state-goals} gives for the goal without planning
      * @throws io.goalmanager.execution.ActionFailure with {@code noPlanStatus} and the condition
      *         {@code not(plan(GOAL))} (or {@code timeout(plan(GOAL))}) when there is no plan; with the
      *         last failing step's status and condition when a plan was started but could not be

@@ -20,7 +20,7 @@ import java.util.List;
 import java.util.Map;
 
 /**
- * How a goal is reached (seed section 2.1; SPEC.md section 5): an action signature is called;
+ * How a goal is reached ({@code docs/semantics.md#goal-forms}, {@code #state-goals}): an action signature is called;
  * a state that already holds succeeds at once; otherwise the candidates whose post-conditions
  * unify with it are filtered (forbidden, pre-conditions) and the Action Selector picks one, after
  * which the state must hold. Used for submitted goals and for {@code goal:} steps alike. With a

@@ -1,6 +1,6 @@
 package io.goalmanager.goal;
 
-/** The state of the execution of a goal (seed section 2.1.4). */
+/** The state of the execution of a goal ({@code docs/semantics.md#statuses}). */
 public enum GoalStatus {
     /** The goal is not found. */
     UNKNOWN,

@@ -23,7 +23,7 @@ import java.util.Set;
 
 /**
  * The standard {@code op:} library: arithmetic, comparison, logic, sleep/random/log, Java object
- * creation and reflective calls, and collections (seed section 2.3; SPEC.md section 2).
+ * creation and reflective calls, and collections ({@code docs/semantics.md#operators}, {@code docs/language.md#operators}).
  */
 public final class StandardOperators {
     private StandardOperators() {

@@ -14,7 +14,7 @@ import java.util.concurrent.locks.ReentrantLock;
 
 /**
  * The plans being carried out on one Goal Manager's real state, and the rule that orders
- * conflicting ones (the seed's "avoid and resolve conflicting actions"; {@code docs/planning.md}):
+ * conflicting ones (avoiding and resolving conflicts between actions, as DIARC's Goal Manager does with a planner; {@code docs/planning.md}):
  *
  * <p>Two plans conflict when they need the same lock, or when a step of one deletes a fact the
  * other's remaining steps or goal need (or makes true a fact they need false). A goal whose plan

@@ -25,7 +25,7 @@ public record PlannerSettings(Kind kind, long timeoutMillis, int maxReplans, Pat
 
     /** The planners there are. */
     public enum Kind {
-        /** No planning: a goal no single permissible action reaches fails as SPEC.md says. */
+        /** No planning: a goal no single permissible action reaches fails as {@code docs/semantics.md#state-goals} says. */
         NONE,
         /** PDDL4J's HSP (A* with the FF heuristic) on a PDDL translation of the Action Database. */
         PDDL4J;

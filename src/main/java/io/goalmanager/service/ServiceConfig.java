@@ -10,7 +10,7 @@ import java.util.Objects;
  * one misbehaving client from hurting the others. Immutable; make one with {@link #builder()}.
  */
 public final class ServiceConfig {
-    /** Largest request body accepted (SPEC.md section 7): 1 MiB. */
+    /** Largest request body accepted ({@code docs/semantics.md#http}): 1 MiB. */
     public static final int DEFAULT_MAX_BODY_BYTES = 1 << 20;
 
     private final String host;

@@ -164,7 +164,7 @@ public class StateMachine implements AutoCloseable {
 
     /**
      * An independent clone: the same facts, rules and history, no listeners. Changes to the copy
-     * never reach this state machine (seed 3.1.2: simulated goals run on a clone).
+     * never reach this state machine (simulated goals run on a clone: {@code docs/semantics.md#simulation}).
      */
     public StateMachine copy() {
         synchronized (changeLock) {

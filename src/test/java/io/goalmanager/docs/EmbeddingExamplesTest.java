@@ -4,6 +4,7 @@ import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.GoalInfo;
 import io.goalmanager.goal.GoalStatus;
 import io.goalmanager.testsupport.ScriptRun;
+import io.goalmanager.testsupport.StdoutCapture;
 import org.junit.jupiter.api.Test;
 
 import java.util.List;
@@ -14,12 +15,21 @@ import static org.assertj.core.api.Assertions.assertThat;
 class EmbeddingExamplesTest {
     @Test
     void theFirstGoalIsReachedByTheComponentsAction() {
-        assertThat(EmbeddingExamples.firstGoal()).isEqualTo(GoalStatus.SUCCEEDED);
+        try (StdoutCapture out = new StdoutCapture()) {
+            assertThat(EmbeddingExamples.firstGoal()).isEqualTo(GoalStatus.SUCCEEDED);
+            assertThat(out.lines()).containsExactly("goal 1 SUCCEEDED, holding [mug]");
+        }
     }
 
     @Test
     void theDemoRunsFromItsFiles() {
-        GoalInfo info = EmbeddingExamples.fromFiles();
+        GoalInfo info;
+        try (StdoutCapture out = new StdoutCapture()) {
+            info = EmbeddingExamples.fromFiles();
+            // the demo robot tells what it does; the example prints the outcome last
+            assertThat(out.lines()).contains("INFO  self picks up the mug in the livingroom")
+                    .endsWith("tidyUp(self) SUCCEEDED SUCCESS");
+        }
         assertThat(info.goal()).isEqualTo("tidyUp(self)");
         assertThat(info.status()).isEqualTo(GoalStatus.SUCCEEDED);
         assertThat(info.actionStatus()).isEqualTo(ActionStatus.SUCCESS);
@@ -35,7 +45,10 @@ class EmbeddingExamplesTest {
 
     @Test
     void loadErrorsNameFileLineAndColumn() {
-        assertThat(EmbeddingExamples.scriptErrors()).startsWith("broken.asl:1:");
+        try (StdoutCapture out = new StdoutCapture()) {
+            assertThat(EmbeddingExamples.scriptErrors()).startsWith("broken.asl:1:");
+            assertThat(out.lines()).containsExactly("broken.asl:1:13: missing ')' after '('");
+        }
         assertThat(EmbeddingExamples.buildErrors()).isEqualTo("no/such/file.asl:1:1: cannot read file: no such file");
     }
 

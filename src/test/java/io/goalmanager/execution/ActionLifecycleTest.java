@@ -13,7 +13,7 @@ import java.util.function.Consumer;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-/** The action life cycle, step by step (SPEC.md section 4). */
+/** The action life cycle, step by step (docs/semantics.md#lifecycle). */
 class ActionLifecycleTest {
     private final TestRobot robot = new TestRobot("mug");
 
@@ -449,7 +449,8 @@ class ActionLifecycleTest {
     @Test
     void aBadStateReachedByASideEffectIsForbidden() {
         io.goalmanager.testsupport.Sensors sensors = new io.goalmanager.testsupport.Sensors();
-        try (ScriptRun run = ScriptRun.with().component(sensors).configure(b -> b.badState("wet(floor)")).start()) {
+        try (ScriptRun run = io.goalmanager.testsupport.Sensors.start(
+                () -> ScriptRun.with().component(sensors).configure(b -> b.badState("wet(floor)")).start())) {
             run.failed("mop(floor)", ActionStatus.FAIL_FORBIDDEN);
             assertThat(sensors.calls).isEmpty();
             assertThat(run.holds("wet(floor)")).isFalse();

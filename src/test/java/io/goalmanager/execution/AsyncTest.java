@@ -9,7 +9,7 @@ import org.junit.jupiter.api.Test;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-/** async and join (SPEC.md section 3). */
+/** async and join (docs/semantics.md#async). */
 class AsyncTest {
     private static ScriptRun start() {
         return ScriptRun.with().resource("asl/execution/async.asl").start();

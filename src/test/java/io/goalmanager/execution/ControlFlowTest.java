@@ -12,7 +12,7 @@ import java.util.List;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-/** if/elseif/else, while, do-while, for, foreach, && || ~ and the truth of steps (SPEC.md section 3). */
+/** if/elseif/else, while, do-while, for, foreach, && || ~ and the truth of steps (docs/semantics.md#truth). */
 class ControlFlowTest {
     private static ScriptRun control() {
         return ScriptRun.with().resource("asl/execution/control.asl").start();

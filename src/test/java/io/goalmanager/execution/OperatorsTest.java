@@ -12,7 +12,7 @@ import java.util.List;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-/** The op: library (seed section 2.3; SPEC.md section 2). */
+/** The op: library (docs/semantics.md#operators, docs/language.md#operators). */
 class OperatorsTest {
     private static ScriptRun start() {
         return ScriptRun.with().resource("asl/execution/operators.asl").start();
@@ -116,7 +116,7 @@ class OperatorsTest {
 
     @Test
     void removeWithAnIntegerArgumentRemovesByIndex() {
-        // seed 2.3: remove(java.util.List<T> list, int index) returns T element, next to remove(List<T>, T) returns
+        // DIARC documents remove(java.util.List<T> list, int index) returns T element, next to remove(List<T>, T) returns
         // boolean; an ASL number is an int literal, as in Java's list.remove(0)
         assertThat(run("removeByIndex()")).containsExactly("remove(list, 0) gave a: [b, c]",
                 "remove(list, 1) gave c: [b]");

@@ -16,14 +16,14 @@ import java.util.concurrent.CopyOnWriteArrayList;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-/** Action primitives: annotated component methods, observers, agent-specific components, tsc: (seed 2.2.3, 2.7.1, 2.8). */
+/** Action primitives: annotated component methods, observers, agent-specific components, tsc: (docs/semantics.md#resolution, #observers). */
 class PrimitivesTest {
     private final TestRobot robot = new TestRobot("mug", "plate");
     private final Sensors sensors = new Sensors();
 
     private ScriptRun start(String... facts) {
-        return ScriptRun.with().resource("asl/execution/primitives.asl").component(robot).component(sensors)
-                .fact(facts).start();
+        return Sensors.start(() -> ScriptRun.with().resource("asl/execution/primitives.asl").component(robot)
+                .component(sensors).fact(facts).start());
     }
 
     @Test

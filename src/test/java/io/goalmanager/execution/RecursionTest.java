@@ -9,7 +9,7 @@ import org.junit.jupiter.api.Test;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-/** Recursive scripts and the depth limit (SPEC.md section 3). */
+/** Recursive scripts and the depth limit (docs/semantics.md#recursion). */
 class RecursionTest {
     private static ScriptRun start(int maxDepth) {
         return ScriptRun.with().resource("asl/execution/recursion.asl").configure(b -> b.maxDepth(maxDepth)).start();

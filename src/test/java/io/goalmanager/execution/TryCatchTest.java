@@ -11,7 +11,7 @@ import org.junit.jupiter.api.Test;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-/** try/catch/finally, exit, return, fail conditions and the travel of failure statuses (SPEC.md section 3). */
+/** try/catch/finally, exit, return, fail conditions and the travel of failure statuses (docs/semantics.md#failure, #exit). */
 class TryCatchTest {
     private final TestRobot robot = new TestRobot();
 

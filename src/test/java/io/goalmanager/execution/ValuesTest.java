@@ -11,7 +11,7 @@ import java.util.List;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-/** Return values, defaults, arguments by value, interpolation, declared types, typed symbols (SPEC.md section 2). */
+/** Return values, defaults, arguments by value, interpolation, declared types, typed symbols (docs/semantics.md#values). */
 class ValuesTest {
     private final TestRobot robot = new TestRobot();
 

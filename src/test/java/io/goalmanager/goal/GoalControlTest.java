@@ -16,7 +16,7 @@ import java.util.concurrent.CopyOnWriteArrayList;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-/** Cancel, suspend and resume from other threads, on pending and active goals (SPEC.md sections 3 and 5). */
+/** Cancel, suspend and resume from other threads, on pending and active goals (docs/semantics.md#goal-control). */
 class GoalControlTest {
     private final TestRobot robot = new TestRobot();
     private final Gate gate = new Gate();

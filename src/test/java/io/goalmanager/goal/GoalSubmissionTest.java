@@ -4,6 +4,7 @@ import io.goalmanager.db.ActionDatabase;
 import io.goalmanager.execution.ContextRecord;
 import io.goalmanager.selector.ActionSelector;
 import io.goalmanager.testsupport.Gate;
+import io.goalmanager.testsupport.LogCapture;
 import io.goalmanager.testsupport.ScriptRun;
 import io.goalmanager.testsupport.ScriptRun.Outcome;
 import org.junit.jupiter.api.Disabled;
@@ -18,7 +19,7 @@ import java.util.function.Consumer;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-/** Goals (SPEC.md section 5): signatures and states, selection, failures, goal info, listeners, context tree. */
+/** Goals (docs/semantics.md#goal-forms, #state-goals): signatures and states, selection, failures, goal info, listeners, context tree. */
 class GoalSubmissionTest {
     private static ScriptRun start(String... facts) {
         return start(b -> { }, facts);
@@ -356,7 +357,7 @@ class GoalSubmissionTest {
 
     @Test
     void aFailingListenerDoesNotDisturbTheGoals() {
-        try (ScriptRun run = start()) {
+        try (LogCapture log = LogCapture.of(BasicGoalManager.class); ScriptRun run = start()) {
             List<GoalStatus> seen = new CopyOnWriteArrayList<>();
             run.gm().addGoalListener(g -> {
                 throw new IllegalStateException("listener bug");
@@ -365,6 +366,10 @@ class GoalSubmissionTest {
             assertThat(run.succeeded("walkForward()").messages()).containsExactly("self walks forward");
             ScriptRun.awaitTerminalEvent(seen, 2_000);
             assertThat(seen).containsExactly(GoalStatus.PENDING, GoalStatus.ACTIVE, GoalStatus.SUCCEEDED);
+            // the broken listener was told of all three changes, and each of its failures was logged
+            assertThat(log.messages()).containsExactly("WARN goal listener failed", "WARN goal listener failed",
+                    "WARN goal listener failed");
+            assertThat(log.thrown()).extracting(Throwable::getMessage).containsOnly("listener bug");
         }
     }
 
@@ -390,7 +395,7 @@ class GoalSubmissionTest {
             assertThat(o.status()).isEqualTo(GoalStatus.FAILED);
             assertThat(record).isEmpty();
             assertThat(run.holds("waved(robot2)")).isFalse();
-            // SPEC.md is ambiguous here: robot1's primitive unifies with the goal (a "candidate", so
+            // both readings fit docs/semantics.md#state-goals: robot1's primitive unifies with the goal (a "candidate", so
             // FAIL_PRECONDITIONS), but it is not available to robot2 at all (so FAIL_NOTFOUND)
             assertThat(o.actionStatus()).as(o.toString()).isIn(ActionStatus.FAIL_NOTFOUND,
                     ActionStatus.FAIL_PRECONDITIONS);

@@ -7,7 +7,7 @@ import org.junit.jupiter.api.Test;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-/** Two Goal Managers in one JVM share nothing (DESIGN.md: no process-wide singletons). */
+/** Two Goal Managers in one JVM share nothing (no process-wide singletons). */
 class IsolationTest {
     private static final String SCRIPT = """
             () = mark(Symbol ?what) {

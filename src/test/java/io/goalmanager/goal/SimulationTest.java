@@ -8,7 +8,7 @@ import org.junit.jupiter.api.Test;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-/** SIMULATE goals (seed 3.1.2; SPEC.md section 5): primitives not invoked, effects assumed, real state untouched. */
+/** SIMULATE goals (docs/semantics.md#simulation): primitives not invoked, effects assumed, real state untouched. */
 class SimulationTest {
     private final TestRobot robot = new TestRobot("mug");
 

@@ -203,10 +203,11 @@ class StressTest {
                             n % 7 == 0 ? GoalStatus.FAILED : GoalStatus.SUCCEEDED);
                 }
             }
-            System.out.println("stress: " + byStatus + ", " + cancels.get() + " cancels, " + suspends.get() + " suspends");
-            assertThat(byStatus.getOrDefault("CANCELED", 0)).isPositive();
-            assertThat(cancels.get()).isPositive();
-            assertThat(suspends.get()).isPositive();
+            // the mix, shown only when one of these fails
+            String mix = "stress: " + byStatus + ", " + cancels.get() + " cancels, " + suspends.get() + " suspends";
+            assertThat(byStatus.getOrDefault("CANCELED", 0)).as(mix).isPositive();
+            assertThat(cancels.get()).as(mix).isPositive();
+            assertThat(suspends.get()).as(mix).isPositive();
 
             Set<Integer> inBelief = new HashSet<>();
             for (Map<Variable, Symbol> b : run.gm().getStateMachine().query("done(X)")) {

@@ -16,12 +16,8 @@ import io.goalmanager.goal.GoalPlan;
 import io.goalmanager.goal.GoalStatus;
 import io.goalmanager.state.StateChange;
 import io.goalmanager.state.StateListener;
+import io.goalmanager.testsupport.LogCapture;
 import org.apache.logging.log4j.Level;
-import org.apache.logging.log4j.LogManager;
-import org.apache.logging.log4j.core.LogEvent;
-import org.apache.logging.log4j.core.Logger;
-import org.apache.logging.log4j.core.appender.AbstractAppender;
-import org.apache.logging.log4j.core.config.Property;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -30,7 +26,6 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
@@ -163,7 +158,7 @@ class PlanningGoalsTest {
         long both = gm.submitGoal("and(on(a,b),ontable(nothing))");
         assertThat(run(gm, single)).isEqualTo(GoalStatus.FAILED);
         assertThat(run(gm, both)).isEqualTo(GoalStatus.FAILED);
-        // the statuses SPEC.md gives without a planner: candidates not permissible / no candidate
+        // the statuses docs/semantics.md#state-goals gives without a planner: candidates not permissible / no candidate
         assertThat(gm.getActionStatus(single)).isEqualTo(ActionStatus.FAIL_PRECONDITIONS);
         assertThat(gm.getGoal(single).getFailCondition()).hasToString("not(plan(on(c,c)))");
         assertThat(gm.getActionStatus(both)).isEqualTo(ActionStatus.FAIL_NOTFOUND);
@@ -438,24 +433,12 @@ class PlanningGoalsTest {
 
     @Test
     void thePddlIsWrittenOutAndThePlanTraced(@TempDir Path out) throws Exception {
-        List<String> trace = new CopyOnWriteArrayList<>();
-        Logger logger = (Logger) LogManager.getLogger("io.goalmanager.trace");
-        AbstractAppender appender = new AbstractAppender("plan-test", null, null, true, Property.EMPTY_ARRAY) {
-            @Override
-            public void append(LogEvent event) {
-                trace.add(event.getMessage().getFormattedMessage());
-            }
-        };
-        appender.start();
-        Level before = logger.getLevel();
-        logger.addAppender(appender);
-        logger.setLevel(Level.DEBUG);
-        try {
+        try (LogCapture log = LogCapture.of("io.goalmanager.trace", Level.DEBUG)) {
             GoalManagerImpl gm = open(GoalManagerImpl.builder().dbFile(HOUSEHOLD).beliefInit(HOUSE)
                     .planner(PlannerSettings.defaults().withOutDir(out)));
             long id = gm.submitGoal("at(self,kitchen)");
             assertThat(run(gm, id)).isEqualTo(GoalStatus.SUCCEEDED);
-            assertThat(trace).anyMatch(l -> l.startsWith("goal " + id + " plan 1 for at(self,kitchen) (no permissible action): FOUND in ")
+            assertThat(log.messages()).anyMatch(l -> l.startsWith("DEBUG goal " + id + " plan 1 for at(self,kitchen) (no permissible action): FOUND in ")
                     && l.endsWith(" ms: openDoor(self,d1), walk(self,kitchen)"));
             try (Stream<Path> files = Files.list(out)) {
                 assertThat(files.map(p -> p.getFileName().toString()).sorted())
@@ -465,10 +448,6 @@ class PlanningGoalsTest {
             assertThat(domain).contains("(:action walk").contains("(:action opendoor");
             String problem = Files.readString(out.resolve("goal-" + id + "-plan-1-problem.pddl"));
             assertThat(problem).contains("(closed d1)").contains("(:goal (and (gm_at self kitchen)))");
-        } finally {
-            logger.removeAppender(appender);
-            logger.setLevel(before);
-            appender.stop();
         }
     }
 

@@ -37,7 +37,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 /**
  * {@link RemoteRobot} attached from a second JVM: its actions are in the database (and in
  * {@code GET /actions}), the selector chooses them, and goals using them end exactly as they do
- * with the same component in the Goal Manager's own process (the conformance cases' life cycle:
+ * with the same component in the Goal Manager's own process (the life cycle of docs/semantics.md#lifecycle:
  * observers, return values, failures, timeouts, overall conditions, cancel, suspend). 100 goals
  * in parallel go through the one remote component.
  */

@@ -1,6 +1,7 @@
 package io.goalmanager.service;
 
 import com.fasterxml.jackson.databind.JsonNode;
+import io.goalmanager.testsupport.LogCapture;
 import org.junit.jupiter.api.Test;
 
 import java.io.BufferedReader;
@@ -156,7 +157,7 @@ class EventStreamTest {
 
     @Test
     void aSubscriberThatDoesNotReadIsDisconnectedWithoutSlowingGoals() throws Exception {
-        try (LogCapture log = new LogCapture(EventHub.class);
+        try (LogCapture log = LogCapture.of(EventHub.class);
              ServiceFixture f = ServiceFixture.start(c -> c.eventQueueCapacity(200).writeTimeoutMillis(60_000));
              Reader reading = subscribe(f, "?types=belief");
              Socket stalled = new Socket()) {

@@ -2,20 +2,19 @@ package io.goalmanager.service;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import io.goalmanager.GoalManagerImpl;
+import io.goalmanager.testsupport.LogCapture;
 import org.apache.logging.log4j.LogManager;
 import org.apache.logging.log4j.core.LoggerContext;
-import org.apache.logging.log4j.core.appender.WriterAppender;
 import org.apache.logging.log4j.core.config.LoggerConfig;
-import org.apache.logging.log4j.core.layout.PatternLayout;
 import org.junit.jupiter.api.Test;
 
-import java.io.StringWriter;
 
 import java.net.http.HttpResponse;
 import java.util.List;
 import java.util.Set;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.TimeUnit;
+import java.util.function.Supplier;
 import java.util.stream.Collectors;
 
 import static io.goalmanager.service.ServiceFixture.json;
@@ -120,18 +119,15 @@ class ServiceLifecycleTest {
 
     @Test
     void accessLogLinesCarryTheGoal() throws InterruptedException {
-        // the logger and its level come from the jar's log4j2.xml; a writer appender catches its lines here
+        // the logger and its level come from the jar's log4j2.xml; the capture keeps its lines off the console
         LoggerContext lc = (LoggerContext) LogManager.getContext(false);
-        StringWriter lines = new StringWriter();
-        WriterAppender appender = WriterAppender.newBuilder().setName("service-test").setTarget(lines)
-                .setLayout(PatternLayout.newBuilder().withPattern("%-5level %notEmpty{[goal %X{goal}] }%msg%n").build())
-                .build();
-        appender.start();
         LoggerConfig access = lc.getConfiguration().getLoggerConfig(AgentService.ACCESS_LOGGER);
         assertThat(access.getName()).as("configured in log4j2.xml").isEqualTo(AgentService.ACCESS_LOGGER);
-        access.addAppender(appender, null, null);
-        lc.updateLoggers();
-        try (ServiceFixture f = ServiceFixture.start(c -> c.accessLog(true))) {
+        try (LogCapture log = LogCapture.of(AgentService.ACCESS_LOGGER);
+             ServiceFixture f = ServiceFixture.start(c -> c.accessLog(true))) {
+            Supplier<String> lines = () -> log.events().stream().map(e -> String.format("%-5s ", e.getLevel())
+                    + (e.getContextData().containsKey("goal") ? "[goal " + e.getContextData().getValue("goal") + "] " : "")
+                    + e.getMessage().getFormattedMessage() + "\n").collect(Collectors.joining());
             long id = f.submit("quick()");
             f.awaitGoal(id);
             f.get("/nowhere");
@@ -140,14 +136,10 @@ class ServiceLifecycleTest {
                     "INFO  [goal " + id + "] 127.0.0.1 \"GET /goals/" + id + "?wait=10000\" 200 ",
                     "INFO  127.0.0.1 \"GET /nowhere\" 404 ");
             long deadline = System.currentTimeMillis() + 5_000;
-            while (!expected.stream().allMatch(lines.toString()::contains) && System.currentTimeMillis() < deadline) {
+            while (!expected.stream().allMatch(lines.get()::contains) && System.currentTimeMillis() < deadline) {
                 Thread.sleep(5);
             }
-            assertThat(lines.toString()).contains(expected);
-        } finally {
-            access.removeAppender("service-test");
-            lc.updateLoggers();
-            appender.stop();
+            assertThat(lines.get()).contains(expected);
         }
     }
 }

@@ -1,5 +1,6 @@
 package io.goalmanager.service;
 
+import io.goalmanager.testsupport.LogCapture;
 import org.junit.jupiter.api.Test;
 
 import java.io.BufferedReader;
@@ -227,7 +228,7 @@ class SlowClientsTest {
     @Test
     void aFullSubscriberGetsOverflowAndOnlyItIsDropped() throws Exception {
         int events = 1_500;
-        try (LogCapture log = new LogCapture(EventHub.class);
+        try (LogCapture log = LogCapture.of(EventHub.class);
              ServiceFixture f = ServiceFixture.start(c -> c.eventQueueBytes(128 * 1024).writeTimeoutMillis(120_000));
              EventStreamTest.Reader reading = EventStreamTest.subscribe(f, "?types=belief");
              Socket paused = connect(f, 4096)) {

@@ -2,6 +2,7 @@ package io.goalmanager.state;
 
 import io.goalmanager.belief.PrologBelief;
 import io.goalmanager.fol.Predicate;
+import io.goalmanager.testsupport.LogCapture;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -86,17 +87,26 @@ class StateMachineTest {
         StateListener recorder = c -> heard.add(c.getKind() + " " + c.getFact() + " " + c.getCause());
         sm.addListener(broken);
         sm.addListener(recorder);
-        sm.applyEffect(p("at(self,kitchen)"), new ChangeCause(3, "walk"));
-        sm.applyEffect(p("not(at(self,kitchen))"), new ChangeCause(3, "walk"));
-        sm.assertFact("raining()");
-        sm.applyEffect(p("~raining"), ChangeCause.EXTERNAL);
-        sm.applyEffect(p("not(at(self,kitchen))"), ChangeCause.EXTERNAL); // nothing to retract: silent
+        try (LogCapture log = LogCapture.of(StateMachine.class)) {
+            sm.applyEffect(p("at(self,kitchen)"), new ChangeCause(3, "walk"));
+            sm.applyEffect(p("not(at(self,kitchen))"), new ChangeCause(3, "walk"));
+            sm.assertFact("raining()");
+            sm.applyEffect(p("~raining"), ChangeCause.EXTERNAL);
+            sm.applyEffect(p("not(at(self,kitchen))"), ChangeCause.EXTERNAL); // nothing to retract: silent
+            String why = " failed on %s: java.lang.IllegalStateException: listener bug";
+            assertThat(log.messages()).containsExactly(
+                    "WARN state listener " + broken + why.formatted("#1 +at(self,kitchen) (goal 3: walk)"),
+                    "WARN state listener " + broken + why.formatted("#2 -at(self,kitchen) (goal 3: walk)"),
+                    "WARN state listener " + broken + why.formatted("#3 +raining() (external)"),
+                    "WARN state listener " + broken + why.formatted("#4 -raining() (external)"));
+        }
         assertThat(heard).containsExactly("ASSERT at(self,kitchen) goal 3: walk",
                 "RETRACT at(self,kitchen) goal 3: walk", "ASSERT raining() external", "RETRACT raining() external");
         assertThat(sm.holds("raining")).isFalse();
         assertThat(sm.getHistory()).hasSize(4);
 
         sm.removeListener(recorder);
+        sm.removeListener(broken);
         sm.assertFact("x(1)");
         assertThat(heard).hasSize(4);
     }

@@ -1,5 +1,6 @@
 package io.goalmanager.testsupport;
 
+import io.goalmanager.GoalManagerImpl;
 import io.goalmanager.annotations.Action;
 import io.goalmanager.annotations.Condition;
 import io.goalmanager.annotations.ConditionType;
@@ -16,12 +17,36 @@ import java.util.List;
 import java.util.Map;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.atomic.AtomicInteger;
+import java.util.function.Supplier;
+
+import static org.assertj.core.api.Assertions.assertThat;
 
 /**
  * Observers and annotation variants: an observer binding free variables, observers of the wrong
  * shape or returning the wrong type, observable, inferable and side-effect annotations.
  */
 public class Sensors {
+    /** What registering a Sensors logs, because {@link #lookOdd} is not of the observer shape. */
+    public static final String ODD_OBSERVER_WARNING = "WARN io.goalmanager.testsupport.Sensors.lookOdd has @Observes but "
+            + "is not List<Map<Variable,Symbol>> lookOdd(Term): it is not used as an observer";
+
+    /**
+     * Starts a run that registers a Sensors: asserts the one warning that registration provokes, and
+     * keeps it off the console.
+     */
+    public static ScriptRun start(Supplier<ScriptRun> start) {
+        try (LogCapture log = LogCapture.of(GoalManagerImpl.class)) {
+            ScriptRun run = start.get();
+            try {
+                assertThat(log.messages()).containsExactly(ODD_OBSERVER_WARNING);
+            } catch (AssertionError e) {
+                run.close();
+                throw e;
+            }
+            return run;
+        }
+    }
+
     public final List<String> calls = new CopyOnWriteArrayList<>();
     public final AtomicInteger colorLooks = new AtomicInteger();
     public final AtomicInteger weirdLooks = new AtomicInteger();

@@ -76,7 +76,7 @@ public record ActionDefinition(
         return out;
     }
 
-    /** The signature as in the seed: {@code name(?actor,?a,?b)}. */
+    /** The signature as DIARC writes it: {@code name(?actor,?a,?b)}. */
     public String signature() {
         StringBuilder sb = new StringBuilder(name).append("(?actor");
         for (Role r : inputs) {

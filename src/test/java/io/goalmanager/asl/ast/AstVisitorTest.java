@@ -33,6 +33,7 @@ class AstVisitorTest {
     }
 
     @Test
+    @SuppressWarnings("unchecked") // the recorder is a raw proxy of the visitor
     void everyStatementCallsItsOwnVisitMethod() throws Exception {
         for (Class<?> kind : Stmt.class.getPermittedSubclasses()) {
             Stmt s = (Stmt) instance(kind);
@@ -41,6 +42,7 @@ class AstVisitorTest {
     }
 
     @Test
+    @SuppressWarnings("unchecked") // the recorder is a raw proxy of the visitor
     void everyExpressionCallsItsOwnVisitMethod() throws Exception {
         for (Class<?> kind : Expr.class.getPermittedSubclasses()) {
             Expr e = (Expr) instance(kind);

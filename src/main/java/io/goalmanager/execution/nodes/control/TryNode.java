@@ -8,7 +8,7 @@ import io.goalmanager.execution.StmtNode;
 import io.goalmanager.fol.Justification;
 import io.goalmanager.goal.ActionStatus;
 
-/** try / catch / finally (SPEC.md section 3). */
+/** try / catch / finally ({@code docs/semantics.md#failure}). */
 public final class TryNode extends StmtNode {
     private final StmtNode body;
     private final CatchNode[] catches;

@@ -36,8 +36,16 @@ public class MemoryObject {
         return typeId;
     }
 
+    /** Kept instead of printed, as a test's output belongs to its assertions. */
+    private volatile String printedSceneGraph;
+
     public void printSceneGraph() {
-        System.out.println("MemoryObject scene graph: " + this);
+        printedSceneGraph = "MemoryObject scene graph: " + this;
+    }
+
+    /** What the last {@link #printSceneGraph} would have printed, or null. */
+    public String printedSceneGraph() {
+        return printedSceneGraph;
     }
 
     public void addDescriptor(Term descriptor, float confidence) {
