@@ -1,6 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- Test logging: op:log lines are captured by ScriptRun's listener, not printed; the Goal
-     Manager's own warnings and errors still go to stderr. -->
+     Manager's own warnings and errors still go to stderr, so an unexpected one shows in the run.
+     A test that provokes a logged failure captures and asserts it with testsupport.LogCapture
+     (docs/architecture.md, "Tests"); no logger of the Goal Manager is turned off here. -->
 <Configuration status="WARN" shutdownHook="disable">
   <Appenders>
     <Console name="stderr" target="SYSTEM_ERR">
@@ -21,8 +23,6 @@
     </Logger>
     <!-- Jetty (the HTTP server) logs through SLF4J, which log4j-slf4j2-impl hands to log4j2: warnings only. -->
     <Logger name="org.eclipse.jetty" level="warn"/>
-    <!-- remote components: the tests provoke refusals and lost components and assert them -->
-    <Logger name="io.goalmanager.remote" level="off"/>
     <Root level="warn">
       <AppenderRef ref="stderr"/>
     </Root>

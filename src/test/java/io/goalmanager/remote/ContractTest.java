@@ -19,6 +19,7 @@ import io.goalmanager.remote.proto.Hello;
 import io.goalmanager.remote.proto.ManagerMessage;
 import io.goalmanager.remote.proto.RoleSpec;
 import io.goalmanager.remote.proto.Value;
+import io.goalmanager.testsupport.LogCapture;
 import io.grpc.ManagedChannel;
 import io.grpc.Status;
 import io.grpc.netty.shaded.io.grpc.netty.NettyChannelBuilder;
@@ -164,27 +165,34 @@ class ContractTest {
 
     @Test
     void aBadAnnouncementIsRefusedWithWhatIsWrongAndNothingIsAdded() throws Exception {
-        Bare c = new Bare();
-        c.out.onNext(hello("broken", action("fine"), action("grab", "?x")
-                .addEffects(EffectSpec.newBuilder().setPredicate("holding(?x"))));
-        Status s = c.end();
-        assertThat(s.getCode()).isEqualTo(Status.Code.INVALID_ARGUMENT);
-        assertThat(s.getDescription()).startsWith("component broken: action #1 grab: effect \"holding(?x\" does not parse");
-        assertThat(gm.getActionDatabase().hasName("fine")).isFalse();
+        try (LogCapture log = LogCapture.of(ComponentSession.class)) {
+            Bare c = new Bare();
+            c.out.onNext(hello("broken", action("fine"), action("grab", "?x")
+                    .addEffects(EffectSpec.newBuilder().setPredicate("holding(?x"))));
+            Status s = c.end();
+            assertThat(s.getCode()).isEqualTo(Status.Code.INVALID_ARGUMENT);
+            assertThat(s.getDescription()).startsWith("component broken: action #1 grab: effect \"holding(?x\" does not parse");
+            assertThat(gm.getActionDatabase().hasName("fine")).isFalse();
 
-        Bare role = new Bare();
-        role.out.onNext(hello("roles", action("grab", "x")));
-        assertThat(role.end().getDescription()).contains("action #0 grab: role names are ?identifier, got \"x\"");
+            Bare role = new Bare();
+            role.out.onNext(hello("roles", action("grab", "x")));
+            assertThat(role.end().getDescription()).contains("action #0 grab: role names are ?identifier, got \"x\"");
 
-        Bare version = new Bare();
-        version.out.onNext(ComponentMessage.newBuilder().setHello(Hello.newBuilder().setProtocol(7).setComponent("future")).build());
-        Status v = version.end();
-        assertThat(v.getCode()).isEqualTo(Status.Code.FAILED_PRECONDITION);
-        assertThat(v.getDescription()).contains("protocol 1");
+            Bare version = new Bare();
+            version.out.onNext(ComponentMessage.newBuilder().setHello(Hello.newBuilder().setProtocol(7).setComponent("future")).build());
+            Status v = version.end();
+            assertThat(v.getCode()).isEqualTo(Status.Code.FAILED_PRECONDITION);
+            assertThat(v.getDescription()).contains("protocol 1");
 
-        Bare first = new Bare();
-        first.out.onNext(ComponentMessage.newBuilder().setResult(CallResult.newBuilder().setCall(1)).build());
-        assertThat(first.end().getDescription()).isEqualTo("the first message must be a Hello");
+            Bare first = new Bare();
+            first.out.onNext(ComponentMessage.newBuilder().setResult(CallResult.newBuilder().setCall(1)).build());
+            assertThat(first.end().getDescription()).isEqualTo("the first message must be a Hello");
+            // each refusal is logged, with the component and the peer
+            List<String> lines = log.awaitMessages(4, 5_000);
+            assertThat(lines).hasSize(4).allMatch(l -> l.startsWith("WARN refused component "));
+            assertThat(lines.get(0)).contains("component broken from /127.0.0.1:").contains("does not parse");
+            assertThat(lines.get(3)).endsWith("the first message must be a Hello");
+        }
     }
 
     @Test

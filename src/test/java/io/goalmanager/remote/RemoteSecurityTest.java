@@ -2,6 +2,7 @@ package io.goalmanager.remote;
 
 import io.goalmanager.GoalManagerImpl;
 import io.goalmanager.goal.GoalStatus;
+import io.goalmanager.testsupport.LogCapture;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -37,13 +38,18 @@ class RemoteSecurityTest {
         RemoteConfig config = RemoteConfig.builder().port(0).token("s3cret").build();
         try (GoalManagerImpl gm = GoalManagerImpl.builder().grpc(config).build()) {
             String target = "localhost:" + gm.getRemoteServer().getPort();
-            try (RemoteComponent none = RemoteComponent.attach(target, robot());
+            try (LogCapture log = LogCapture.of(RemoteComponent.class);
+                 RemoteComponent none = RemoteComponent.attach(target, robot());
                  RemoteComponent wrong = RemoteComponent.builder(target, robot()).name("wrong").token("guess").attach()) {
                 assertThat(none.awaitStopped(20, TimeUnit.SECONDS)).isTrue();
                 assertThat(none.getRefusal()).startsWith("UNAUTHENTICATED: this Goal Manager needs a token");
                 assertThat(wrong.awaitStopped(20, TimeUnit.SECONDS)).isTrue();
                 assertThat(wrong.getRefusal()).isEqualTo("UNAUTHENTICATED: wrong bearer token");
                 assertThat(gm.getActionDatabase().hasName("pickUp")).isFalse();
+                // the component's side says why it gave up, once per component
+                assertThat(log.awaitMessages(2, 5_000)).hasSize(2)
+                        .allMatch(l -> l.startsWith("ERROR component ") && l.contains(" refused it: UNAUTHENTICATED: "))
+                        .anyMatch(l -> l.endsWith("wrong bearer token; giving up"));
             }
             try (RemoteComponent right = RemoteComponent.builder(target, robot()).token("s3cret").attach()) {
                 assertThat(right.awaitAttached(20, TimeUnit.SECONDS)).isTrue();

@@ -77,6 +77,18 @@ public final class LogCapture implements AutoCloseable {
                 .collect(Collectors.toCollection(ArrayList::new));
     }
 
+    /**
+     * Waits until at least {@code n} lines have been logged (by any thread) or {@code ms} pass, then
+     * returns every line so far: for failures logged after the test can see their effect.
+     */
+    public List<String> awaitMessages(int n, long ms) throws InterruptedException {
+        long deadline = System.nanoTime() + ms * 1_000_000L;
+        while (events.size() < n && System.nanoTime() < deadline) {
+            Thread.sleep(5);
+        }
+        return messages();
+    }
+
     /** Every line so far, {@code LEVEL message} with the level padded to five characters, one per line. */
     public String text() {
         StringBuilder b = new StringBuilder();
