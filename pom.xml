@@ -214,6 +214,13 @@
       <version>3.27.7</version>
       <scope>test</scope>
     </dependency>
+    <!-- the architecture test: layers and package cycles (docs/architecture.md) -->
+    <dependency>
+      <groupId>com.tngtech.archunit</groupId>
+      <artifactId>archunit-junit5</artifactId>
+      <version>1.5.0</version>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
 
   <build>

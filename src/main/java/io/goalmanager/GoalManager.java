@@ -1,8 +1,8 @@
 package io.goalmanager;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.db.ActionDatabase;
 import io.goalmanager.fol.Predicate;
-import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.ExecutionType;
 import io.goalmanager.goal.GoalInfo;
 import io.goalmanager.goal.GoalListener;

@@ -1,11 +1,12 @@
 package io.goalmanager;
 
+import io.goalmanager.action.ActionConstraints;
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.asl.AslLoader;
 import io.goalmanager.asl.LoadResult;
 import io.goalmanager.asl.ast.ActionDefinition;
 import io.goalmanager.belief.PrologBelief;
 import io.goalmanager.belief.PrologLimits;
-import io.goalmanager.cli.Options;
 import io.goalmanager.db.ActionDatabase;
 import io.goalmanager.db.ActionEntry;
 import io.goalmanager.db.ComponentScanner;
@@ -16,8 +17,6 @@ import io.goalmanager.db.ScriptEntry;
 import io.goalmanager.execution.ExecutionEnvironment;
 import io.goalmanager.fol.Fol;
 import io.goalmanager.fol.Predicate;
-import io.goalmanager.goal.ActionConstraints;
-import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.BasicGoalManager;
 import io.goalmanager.goal.BuiltinActions;
 import io.goalmanager.goal.ExecutionType;
@@ -26,6 +25,7 @@ import io.goalmanager.goal.GoalInfo;
 import io.goalmanager.goal.GoalListener;
 import io.goalmanager.goal.GoalResolver;
 import io.goalmanager.goal.GoalStatus;
+import io.goalmanager.operators.StandardOperators;
 import io.goalmanager.planner.PlannerSettings;
 import io.goalmanager.planner.Planners;
 import io.goalmanager.planner.PlanningGoalSolver;
@@ -53,7 +53,7 @@ public final class GoalManagerImpl implements GoalManager {
 
     private final String agentName;
     private final ActionDatabase db = new ActionDatabase();
-    private final OperatorDatabase ops = OperatorDatabase.standard();
+    private final OperatorDatabase ops = StandardOperators.database();
     private final StateMachine state;
     private final ActionConstraints constraints = new ActionConstraints();
     private final ExecutionEnvironment env;

@@ -1,5 +1,6 @@
 package io.goalmanager.asl;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.asl.ASLParser.AssignStmtContext;
 import io.goalmanager.asl.ASLParser.AsyncStmtContext;
 import io.goalmanager.asl.ASLParser.BlockContext;
@@ -31,7 +32,6 @@ import io.goalmanager.asl.ast.Pos;
 import io.goalmanager.asl.ast.Stmt;
 import io.goalmanager.asl.ast.TypeRef;
 import io.goalmanager.fol.Symbol;
-import io.goalmanager.goal.ActionStatus;
 import org.antlr.v4.runtime.tree.RuleNode;
 
 import java.util.ArrayList;

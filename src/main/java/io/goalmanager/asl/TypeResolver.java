@@ -19,7 +19,7 @@ public final class TypeResolver {
 
     /** Packages searched for a simple name without import, after java.lang. */
     private static final List<String> OWN_PACKAGES = List.of(
-            "io.goalmanager.fol.", "io.goalmanager.goal.", "io.goalmanager.", "io.goalmanager.state.",
+            "io.goalmanager.fol.", "io.goalmanager.action.", "io.goalmanager.goal.", "io.goalmanager.", "io.goalmanager.state.",
             "io.goalmanager.db.", "io.goalmanager.selector.", "io.goalmanager.belief.",
             "io.goalmanager.execution.");
 

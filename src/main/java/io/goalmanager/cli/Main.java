@@ -1,6 +1,7 @@
 package io.goalmanager.cli;
 
 import io.goalmanager.GoalManagerImpl;
+import io.goalmanager.Options;
 import io.goalmanager.ScriptLoadException;
 import io.goalmanager.asl.AslLoader;
 import io.goalmanager.asl.AslProblem;
@@ -14,6 +15,7 @@ import io.goalmanager.fol.FolParseException;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.goal.GoalInfo;
 import io.goalmanager.goal.GoalStatus;
+import io.goalmanager.operators.StandardOperators;
 import io.goalmanager.service.AgentService;
 
 import java.io.IOException;
@@ -43,6 +45,7 @@ public final class Main {
         Options o;
         try {
             o = Options.parse(args);
+            ServiceLauncher.checkFlags(o);
         } catch (Options.UsageException e) {
             err.println("goal-manager: " + e.getMessage());
             err.println("goal-manager: -help lists every flag");
@@ -56,7 +59,7 @@ public final class Main {
             out.println("goal-manager " + version());
             return 0;
         }
-        if (o.check) {
+        if (o.check()) {
             return check(o, out);
         }
         List<Predicate> goals = new ArrayList<>();
@@ -72,7 +75,7 @@ public final class Main {
         GoalManagerImpl gm;
         try {
             // the editor opens on scripts with errors, so that they can be fixed there
-            gm = o.toBuilder().failOnScriptErrors(!o.editor || o.once).build();
+            gm = o.toBuilder().failOnScriptErrors(!o.editor() || o.once()).build();
         } catch (Options.UsageException e) {
             err.println("goal-manager: " + e.getMessage());
             return 2;
@@ -91,7 +94,7 @@ public final class Main {
                 err.println(p); // errors only when -editor let the start go on
             }
         }
-        if (o.belief) {
+        if (o.belief()) {
             // -belief: every change of the belief is logged (logger "belief", stderr by default)
             org.apache.logging.log4j.Logger beliefLog = org.apache.logging.log4j.LogManager.getLogger("belief");
             gm.getStateMachine().addListener(c -> beliefLog.info("{}", c));
@@ -99,7 +102,7 @@ public final class Main {
         int code = 2;
         AgentService server = null;
         SignalShutdown signals = new SignalShutdown(err);
-        if (o.once) {
+        if (o.once()) {
             // a signal cancels the goals; the report then ends with their final status
             signals.onSignal(() -> GoalShutdown.cancelAll(gm, GOAL_STOP_MILLIS, err, "signal received"));
         }
@@ -109,7 +112,7 @@ public final class Main {
             for (Predicate g : goals) {
                 ids.add(gm.submitGoal(g));
             }
-            if (o.once) {
+            if (o.once()) {
                 code = report(gm, ids, out);
             } else {
                 code = serve(gm, o, server, signals, err);
@@ -132,11 +135,11 @@ public final class Main {
 
     /** Flags that mean nothing in one process, or without -port: said once, not silently dropped. */
     private static void warnIgnored(Options o, PrintStream err) {
-        if (o.beliefComponent != null) {
-            err.println("goal-manager: -beliefcomponent " + o.beliefComponent + ": the belief is embedded in this"
+        if (o.beliefComponent() != null) {
+            err.println("goal-manager: -beliefcomponent " + o.beliefComponent() + ": the belief is embedded in this"
                     + " process and always used by the main state machine; the name is ignored");
         }
-        if (o.port == null) {
+        if (o.port() == null) {
             for (String f : o.serviceFlagsGiven()) {
                 err.println("goal-manager: " + f + " has no effect without -port");
             }
@@ -171,7 +174,7 @@ public final class Main {
      */
     static int serve(GoalManagerImpl gm, Options o, AgentService server, SignalShutdown signals, PrintStream err) {
         try {
-            if (o.editor && !ServiceLauncher.openEditor(gm, o, signals.stopLatch())) {
+            if (o.editor() && !ServiceLauncher.openEditor(gm, o, signals.stopLatch())) {
                 return 2;
             }
             signals.await();
@@ -191,9 +194,9 @@ public final class Main {
 
     /** -check: every problem of every -dbfile script; exit 2 on an error. */
     static int check(Options o, PrintStream out) {
-        AslLoader loader = new AslLoader(null, OperatorDatabase.standard()::has);
+        AslLoader loader = new AslLoader(null, StandardOperators.database()::has);
         List<LoadResult> results = new ArrayList<>();
-        for (Path p : o.dbFiles) {
+        for (Path p : o.dbFiles()) {
             for (Path f : scripts(p)) {
                 results.add(loader.load(f));
             }
@@ -208,7 +211,7 @@ public final class Main {
         for (LoadResult r : results) {
             List<AslProblem> problems = new ArrayList<>(r.problems());
             problems.addAll(ScriptChecker.undefinedActions(r, defined::contains));
-            if (o.strict) {
+            if (o.strict()) {
                 problems = ScriptChecker.strict(problems);
             }
             problems.sort((a, b) -> a.line() != b.line() ? Integer.compare(a.line(), b.line())

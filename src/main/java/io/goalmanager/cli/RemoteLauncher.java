@@ -1,6 +1,7 @@
 package io.goalmanager.cli;
 
 import io.goalmanager.GoalManagerImpl;
+import io.goalmanager.Options;
 import io.goalmanager.remote.RemoteServer;
 
 import java.io.PrintStream;

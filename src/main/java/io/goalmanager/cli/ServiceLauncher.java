@@ -1,6 +1,7 @@
 package io.goalmanager.cli;
 
 import io.goalmanager.GoalManagerImpl;
+import io.goalmanager.Options;
 import io.goalmanager.service.AgentService;
 import io.goalmanager.service.ServiceConfig;
 
@@ -11,17 +12,33 @@ import java.util.concurrent.CountDownLatch;
 /** Starts the long-running parts: the HTTP API and the editor. */
 final class ServiceLauncher {
     /** Environment variable holding the bearer token when {@code -token} is not given (keeps it out of process lists). */
-    static final String TOKEN_ENV = "GOAL_MANAGER_TOKEN";
+    static final String TOKEN_ENV = Options.TOKEN_ENV;
 
     private ServiceLauncher() {
     }
 
+    /**
+     * Checks {@code -allowhost} and {@code -alloworigin} as the HTTP API will read them, so that a bad
+     * one is a usage error before anything starts. Here and not in {@link Options}: the options are
+     * below the service layer.
+     */
+    static void checkFlags(Options o) {
+        ServiceConfig.Builder check = ServiceConfig.builder();
+        try {
+            o.allowHosts().forEach(check::allowHost);
+            o.allowOrigins().forEach(check::allowOrigin);
+        } catch (IllegalArgumentException e) {
+            throw new Options.UsageException(e.getMessage().replace("allowed host", "-allowhost")
+                    .replace("allowed origin", "-alloworigin"));
+        }
+    }
+
     /** The HTTP server when {@code -port} is given, else null. Says on stderr where it listens. */
     static AgentService start(GoalManagerImpl gm, Options o, PrintStream err) throws IOException {
-        if (o.port == null) {
+        if (o.port() == null) {
             return null;
         }
-        String token = o.token != null ? o.token : System.getenv(TOKEN_ENV);
+        String token = o.token() != null ? o.token() : System.getenv(TOKEN_ENV);
         if (token != null && token.isBlank()) {
             // reported like a port that cannot be bound: a message and exit code 2
             throw new IOException(TOKEN_ENV + " is set but empty: an empty token would leave the HTTP API open"
@@ -29,18 +46,18 @@ final class ServiceLauncher {
         }
         ServiceConfig.Builder b;
         try {
-            b = ServiceConfig.builder().host(o.host).port(o.port).token(token).allowScripts(o.allowScripts);
+            b = ServiceConfig.builder().host(o.host()).port(o.port()).token(token).allowScripts(o.allowScripts());
         } catch (IllegalArgumentException e) {
-            throw new IOException("-port " + o.port + ": " + e.getMessage(), e);
+            throw new IOException("-port " + o.port() + ": " + e.getMessage(), e);
         }
-        o.allowHosts.forEach(b::allowHost); // checked by Options.parse
-        o.allowOrigins.forEach(b::allowOrigin);
+        o.allowHosts().forEach(b::allowHost); // checked by checkFlags
+        o.allowOrigins().forEach(b::allowOrigin);
         ServiceConfig config = b.build();
         AgentService s;
         try {
             s = AgentService.start(gm, config);
         } catch (IOException e) {
-            throw new IOException("cannot serve on " + o.host + ":" + o.port + ": " + e.getMessage(), e);
+            throw new IOException("cannot serve on " + o.host() + ":" + o.port() + ": " + e.getMessage(), e);
         }
         err.println("goal-manager: serving the HTTP API on " + s.getUrl()
                 + (config.token() == null ? "" : " (bearer token required)")

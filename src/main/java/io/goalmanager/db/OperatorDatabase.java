@@ -1,7 +1,5 @@
 package io.goalmanager.db;
 
-import io.goalmanager.operators.StandardOperators;
-
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
@@ -10,15 +8,16 @@ import java.util.Set;
 import java.util.TreeSet;
 import java.util.concurrent.ConcurrentHashMap;
 
-/** The operators scripts call with {@code op:}, by name, with their overloads. Thread-safe. */
+/**
+ * The operators scripts call with {@code op:}, by name, with their overloads. Thread-safe. The
+ * standard library ({@code io.goalmanager.operators.StandardOperators}) registers itself here: the
+ * database knows no operator.
+ */
 public final class OperatorDatabase {
     private final Map<String, List<Operator>> byName = new ConcurrentHashMap<>();
 
-    /** A database with the standard operator library (seed section 2.3 and SPEC.md section 2). */
-    public static OperatorDatabase standard() {
-        OperatorDatabase db = new OperatorDatabase();
-        StandardOperators.registerAll(db);
-        return db;
+    /** An empty database; {@code StandardOperators.database()} gives one with the standard library. */
+    public OperatorDatabase() {
     }
 
     /** Adds an overload; one with the same name and parameter types replaces the old one. */

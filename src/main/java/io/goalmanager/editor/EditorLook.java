@@ -1,12 +1,11 @@
 package io.goalmanager.editor;
 
-import io.goalmanager.goal.ActionStatus;
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.goal.GoalStatus;
 import org.fife.ui.rsyntaxtextarea.Style;
 import org.fife.ui.rsyntaxtextarea.SyntaxScheme;
 import org.fife.ui.rsyntaxtextarea.Token;
 
-import javax.swing.Icon;
 import java.awt.BasicStroke;
 import java.awt.Color;
 import java.awt.Component;
@@ -17,6 +16,7 @@ import java.awt.Graphics2D;
 import java.awt.RenderingHints;
 import java.awt.geom.Path2D;
 import java.awt.geom.RoundRectangle2D;
+import javax.swing.Icon;
 
 /**
  * Colours, the ASL syntax scheme and small painted icons of the editor (painted, so the jar needs

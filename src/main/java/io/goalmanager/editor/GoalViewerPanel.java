@@ -1,15 +1,23 @@
 package io.goalmanager.editor;
 
 import io.goalmanager.GoalManagerImpl;
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.execution.ContextRecord;
 import io.goalmanager.execution.ScriptLogListener;
-import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.ExecutionType;
 import io.goalmanager.goal.Goal;
 import io.goalmanager.goal.GoalInfo;
 import io.goalmanager.goal.GoalListener;
 import io.goalmanager.goal.GoalStatus;
 
+import java.awt.BorderLayout;
+import java.awt.Component;
+import java.awt.FlowLayout;
+import java.awt.Font;
+import java.awt.event.ActionEvent;
+import java.awt.event.KeyEvent;
+import java.util.ArrayList;
+import java.util.List;
 import javax.swing.AbstractAction;
 import javax.swing.BorderFactory;
 import javax.swing.JButton;
@@ -29,14 +37,6 @@ import javax.swing.event.TreeModelEvent;
 import javax.swing.event.TreeModelListener;
 import javax.swing.table.DefaultTableCellRenderer;
 import javax.swing.tree.DefaultTreeCellRenderer;
-import java.awt.BorderLayout;
-import java.awt.Component;
-import java.awt.FlowLayout;
-import java.awt.Font;
-import java.awt.event.ActionEvent;
-import java.awt.event.KeyEvent;
-import java.util.ArrayList;
-import java.util.List;
 
 /**
  * The goal viewer: submit a goal, see every goal with its status live, cancel, suspend or resume

@@ -1,11 +1,11 @@
 package io.goalmanager.execution;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.db.ActionEntry;
 import io.goalmanager.db.OperatorContext;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
-import io.goalmanager.goal.ActionStatus;
 import org.apache.logging.log4j.Level;
 
 import java.util.ArrayList;

@@ -1,9 +1,9 @@
 package io.goalmanager.execution;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
-import io.goalmanager.goal.ActionStatus;
 
 /**
  * A failed step: its status travels unchanged up through the calling steps and enclosing blocks

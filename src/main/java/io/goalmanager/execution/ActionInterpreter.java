@@ -1,5 +1,7 @@
 package io.goalmanager.execution;
 
+import io.goalmanager.action.ActionStatus;
+import io.goalmanager.action.Values;
 import io.goalmanager.asl.ast.Observability;
 import io.goalmanager.db.ActionEntry;
 import io.goalmanager.db.ObserverDatabase;
@@ -9,7 +11,6 @@ import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
 import io.goalmanager.fol.Variable;
-import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.state.ChangeCause;
 import io.goalmanager.state.StateMachine;
 import org.apache.logging.log4j.LogManager;

@@ -1,6 +1,6 @@
 package io.goalmanager.execution;
 
-import io.goalmanager.goal.ActionStatus;
+import io.goalmanager.action.ActionStatus;
 
 /** An async block started by a script: its id, its context, and its final status once done. */
 final class AsyncHandle {

@@ -1,5 +1,7 @@
 package io.goalmanager.execution;
 
+import io.goalmanager.action.Values;
+
 import java.util.Collections;
 import java.util.Map;
 import java.util.TreeMap;

@@ -1,7 +1,7 @@
 package io.goalmanager.execution;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.fol.Term;
-import io.goalmanager.goal.ActionStatus;
 
 import java.util.ArrayList;
 import java.util.List;

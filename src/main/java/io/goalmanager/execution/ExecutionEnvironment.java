@@ -1,14 +1,15 @@
 package io.goalmanager.execution;
 
+import io.goalmanager.action.ActionConstraints;
 import io.goalmanager.db.ActionDatabase;
 import io.goalmanager.db.OperatorDatabase;
-import io.goalmanager.goal.ActionConstraints;
 import io.goalmanager.state.StateMachine;
 import org.apache.logging.log4j.Level;
 import org.apache.logging.log4j.LogManager;
 import org.apache.logging.log4j.Logger;
 import org.apache.logging.log4j.ThreadContext;
 
+import java.util.List;
 import java.util.Map;
 import java.util.Random;
 import java.util.concurrent.ConcurrentHashMap;
@@ -21,7 +22,6 @@ import java.util.concurrent.ThreadPoolExecutor;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicLong;
-import java.util.List;
 
 /**
  * Everything the interpreters of one Goal Manager share: the databases, the real state, the

@@ -1,7 +1,7 @@
 package io.goalmanager.execution;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.fol.Term;
-import io.goalmanager.goal.ActionStatus;
 
 /** {@code exit(STATUS, cond)} or {@code return}: ends the current action script (or async block). */
 final class ExitSignal extends RuntimeException {

@@ -1,5 +1,7 @@
 package io.goalmanager.execution;
 
+import io.goalmanager.action.Values;
+
 /** An expression of a compiled script; {@link #test} gives its truth (a failure is false). */
 public abstract class ExprNode extends Node {
     protected ExprNode() {

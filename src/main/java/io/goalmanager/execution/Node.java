@@ -1,5 +1,7 @@
 package io.goalmanager.execution;
 
+import io.goalmanager.action.ActionStatus;
+import io.goalmanager.action.Values;
 import io.goalmanager.db.ActionDatabase;
 import io.goalmanager.db.ActionEntry;
 import io.goalmanager.db.PrimitiveEntry;
@@ -7,7 +9,6 @@ import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
 import io.goalmanager.fol.Variable;
-import io.goalmanager.goal.ActionStatus;
 
 import java.util.List;
 import java.util.Map;

@@ -1,5 +1,6 @@
 package io.goalmanager.execution;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.asl.ast.Block;
 import io.goalmanager.asl.ast.Expr;
 import io.goalmanager.asl.ast.Pos;
@@ -20,7 +21,6 @@ import io.goalmanager.execution.nodes.statement.EvalNode;
 import io.goalmanager.execution.nodes.statement.NopNode;
 import io.goalmanager.execution.nodes.value.ConstNode;
 import io.goalmanager.fol.Symbol;
-import io.goalmanager.goal.ActionStatus;
 
 /** Compiles statements to statement nodes; every variable already has its slot ({@link SlotCollector}). */
 final class StatementCompiler implements Stmt.Visitor<StmtNode> {

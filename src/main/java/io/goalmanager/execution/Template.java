@@ -1,5 +1,6 @@
 package io.goalmanager.execution;
 
+import io.goalmanager.action.Values;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Variable;

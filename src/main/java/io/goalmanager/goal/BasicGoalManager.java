@@ -1,5 +1,6 @@
 package io.goalmanager.goal;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.execution.ActionFailure;
 import io.goalmanager.execution.ActionInterpreter;
 import io.goalmanager.execution.CancelSignal;
@@ -15,8 +16,8 @@ import org.apache.logging.log4j.Logger;
 import org.apache.logging.log4j.ThreadContext;
 
 import java.util.ArrayList;
-import java.util.List;
 import java.util.Comparator;
+import java.util.List;
 import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.RejectedExecutionException;

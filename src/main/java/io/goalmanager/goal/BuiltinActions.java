@@ -112,7 +112,7 @@ public final class BuiltinActions {
     }
 
     @Action
-    public io.goalmanager.goal.ActionStatus getActionStatus(long goalId) {
+    public io.goalmanager.action.ActionStatus getActionStatus(long goalId) {
         return goals.getActionStatus(goalId);
     }
 

@@ -1,5 +1,6 @@
 package io.goalmanager.goal;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.execution.ActionInterpreter;
 import io.goalmanager.execution.ContextRecord;
 import io.goalmanager.fol.Predicate;

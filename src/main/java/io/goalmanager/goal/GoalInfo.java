@@ -1,5 +1,7 @@
 package io.goalmanager.goal;
 
+import io.goalmanager.action.ActionStatus;
+
 /**
  * A snapshot of a goal: what it is, for whom, how far it got.
  *

@@ -1,5 +1,6 @@
 package io.goalmanager.goal;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.execution.ActionContext;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;

@@ -1,5 +1,7 @@
 package io.goalmanager.goal;
 
+import io.goalmanager.action.ActionConstraints;
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.asl.ast.Role;
 import io.goalmanager.belief.BeliefException;
 import io.goalmanager.db.ActionDatabase;

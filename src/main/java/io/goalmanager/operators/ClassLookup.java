@@ -1,7 +1,7 @@
 package io.goalmanager.operators;
 
+import io.goalmanager.action.Values;
 import io.goalmanager.asl.TypeResolver;
-import io.goalmanager.execution.Values;
 
 import java.util.Map;
 import java.util.concurrent.ConcurrentHashMap;

@@ -1,6 +1,6 @@
 package io.goalmanager.operators;
 
-import io.goalmanager.execution.Values;
+import io.goalmanager.action.Values;
 import io.goalmanager.fol.Symbol;
 
 import java.util.Objects;

@@ -1,9 +1,9 @@
 package io.goalmanager.operators;
 
+import io.goalmanager.action.Values;
 import io.goalmanager.db.Operator;
 import io.goalmanager.db.OperatorContext;
 import io.goalmanager.db.OperatorDatabase;
-import io.goalmanager.execution.Values;
 import io.goalmanager.fol.Factory;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
@@ -27,6 +27,13 @@ import java.util.Set;
  */
 public final class StandardOperators {
     private StandardOperators() {
+    }
+
+    /** A database with the standard operator library (seed section 2.3 and SPEC.md section 2). */
+    public static OperatorDatabase database() {
+        OperatorDatabase db = new OperatorDatabase();
+        registerAll(db);
+        return db;
     }
 
     /** Registers every standard operator into {@code db}. */

@@ -9,10 +9,10 @@ import fr.uga.pddl4j.parser.Parser;
 import fr.uga.pddl4j.planners.statespace.hsp.HSP;
 import fr.uga.pddl4j.util.BitOp;
 import fr.uga.pddl4j.util.SequentialPlan;
+import io.goalmanager.action.ActionConstraints;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
-import io.goalmanager.goal.ActionConstraints;
 import org.apache.logging.log4j.LogManager;
 import org.apache.logging.log4j.Logger;
 

@@ -1,5 +1,7 @@
 package io.goalmanager.planner;
 
+import io.goalmanager.action.ActionConstraints;
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.db.ActionDatabase;
 import io.goalmanager.db.ActionEntry;
 import io.goalmanager.execution.ActionContext;
@@ -11,8 +13,6 @@ import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
 import io.goalmanager.fol.Variable;
-import io.goalmanager.goal.ActionConstraints;
-import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.Goal;
 import io.goalmanager.goal.GoalPlan;
 import io.goalmanager.goal.GoalPlanner;

@@ -1,11 +1,11 @@
 package io.goalmanager.planner;
 
+import io.goalmanager.action.ActionConstraints;
 import io.goalmanager.db.ActionEntry;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
 import io.goalmanager.fol.Variable;
-import io.goalmanager.goal.ActionConstraints;
 
 import java.util.List;
 import java.util.Map;

@@ -1,5 +1,7 @@
 package io.goalmanager.remote;
 
+import io.goalmanager.action.ActionStatus;
+import io.goalmanager.action.Values;
 import io.goalmanager.execution.ActionFailure;
 import io.goalmanager.fol.Fol;
 import io.goalmanager.fol.FolParseException;
@@ -7,8 +9,6 @@ import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
 import io.goalmanager.fol.Variable;
-import io.goalmanager.execution.Values;
-import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.remote.proto.CallResult;
 import io.goalmanager.remote.proto.CallStatus;
 import io.goalmanager.remote.proto.Solution;

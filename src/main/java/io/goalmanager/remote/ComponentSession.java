@@ -1,12 +1,12 @@
 package io.goalmanager.remote;
 
+import io.goalmanager.action.ActionStatus;
+import io.goalmanager.action.Values;
 import io.goalmanager.db.ActionDatabase;
 import io.goalmanager.db.PrimitiveEntry;
 import io.goalmanager.execution.ActionFailure;
-import io.goalmanager.execution.Values;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
-import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.remote.proto.ActionSpec;
 import io.goalmanager.remote.proto.CancelCall;
 import io.goalmanager.remote.proto.ComponentMessage;

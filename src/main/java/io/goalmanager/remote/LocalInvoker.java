@@ -1,11 +1,11 @@
 package io.goalmanager.remote;
 
+import io.goalmanager.action.ActionStatus;
+import io.goalmanager.action.Values;
 import io.goalmanager.db.PrimitiveEntry;
 import io.goalmanager.execution.ActionFailure;
-import io.goalmanager.execution.Values;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
-import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.remote.proto.CallResult;
 import io.goalmanager.remote.proto.Invoke;
 import io.goalmanager.remote.proto.Value;

@@ -5,6 +5,7 @@ import io.goalmanager.asl.LoadResult;
 import io.goalmanager.asl.ast.ActionDefinition;
 import io.goalmanager.asl.ast.Role;
 import io.goalmanager.db.OperatorDatabase;
+import io.goalmanager.operators.StandardOperators;
 import org.junit.jupiter.api.DynamicContainer;
 import org.junit.jupiter.api.DynamicNode;
 import org.junit.jupiter.api.DynamicTest;
@@ -77,7 +78,7 @@ public final class AslTests {
     }
 
     private static Stream<DynamicNode> nodes(List<ScriptSource> files, TestGoalManager.Builder setup) {
-        AslLoader parser = new AslLoader(loader(), OperatorDatabase.standard()::has);
+        AslLoader parser = new AslLoader(loader(), StandardOperators.database()::has);
         List<DynamicNode> out = new ArrayList<>();
         for (ScriptSource file : files) {
             LoadResult r = parser.load(file.text(), file.name());

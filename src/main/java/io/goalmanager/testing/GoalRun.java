@@ -1,7 +1,7 @@
 package io.goalmanager.testing;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.execution.ContextRecord;
-import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.GoalStatus;
 import io.goalmanager.state.StateMachine;
 

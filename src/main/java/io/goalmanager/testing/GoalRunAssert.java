@@ -1,12 +1,12 @@
 package io.goalmanager.testing;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.execution.ContextRecord;
 import io.goalmanager.fol.Fol;
 import io.goalmanager.fol.FolParseException;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Variable;
-import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.GoalStatus;
 
 import java.util.ArrayList;

@@ -1,6 +1,7 @@
 package io.goalmanager.asl;
 
 import io.goalmanager.db.OperatorDatabase;
+import io.goalmanager.operators.StandardOperators;
 import org.junit.jupiter.api.Test;
 
 import java.nio.file.Path;
@@ -43,7 +44,7 @@ class AslFuzzTest {
             seeds.add(read(p));
         }
         assertThat(seeds).hasSizeGreaterThanOrEqualTo(7);
-        AslLoader loader = new AslLoader(null, OperatorDatabase.standard()::has);
+        AslLoader loader = new AslLoader(null, StandardOperators.database()::has);
         Random rnd = new Random(SEED);
         int loaded = 0;
         for (int i = 0; i < MUTANTS; i++) {

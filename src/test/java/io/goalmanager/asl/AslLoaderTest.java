@@ -1,5 +1,6 @@
 package io.goalmanager.asl;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.annotations.ConditionType;
 import io.goalmanager.annotations.EffectType;
 import io.goalmanager.asl.ast.ActionDefinition;
@@ -19,7 +20,6 @@ import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
 import io.goalmanager.fol.Variable;
-import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.GoalStatus;
 import org.junit.jupiter.api.Nested;
 import org.junit.jupiter.api.Test;

@@ -121,6 +121,6 @@ class DiarcDialectTest {
                 .containsExactly(Symbol.class, io.goalmanager.goal.GoalStatus.class);
         assertThat(d.body().statements().subList(0, 5)).extracting(st -> (Object) ((Stmt.Declare) st).type().type())
                 .containsExactly(io.goalmanager.fol.Justification.class, io.goalmanager.fol.Justification.class,
-                        io.goalmanager.goal.ActionStatus.class, io.goalmanager.db.ActionEntry.class, Symbol.class);
+                        io.goalmanager.action.ActionStatus.class, io.goalmanager.db.ActionEntry.class, Symbol.class);
     }
 }

@@ -3,6 +3,7 @@ package io.goalmanager.bench;
 import io.goalmanager.asl.AslLoader;
 import io.goalmanager.asl.LoadResult;
 import io.goalmanager.db.OperatorDatabase;
+import io.goalmanager.operators.StandardOperators;
 
 import java.lang.management.ManagementFactory;
 import java.lang.management.ThreadMXBean;
@@ -43,7 +44,7 @@ public final class ParseBench {
     /** Runs the benchmark and prints its figures. Optional argument: the number of measured runs. */
     public static void main(String[] args) {
         int runs = args.length > 0 ? Integer.parseInt(args[0]) : 7;
-        AslLoader loader = new AslLoader(null, OperatorDatabase.standard()::has);
+        AslLoader loader = new AslLoader(null, StandardOperators.database()::has);
         List<String> corpus = corpus(new Random(20230206L), CORPUS_LINES, FILE_LINES);
         long lines = 0;
         for (String f : corpus) {

@@ -1,5 +1,6 @@
 package io.goalmanager.cli;
 
+import io.goalmanager.Options;
 import org.junit.jupiter.api.Test;
 import picocli.CommandLine;
 

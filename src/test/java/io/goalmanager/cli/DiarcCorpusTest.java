@@ -1,6 +1,7 @@
 package io.goalmanager.cli;
 
 import io.goalmanager.GoalManagerImpl;
+import io.goalmanager.Options;
 import io.goalmanager.goal.GoalStatus;
 import io.goalmanager.testsupport.DiarcTestHelper;
 import org.junit.jupiter.api.DynamicTest;

@@ -1,5 +1,6 @@
 package io.goalmanager.cli;
 
+import io.goalmanager.Options;
 import io.goalmanager.service.ServiceConfig;
 import org.junit.jupiter.api.Test;
 
@@ -61,8 +62,8 @@ class ServiceFlagsTest {
     @Test
     void allowListsAreTakenAndSaidToDoNothingWithoutPort() throws Exception {
         Options o = Options.parse("-allowhost", "robot1.local", "-allowhost", "proxy:8443", "-alloworigin", "http://ui.local:3000");
-        assertThat(o.allowHosts).containsExactly("robot1.local", "proxy:8443");
-        assertThat(o.allowOrigins).containsExactly("http://ui.local:3000");
+        assertThat(o.allowHosts()).containsExactly("robot1.local", "proxy:8443");
+        assertThat(o.allowOrigins()).containsExactly("http://ui.local:3000");
         Run r = run("-once", "-dbfile", script(), "-allowhost", "robot1.local", "-goal", "quick()");
         assertThat(r.code()).isZero();
         assertThat(r.err()).contains("-allowhost has no effect without -port");

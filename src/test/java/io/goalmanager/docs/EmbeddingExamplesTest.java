@@ -1,6 +1,6 @@
 package io.goalmanager.docs;
 
-import io.goalmanager.goal.ActionStatus;
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.goal.GoalInfo;
 import io.goalmanager.goal.GoalStatus;
 import io.goalmanager.testsupport.ScriptRun;

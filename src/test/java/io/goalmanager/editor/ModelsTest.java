@@ -1,11 +1,11 @@
 package io.goalmanager.editor;
 
 import io.goalmanager.GoalManagerImpl;
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.db.ActionEntry;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
 import io.goalmanager.fol.Variable;
-import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.ExecutionType;
 import io.goalmanager.goal.GoalInfo;
 import io.goalmanager.goal.GoalStatus;
@@ -13,10 +13,10 @@ import io.goalmanager.state.ChangeCause;
 import io.goalmanager.state.StateChange;
 import org.junit.jupiter.api.Test;
 
-import javax.swing.event.TableModelEvent;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
+import javax.swing.event.TableModelEvent;
 
 import static org.assertj.core.api.Assertions.assertThat;
 

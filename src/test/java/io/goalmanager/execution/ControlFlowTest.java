@@ -1,6 +1,6 @@
 package io.goalmanager.execution;
 
-import io.goalmanager.goal.ActionStatus;
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.goal.GoalStatus;
 import io.goalmanager.testsupport.ScriptRun;
 import io.goalmanager.testsupport.ScriptRun.Outcome;

@@ -1,8 +1,8 @@
 package io.goalmanager.execution;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.asl.AslLoader;
 import io.goalmanager.asl.LoadResult;
-import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.testsupport.DiarcTestHelper;
 import io.goalmanager.testsupport.ScriptRun;
 import io.goalmanager.testsupport.ScriptRun.Outcome;

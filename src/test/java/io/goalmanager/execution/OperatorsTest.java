@@ -1,7 +1,7 @@
 package io.goalmanager.execution;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.asl.LoadResult;
-import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.GoalStatus;
 import io.goalmanager.testsupport.ScriptRun;
 import io.goalmanager.testsupport.ScriptRun.Outcome;

@@ -1,8 +1,8 @@
 package io.goalmanager.execution;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.db.ActionEntry;
 import io.goalmanager.fol.Term;
-import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.GoalStatus;
 import io.goalmanager.testsupport.Arm;
 import io.goalmanager.testsupport.ScriptRun;

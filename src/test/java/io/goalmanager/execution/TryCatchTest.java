@@ -1,8 +1,8 @@
 package io.goalmanager.execution;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
-import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.GoalStatus;
 import io.goalmanager.testsupport.ScriptRun;
 import io.goalmanager.testsupport.ScriptRun.Outcome;

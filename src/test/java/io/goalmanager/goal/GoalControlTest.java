@@ -1,5 +1,6 @@
 package io.goalmanager.goal;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.testsupport.Gate;
 import io.goalmanager.testsupport.ScriptRun;
 import io.goalmanager.testsupport.ScriptRun.Outcome;

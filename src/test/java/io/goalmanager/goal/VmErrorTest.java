@@ -1,5 +1,6 @@
 package io.goalmanager.goal;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.testsupport.Faulty;
 import io.goalmanager.testsupport.LogCapture;
 import io.goalmanager.testsupport.ScriptRun;

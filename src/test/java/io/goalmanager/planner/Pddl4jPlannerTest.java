@@ -1,12 +1,12 @@
 package io.goalmanager.planner;
 
 import io.goalmanager.GoalManagerImpl;
+import io.goalmanager.action.ActionConstraints;
 import io.goalmanager.asl.LoadResult;
 import io.goalmanager.db.ActionEntry;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
-import io.goalmanager.goal.ActionConstraints;
 import io.goalmanager.state.StateMachine;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;

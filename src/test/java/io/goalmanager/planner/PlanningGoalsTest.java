@@ -1,6 +1,7 @@
 package io.goalmanager.planner;
 
 import io.goalmanager.GoalManagerImpl;
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.annotations.Action;
 import io.goalmanager.annotations.Condition;
 import io.goalmanager.annotations.ConditionType;
@@ -8,7 +9,6 @@ import io.goalmanager.annotations.Effect;
 import io.goalmanager.annotations.EffectType;
 import io.goalmanager.execution.ContextRecord;
 import io.goalmanager.fol.Symbol;
-import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.ExecutionType;
 import io.goalmanager.goal.Goal;
 import io.goalmanager.goal.GoalInfo;

@@ -1,13 +1,13 @@
 package io.goalmanager.remote;
 
 import io.goalmanager.GoalManagerImpl;
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.db.ActionEntry;
 import io.goalmanager.db.ComponentScanner;
 import io.goalmanager.db.PrimitiveEntry;
 import io.goalmanager.fol.Fol;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
-import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.GoalStatus;
 import io.goalmanager.remote.proto.ActionSpec;
 import io.goalmanager.remote.proto.CallResult;

@@ -1,5 +1,6 @@
 package io.goalmanager.remote;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.annotations.Action;
 import io.goalmanager.annotations.Condition;
 import io.goalmanager.annotations.ConditionType;
@@ -11,7 +12,6 @@ import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
 import io.goalmanager.fol.Variable;
-import io.goalmanager.goal.ActionStatus;
 
 import java.io.PrintStream;
 import java.util.ArrayList;

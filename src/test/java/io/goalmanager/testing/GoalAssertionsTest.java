@@ -1,7 +1,7 @@
 package io.goalmanager.testing;
 
 import io.goalmanager.ScriptLoadException;
-import io.goalmanager.goal.ActionStatus;
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.goal.GoalStatus;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.BeforeEach;

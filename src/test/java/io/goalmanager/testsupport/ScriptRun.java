@@ -1,8 +1,8 @@
 package io.goalmanager.testsupport;
 
 import io.goalmanager.GoalManagerImpl;
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.asl.LoadResult;
-import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.ExecutionType;
 import io.goalmanager.goal.GoalInfo;
 import io.goalmanager.goal.GoalStatus;

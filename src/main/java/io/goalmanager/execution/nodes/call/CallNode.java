@@ -1,8 +1,8 @@
 package io.goalmanager.execution.nodes.call;
 
+import io.goalmanager.action.Values;
 import io.goalmanager.execution.ActionContext;
 import io.goalmanager.execution.ExprNode;
-import io.goalmanager.execution.Values;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;

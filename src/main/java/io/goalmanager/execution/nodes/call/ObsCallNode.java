@@ -1,5 +1,6 @@
 package io.goalmanager.execution.nodes.call;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.execution.ActionContext;
 import io.goalmanager.execution.ActionFailure;
 import io.goalmanager.execution.ExprNode;
@@ -7,7 +8,6 @@ import io.goalmanager.execution.Template;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Variable;
-import io.goalmanager.goal.ActionStatus;
 
 import java.util.List;
 import java.util.Map;

@@ -1,15 +1,15 @@
 package io.goalmanager.execution.nodes.call;
 
+import io.goalmanager.action.ActionStatus;
+import io.goalmanager.action.Values;
 import io.goalmanager.db.Operator;
 import io.goalmanager.execution.ActionContext;
 import io.goalmanager.execution.ActionFailure;
 import io.goalmanager.execution.ExprNode;
-import io.goalmanager.execution.Values;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
 import io.goalmanager.fol.Variable;
-import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.operators.Overloads;
 
 import java.util.List;

@@ -1,7 +1,7 @@
 package io.goalmanager.execution.nodes.control;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.execution.StmtNode;
-import io.goalmanager.goal.ActionStatus;
 
 /** One catch clause of a {@link TryNode}: a status (null: any failure), the variable for the fail condition (-1: none). */
 public final class CatchNode {

@@ -1,16 +1,16 @@
 package io.goalmanager.execution.nodes.control;
 
+import io.goalmanager.action.ActionStatus;
+import io.goalmanager.action.Values;
 import io.goalmanager.asl.ast.Pos;
 import io.goalmanager.execution.ActionContext;
 import io.goalmanager.execution.ActionFailure;
 import io.goalmanager.execution.ExprNode;
 import io.goalmanager.execution.StmtNode;
-import io.goalmanager.execution.Values;
 import io.goalmanager.fol.Justification;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
-import io.goalmanager.goal.ActionStatus;
 
 /** exit(STATUS, condition). */
 public final class ExitNode extends StmtNode {

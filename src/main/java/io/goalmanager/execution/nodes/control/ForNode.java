@@ -1,10 +1,10 @@
 package io.goalmanager.execution.nodes.control;
 
+import io.goalmanager.action.Values;
 import io.goalmanager.asl.ast.Pos;
 import io.goalmanager.execution.ActionContext;
 import io.goalmanager.execution.ExprNode;
 import io.goalmanager.execution.StmtNode;
-import io.goalmanager.execution.Values;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.operators.Comparisons;
 

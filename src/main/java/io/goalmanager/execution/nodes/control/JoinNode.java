@@ -1,8 +1,8 @@
 package io.goalmanager.execution.nodes.control;
 
+import io.goalmanager.action.Values;
 import io.goalmanager.execution.ActionContext;
 import io.goalmanager.execution.ExprNode;
-import io.goalmanager.execution.Values;
 
 /** {@code join(id[, ms])}: the async block's final status, PROGRESS when the wait timed out. */
 public final class JoinNode extends ExprNode {

@@ -1,9 +1,9 @@
 package io.goalmanager.execution.nodes.control;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.asl.ast.Pos;
 import io.goalmanager.execution.ActionContext;
 import io.goalmanager.execution.StmtNode;
-import io.goalmanager.goal.ActionStatus;
 
 /** return. */
 public final class ReturnNode extends StmtNode {

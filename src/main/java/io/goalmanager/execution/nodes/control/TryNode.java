@@ -1,12 +1,12 @@
 package io.goalmanager.execution.nodes.control;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.asl.ast.Pos;
 import io.goalmanager.execution.ActionContext;
 import io.goalmanager.execution.ActionFailure;
 import io.goalmanager.execution.CancelSignal;
 import io.goalmanager.execution.StmtNode;
 import io.goalmanager.fol.Justification;
-import io.goalmanager.goal.ActionStatus;
 
 /** try / catch / finally (SPEC.md section 3). */
 public final class TryNode extends StmtNode {

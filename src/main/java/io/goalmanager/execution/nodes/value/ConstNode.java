@@ -1,8 +1,8 @@
 package io.goalmanager.execution.nodes.value;
 
+import io.goalmanager.action.Values;
 import io.goalmanager.execution.ActionContext;
 import io.goalmanager.execution.ExprNode;
-import io.goalmanager.execution.Values;
 
 /** A constant. */
 public final class ConstNode extends ExprNode {

@@ -1,8 +1,8 @@
 package io.goalmanager.execution.nodes.value;
 
+import io.goalmanager.action.Values;
 import io.goalmanager.execution.ActionContext;
 import io.goalmanager.execution.ExprNode;
-import io.goalmanager.execution.Values;
 
 /** A string with {@code ?x}/{@code !x} replaced by the values of bound variables. */
 public final class TextNode extends ExprNode {

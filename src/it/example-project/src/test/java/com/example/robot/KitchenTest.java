@@ -5,7 +5,7 @@ import io.goalmanager.testing.TestGoalManager;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.extension.RegisterExtension;
 
-import static io.goalmanager.goal.ActionStatus.FAIL_PRECONDITIONS;
+import static io.goalmanager.action.ActionStatus.FAIL_PRECONDITIONS;
 import static io.goalmanager.testing.GoalAssertions.assertThat;
 
 class KitchenTest {

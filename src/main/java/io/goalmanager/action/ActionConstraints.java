@@ -1,4 +1,4 @@
-package io.goalmanager.goal;
+package io.goalmanager.action;
 
 import io.goalmanager.db.ActionEntry;
 import io.goalmanager.fol.Predicate;

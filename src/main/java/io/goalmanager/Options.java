@@ -1,10 +1,8 @@
-package io.goalmanager.cli;
+package io.goalmanager;
 
-import io.goalmanager.GoalManagerImpl;
 import io.goalmanager.belief.PrologLimits;
 import io.goalmanager.planner.PlannerSettings;
 import io.goalmanager.selector.ActionSelector;
-import io.goalmanager.service.ServiceConfig;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -20,6 +18,9 @@ import java.util.List;
 @Command(name = "goal-manager", mixinStandardHelpOptions = false, sortOptions = false,
         description = "Manages and executes the goals of robots and other agents.")
 public final class Options {
+    /** The environment variable that gives the token when {@code -token} is not given. */
+    public static final String TOKEN_ENV = "GOAL_MANAGER_TOKEN";
+
     /** A command-line problem: the message is for the user. */
     public static final class UsageException extends RuntimeException {
         public UsageException(String message) {
@@ -178,14 +179,6 @@ public final class Options {
                 throw new UsageException("-token needs a secret: an empty token would leave the HTTP API open"
                         + " (leave -token out for no token)");
             }
-            ServiceConfig.Builder check = ServiceConfig.builder();
-            try {
-                o.allowHosts.forEach(check::allowHost);
-                o.allowOrigins.forEach(check::allowOrigin);
-            } catch (IllegalArgumentException e) {
-                throw new UsageException(e.getMessage().replace("allowed host", "-allowhost")
-                        .replace("allowed origin", "-alloworigin"));
-            }
             for (String f : List.of("-grpchost", "-grpccert", "-grpckey")) {
                 if (r.hasMatchedOption(f)) {
                     o.grpcFlags.add(f);
@@ -298,7 +291,7 @@ public final class Options {
         }
         try {
             return io.goalmanager.remote.RemoteConfig.builder().host(grpcHost).port(grpcPort)
-                    .token(token != null ? token : System.getenv(ServiceLauncher.TOKEN_ENV))
+                    .token(token != null ? token : System.getenv(TOKEN_ENV))
                     .tls(grpcCert, grpcKey).build();
         } catch (IllegalArgumentException e) {
             throw new UsageException("-grpcport " + grpcPort + ": " + e.getMessage());
@@ -328,7 +321,7 @@ public final class Options {
      * "arguments for the belief", which in one process can only mean what to load into it (and
      * the bounds of its Prolog, below). Anything else is a usage error rather than silently dropped.
      */
-    List<Path> beliefArgFiles() {
+    public List<Path> beliefArgFiles() {
         List<Path> out = new ArrayList<>();
         parseBeliefArgs(out);
         return out;
@@ -338,7 +331,7 @@ public final class Options {
      * The bounds of the belief's Prolog queries: the defaults, changed by {@code -timeout MS},
      * {@code -inferences N}, {@code -solutions N} and {@code -engines N} inside {@code -beliefargs}.
      */
-    PrologLimits beliefLimits() {
+    public PrologLimits beliefLimits() {
         return parseBeliefArgs(new ArrayList<>());
     }
 
@@ -415,5 +408,72 @@ public final class Options {
             Throwable t = e.getCause() != null ? e.getCause() : e;
             throw new UsageException(flag + " " + cls + ": cannot create it: " + t);
         }
+    }
+
+    // ------------------------------------------------------------------ flags the command line reads
+
+    /** {@code -allowhost}, each given. */
+    public List<String> allowHosts() {
+        return List.copyOf(allowHosts);
+    }
+
+    /** {@code -alloworigin}, each given. */
+    public List<String> allowOrigins() {
+        return List.copyOf(allowOrigins);
+    }
+
+    /** {@code -allowscripts}. */
+    public boolean allowScripts() {
+        return allowScripts;
+    }
+
+    /** {@code -belief}. */
+    public boolean belief() {
+        return belief;
+    }
+
+    /** {@code -beliefcomponent}. */
+    public String beliefComponent() {
+        return beliefComponent;
+    }
+
+    /** {@code -check}. */
+    public boolean check() {
+        return check;
+    }
+
+    /** {@code -dbfile}, each given. */
+    public List<Path> dbFiles() {
+        return List.copyOf(dbFiles);
+    }
+
+    /** {@code -editor}. */
+    public boolean editor() {
+        return editor;
+    }
+
+    /** {@code -host}. */
+    public String host() {
+        return host;
+    }
+
+    /** {@code -once}. */
+    public boolean once() {
+        return once;
+    }
+
+    /** {@code -port}. */
+    public Integer port() {
+        return port;
+    }
+
+    /** {@code -strict}. */
+    public boolean strict() {
+        return strict;
+    }
+
+    /** {@code -token}. */
+    public String token() {
+        return token;
     }
 }

@@ -1,4 +1,4 @@
-package io.goalmanager.execution;
+package io.goalmanager.action;
 
 import io.goalmanager.fol.Fol;
 import io.goalmanager.fol.FolParseException;
@@ -7,7 +7,6 @@ import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
 import io.goalmanager.fol.Variable;
-import io.goalmanager.goal.ActionStatus;
 
 import java.util.Map;
 

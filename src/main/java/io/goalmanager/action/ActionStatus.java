@@ -1,4 +1,4 @@
-package io.goalmanager.goal;
+package io.goalmanager.action;
 
 /** The state of the execution of an action (seed section 2.2.1). */
 public enum ActionStatus {
