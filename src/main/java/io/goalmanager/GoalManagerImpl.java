@@ -4,7 +4,6 @@ import io.goalmanager.action.ActionConstraints;
 import io.goalmanager.action.ActionStatus;
 import io.goalmanager.asl.AslLoader;
 import io.goalmanager.asl.LoadResult;
-import io.goalmanager.asl.ast.ActionDefinition;
 import io.goalmanager.belief.PrologBelief;
 import io.goalmanager.belief.PrologLimits;
 import io.goalmanager.db.ActionDatabase;
@@ -13,7 +12,6 @@ import io.goalmanager.db.ComponentScanner;
 import io.goalmanager.db.DatabaseListener;
 import io.goalmanager.db.OperatorDatabase;
 import io.goalmanager.db.PrimitiveEntry;
-import io.goalmanager.db.ScriptEntry;
 import io.goalmanager.execution.ExecutionEnvironment;
 import io.goalmanager.fol.Fol;
 import io.goalmanager.fol.Predicate;
@@ -37,12 +35,9 @@ import io.goalmanager.state.StateMachine;
 import org.apache.logging.log4j.LogManager;
 import org.apache.logging.log4j.Logger;
 
-import java.io.IOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.stream.Stream;
 
 /**
  * The Goal Manager component: sets up the Action Database (scripts and primitives), the state
@@ -59,8 +54,7 @@ public final class GoalManagerImpl implements GoalManager {
     private final ExecutionEnvironment env;
     private final BasicGoalManager goals;
     private final AslLoader loader;
-    private final List<LoadResult> loadResults = new ArrayList<>();
-    private final List<Path> scriptRoots = new ArrayList<>();
+    private final ScriptLibrary scripts;
     private final PlannerSettings plannerSettings;
     private volatile RemoteServer remote;
     private volatile boolean closed;
@@ -73,6 +67,7 @@ public final class GoalManagerImpl implements GoalManager {
             cl = GoalManagerImpl.class.getClassLoader();
         }
         this.loader = new AslLoader(cl, ops::has);
+        this.scripts = new ScriptLibrary(loader, db);
         for (String a : b.badActions) {
             constraints.forbidAction(a);
         }
@@ -129,65 +124,22 @@ public final class GoalManagerImpl implements GoalManager {
      * nothing; its entries (if loaded before) stay as they were. Returns one result per file.
      */
     public List<LoadResult> loadScripts(Path path) {
-        List<LoadResult> out = new ArrayList<>();
-        if (Files.isDirectory(path)) {
-            synchronized (scriptRoots) {
-                scriptRoots.add(path);
-            }
-            try (Stream<Path> files = Files.walk(path)) {
-                for (Path f : (Iterable<Path>) files.filter(p -> p.toString().endsWith(".asl")).sorted()::iterator) {
-                    out.add(loadScriptFile(f));
-                }
-            } catch (IOException e) {
-                throw new java.io.UncheckedIOException(e);
-            }
-        } else {
-            synchronized (scriptRoots) {
-                scriptRoots.add(path);
-            }
-            out.add(loadScriptFile(path));
-        }
-        return out;
-    }
-
-    private LoadResult loadScriptFile(Path file) {
-        LoadResult r = loader.load(file);
-        install(r);
-        return r;
+        return scripts.loadScripts(path);
     }
 
     /** Loads script text (from the API or the editor) under the name {@code source}. */
     public LoadResult loadScriptText(String text, String source) {
-        LoadResult r = loader.load(text, source);
-        install(r);
-        return r;
-    }
-
-    private void install(LoadResult r) {
-        synchronized (loadResults) {
-            loadResults.add(r);
-        }
-        if (!r.ok()) {
-            return;
-        }
-        db.removeSource(r.source());
-        for (ActionDefinition d : r.definitions()) {
-            db.add(new ScriptEntry(d, r.source()));
-        }
+        return scripts.loadScriptText(text, source);
     }
 
     /** Every load result so far (files that failed included). */
     public List<LoadResult> getLoadResults() {
-        synchronized (loadResults) {
-            return new ArrayList<>(loadResults);
-        }
+        return scripts.getLoadResults();
     }
 
     /** The script files and folders given to load ({@code -dbfile}). */
     public List<Path> getScriptRoots() {
-        synchronized (scriptRoots) {
-            return new ArrayList<>(scriptRoots);
-        }
+        return scripts.getScriptRoots();
     }
 
     /** The loader this Goal Manager uses (its class loader and operator checks). */

@@ -9,7 +9,6 @@ import io.goalmanager.asl.LoadResult;
 import io.goalmanager.asl.ScriptChecker;
 import io.goalmanager.asl.ast.ActionDefinition;
 import io.goalmanager.belief.BeliefException;
-import io.goalmanager.db.OperatorDatabase;
 import io.goalmanager.fol.Fol;
 import io.goalmanager.fol.FolParseException;
 import io.goalmanager.fol.Predicate;

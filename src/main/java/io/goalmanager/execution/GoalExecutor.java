@@ -3,9 +3,9 @@ package io.goalmanager.execution;
 import org.apache.logging.log4j.LogManager;
 
 import java.lang.invoke.MethodHandles;
+import java.lang.invoke.VarHandle;
 import java.lang.management.GarbageCollectorMXBean;
 import java.lang.management.ManagementFactory;
-import java.lang.invoke.VarHandle;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.List;
@@ -47,7 +47,7 @@ public final class GoalExecutor implements GoalThreads {
     /** How long a task may compute without blocking while others wait for a thread; also the length of a turn. */
     public static final long SLICE_MILLIS = 10;
     private static final long SLICE_NANOS = TimeUnit.MILLISECONDS.toNanos(SLICE_MILLIS);
-    private static final long TICK_NANOS = SLICE_NANOS / 2;
+    static final long TICK_NANOS = SLICE_NANOS / 2;
     private static final long TICKER_IDLE_NANOS = TimeUnit.MILLISECONDS.toNanos(50);
     private static final long SPARE_IDLE_NANOS = TimeUnit.SECONDS.toNanos(2);
     private static final int SPINS = 200;
@@ -65,7 +65,7 @@ public final class GoalExecutor implements GoalThreads {
     private final int coreWorkers;
     private final int maxWorkers;
     private final int turns;
-    private final long stackSize;
+    final long stackSize;
     private final ConcurrentLinkedQueue<Runnable> queue = new ConcurrentLinkedQueue<>();
     private final AtomicInteger queued = new AtomicInteger();
     private final AtomicInteger spinning = new AtomicInteger();
@@ -237,7 +237,7 @@ public final class GoalExecutor implements GoalThreads {
     }
 
     /** The next task, or null when the worker should end (closed, or an idle spare). */
-    private Runnable take(Worker w) {
+    Runnable take(Worker w) {
         if (w.fresh) {
             w.fresh = false;
             synchronized (this) {
@@ -295,7 +295,7 @@ public final class GoalExecutor implements GoalThreads {
     }
 
     /** After a task: the worker is idle; a compute-bound mark ends with the task. */
-    private void endRun(Worker w) {
+    void endRun(Worker w) {
         w.current = null;
         w.done++;
         long s = (long) STATE.getAndSet(w, 0L);
@@ -585,7 +585,7 @@ public final class GoalExecutor implements GoalThreads {
         return Math.max(0, Math.min(coreWorkers - runnable(), maxWorkers - workers));
     }
 
-    private void exit(Worker w) {
+    void exit(Worker w) {
         synchronized (this) {
             workers--;
             threads.remove(w);
@@ -642,85 +642,6 @@ public final class GoalExecutor implements GoalThreads {
                 wait(left);
             }
             return true;
-        }
-    }
-
-    private static final class Worker extends Thread {
-        /** Low bit of {@link #state}: marked compute-bound. */
-        static final long SLICED = 1;
-
-        final GoalExecutor pool;
-        boolean fresh = true;
-        /**
-         * 0 between tasks; else the run's number shifted left by one, plus {@link #SLICED}. A run
-         * starts with each task and again after each blocking step. Written by the worker (the
-         * mark also by the ticker, by compare-and-set), read by the ticker.
-         */
-        volatile long state;
-        private long runs;
-        /** The task running, and when its run began (both published by the write of {@link #state}). */
-        Runnable current;
-        long started;
-        /** Tasks ended on this worker (written by it, read by the ticker). */
-        long done;
-        // guarded by pool
-        boolean blocking;
-        boolean waitingTurn;
-        long turnStart;
-        long requestedAt;
-        /** Asked to wait for a turn and not come to a safe point in time: no longer counted as holding one. */
-        boolean overdue;
-        volatile boolean turnRequested;
-
-        Worker(GoalExecutor pool, String name) {
-            super(null, null, name, pool.stackSize);
-            this.pool = pool;
-            setDaemon(true);
-        }
-
-        /** A new run of the current task (guarded by pool, or before the task starts). */
-        void newRun() {
-            started = System.nanoTime();
-            state = (++runs) << 1;
-        }
-
-        @Override
-        public void run() {
-            try {
-                while (true) {
-                    Runnable task;
-                    try {
-                        task = pool.take(this);
-                    } catch (VirtualMachineError e) {
-                        LockSupport.parkNanos(TICK_NANOS); // out of memory in the queue itself: try again
-                        continue;
-                    }
-                    if (task == null) {
-                        return;
-                    }
-                    current = task;
-                    newRun();
-                    try {
-                        task.run();
-                    } catch (Throwable t) {
-                        report(t);
-                    } finally {
-                        pool.endRun(this);
-                    }
-                    Thread.interrupted(); // clear a stray interrupt before the next task
-                }
-            } finally {
-                pool.exit(this);
-            }
-        }
-
-        /** A task must never kill its worker: report (if there is memory for it) and go on. */
-        private void report(Throwable t) {
-            try {
-                LogManager.getLogger(GoalExecutor.class).error("task failed on " + getName(), t);
-            } catch (Throwable ignored) {
-                // nothing left to report with
-            }
         }
     }
 }

@@ -88,11 +88,17 @@ final class ScriptCompiler {
             ExprNode call = exprs.compile(h.call());
             (h.kind() == InterruptHook.Kind.CANCEL ? cancel : h.kind() == InterruptHook.Kind.SUSPEND ? suspend : resume).add(call);
         }
-        return new CompiledAction(e, Map.copyOf(slots.index()), slots.types(), inputSlots, inputDefaults,
-                returnSlots, returnDefaults, clauses(e, ConditionType.PRE), clauses(e, ConditionType.OVERALL),
-                clauses(e, ConditionType.OBLIGATION), effects(e, EffectType.ALWAYS), effects(e, EffectType.SUCCESS),
-                effects(e, EffectType.FAILURE), effects(e, EffectType.NONPERF), body,
-                cancel.toArray(new ExprNode[0]), suspend.toArray(new ExprNode[0]), resume.toArray(new ExprNode[0]));
+        return CompiledAction.builder(e)
+                .slots(Map.copyOf(slots.index()), slots.types())
+                .inputs(inputSlots, inputDefaults)
+                .returns(returnSlots, returnDefaults)
+                .conditions(clauses(e, ConditionType.PRE), clauses(e, ConditionType.OVERALL),
+                        clauses(e, ConditionType.OBLIGATION))
+                .effects(effects(e, EffectType.ALWAYS), effects(e, EffectType.SUCCESS),
+                        effects(e, EffectType.FAILURE), effects(e, EffectType.NONPERF))
+                .body(body)
+                .hooks(cancel.toArray(new ExprNode[0]), suspend.toArray(new ExprNode[0]), resume.toArray(new ExprNode[0]))
+                .build();
     }
 
     private CompiledAction.Clause[] clauses(ActionEntry e, ConditionType kind) {

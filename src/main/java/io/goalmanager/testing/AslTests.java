@@ -4,7 +4,6 @@ import io.goalmanager.asl.AslLoader;
 import io.goalmanager.asl.LoadResult;
 import io.goalmanager.asl.ast.ActionDefinition;
 import io.goalmanager.asl.ast.Role;
-import io.goalmanager.db.OperatorDatabase;
 import io.goalmanager.operators.StandardOperators;
 import org.junit.jupiter.api.DynamicContainer;
 import org.junit.jupiter.api.DynamicNode;

@@ -1,6 +1,5 @@
 package io.goalmanager.asl;
 
-import io.goalmanager.db.OperatorDatabase;
 import io.goalmanager.operators.StandardOperators;
 import org.junit.jupiter.api.Test;
 

@@ -2,7 +2,6 @@ package io.goalmanager.bench;
 
 import io.goalmanager.asl.AslLoader;
 import io.goalmanager.asl.LoadResult;
-import io.goalmanager.db.OperatorDatabase;
 import io.goalmanager.operators.StandardOperators;
 
 import java.lang.management.ManagementFactory;

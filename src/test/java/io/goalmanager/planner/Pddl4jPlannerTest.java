@@ -45,7 +45,7 @@ class Pddl4jPlannerTest {
     }
 
     private List<ActionEntry> blocks() throws Exception {
-        return actions(java.nio.file.Files.readString(PlanningGoalsTest.BLOCKS));
+        return actions(java.nio.file.Files.readString(io.goalmanager.testsupport.PlannerWorlds.BLOCKS));
     }
 
     private static Set<Term> facts(String... fs) {

@@ -15,7 +15,7 @@ import io.goalmanager.goal.GoalInfo;
 import io.goalmanager.goal.GoalPlan;
 import io.goalmanager.goal.GoalStatus;
 import io.goalmanager.state.StateChange;
-import io.goalmanager.state.StateListener;
+import io.goalmanager.testsupport.PlannerWorlds;
 import org.apache.logging.log4j.Level;
 import org.apache.logging.log4j.LogManager;
 import org.apache.logging.log4j.core.LogEvent;
@@ -28,76 +28,32 @@ import org.junit.jupiter.api.io.TempDir;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
-import java.util.concurrent.CountDownLatch;
-import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicInteger;
-import java.util.concurrent.atomic.AtomicLong;
 import java.util.stream.Stream;
 
+import static io.goalmanager.testsupport.PlannerWorlds.BLOCKS;
+import static io.goalmanager.testsupport.PlannerWorlds.HOUSE;
+import static io.goalmanager.testsupport.PlannerWorlds.HOUSEHOLD;
+import static io.goalmanager.testsupport.PlannerWorlds.children;
+import static io.goalmanager.testsupport.PlannerWorlds.planNodes;
+import static io.goalmanager.testsupport.PlannerWorlds.run;
 import static org.assertj.core.api.Assertions.assertThat;
 
 /** Goals reached by planning, end to end: plans found and run, replans, constraints, simulation, conflicts. */
 class PlanningGoalsTest {
-    static final Path DIR = Path.of("src/test/resources/asl/planner");
-    static final Path BLOCKS = DIR.resolve("blocks.asl");
-    static final Path HOUSEHOLD = DIR.resolve("household.asl");
-    static final Path HOUSE = DIR.resolve("house.pl");
-
-    private final List<GoalManagerImpl> opened = new ArrayList<>();
+    private final PlannerWorlds worlds = new PlannerWorlds();
 
     @AfterEach
     void closeAll() {
-        opened.forEach(GoalManagerImpl::close);
-    }
-
-    private GoalManagerImpl open(GoalManagerImpl.Builder b) {
-        GoalManagerImpl gm = b.build();
-        opened.add(gm);
-        return gm;
-    }
-
-    private GoalManagerImpl household() {
-        return open(GoalManagerImpl.builder().dbFile(HOUSEHOLD).beliefInit(HOUSE));
-    }
-
-    /** Blocks a, b on the table, c on a; the arm is free. */
-    private GoalManagerImpl blocks(GoalManagerImpl.Builder b) {
-        GoalManagerImpl gm = open(b.dbFile(BLOCKS));
-        for (String f : List.of("ontable(a)", "ontable(b)", "on(c,a)", "clear(c)", "clear(b)", "handempty(self)")) {
-            gm.getStateMachine().assertFact(f);
-        }
-        return gm;
-    }
-
-    private static GoalStatus run(GoalManagerImpl gm, long id) {
-        return gm.joinOnGoal(id, 20_000);
-    }
-
-    private static List<String> children(ContextRecord r) {
-        List<String> out = new ArrayList<>();
-        for (ContextRecord c : r.getChildren()) {
-            out.add(c.getText() + " " + c.getStatus());
-        }
-        return out;
-    }
-
-    private static List<ContextRecord> planNodes(Goal g) {
-        List<ContextRecord> out = new ArrayList<>();
-        for (ContextRecord c : g.getContextTree().getChildren()) {
-            if (c.getKind() == ContextRecord.Kind.PLAN) {
-                out.add(c);
-            }
-        }
-        return out;
+        worlds.close();
     }
 
     @Test
     void opensTheDoorThenWalksThrough() {
-        GoalManagerImpl gm = household();
+        GoalManagerImpl gm = worlds.household();
         long id = gm.submitGoal("at(self,kitchen)");
         assertThat(run(gm, id)).isEqualTo(GoalStatus.SUCCEEDED);
         Goal g = gm.getGoal(id);
@@ -119,14 +75,14 @@ class PlanningGoalsTest {
         assertThat(children(nodes.get(0))).containsExactly("openDoor(self,d1) SUCCESS", "walk(self,kitchen) SUCCESS");
         assertThat(gm.getStateMachine().holds("at(self,kitchen)")).isTrue();
         assertThat(gm.getStateMachine().holds("at(self,hall)")).isFalse();
-        assertThat(gm.getStateMachine().holds("open(d1)")).isTrue();
+        assertThat(gm.getStateMachine().holds("worlds.open(d1)")).isTrue();
     }
 
     @Test
     void aGoalOneActionReachesDoesNotPlan() {
-        GoalManagerImpl gm = household();
+        GoalManagerImpl gm = worlds.household();
         gm.getStateMachine().retractFact("closed(d1)");
-        gm.getStateMachine().assertFact("open(d1)");
+        gm.getStateMachine().assertFact("worlds.open(d1)");
         long id = gm.submitGoal("at(self,kitchen)");
         assertThat(run(gm, id)).isEqualTo(GoalStatus.SUCCEEDED);
         assertThat(gm.getGoal(id).getPlans()).isEmpty();
@@ -136,7 +92,7 @@ class PlanningGoalsTest {
 
     @Test
     void buildsATowerFromAConjunction() {
-        GoalManagerImpl gm = blocks(GoalManagerImpl.builder());
+        GoalManagerImpl gm = worlds.blocks(GoalManagerImpl.builder());
         long id = gm.submitGoal("and(on(a,b),on(b,c))");
         assertThat(run(gm, id)).isEqualTo(GoalStatus.SUCCEEDED);
         assertThat(gm.getGoal(id).getPlan()).containsExactly("unstack(self,c,a)", "putdown(self,c)",
@@ -149,7 +105,7 @@ class PlanningGoalsTest {
 
     @Test
     void aConjunctionThatAlreadyHoldsRunsNothing() {
-        GoalManagerImpl gm = blocks(GoalManagerImpl.builder());
+        GoalManagerImpl gm = worlds.blocks(GoalManagerImpl.builder());
         long id = gm.submitGoal("and(on(c,a),ontable(b))");
         assertThat(run(gm, id)).isEqualTo(GoalStatus.SUCCEEDED);
         assertThat(gm.getGoal(id).getPlans()).isEmpty();
@@ -158,7 +114,7 @@ class PlanningGoalsTest {
 
     @Test
     void anUnreachableGoalFailsWithNotPlan() {
-        GoalManagerImpl gm = blocks(GoalManagerImpl.builder());
+        GoalManagerImpl gm = worlds.blocks(GoalManagerImpl.builder());
         long single = gm.submitGoal("on(c,c)");
         long both = gm.submitGoal("and(on(a,b),ontable(nothing))");
         assertThat(run(gm, single)).isEqualTo(GoalStatus.FAILED);
@@ -179,10 +135,10 @@ class PlanningGoalsTest {
 
     @Test
     void withoutAPlannerTheStatusAndConditionAreSpecs() {
-        GoalManagerImpl gm = open(GoalManagerImpl.builder().dbFile(HOUSEHOLD).beliefInit(HOUSE)
+        GoalManagerImpl gm = worlds.open(GoalManagerImpl.builder().dbFile(HOUSEHOLD).beliefInit(HOUSE)
                 .planner(PlannerSettings.none()));
         long id = gm.submitGoal("at(self,kitchen)");
-        long and = gm.submitGoal("and(at(self,kitchen),open(d1))");
+        long and = gm.submitGoal("and(at(self,kitchen),worlds.open(d1))");
         assertThat(run(gm, id)).isEqualTo(GoalStatus.FAILED);
         assertThat(run(gm, and)).isEqualTo(GoalStatus.FAILED);
         assertThat(gm.getActionStatus(id)).isEqualTo(ActionStatus.FAIL_PRECONDITIONS);
@@ -194,7 +150,7 @@ class PlanningGoalsTest {
 
     @Test
     void aScriptsGoalStepPlansInsideTheRunningGoal() {
-        GoalManagerImpl gm = household();
+        GoalManagerImpl gm = worlds.household();
         long id = gm.submitGoal("fetchMug(self)");
         assertThat(run(gm, id)).isEqualTo(GoalStatus.SUCCEEDED);
         assertThat(gm.getGoal(id).getPlan()).containsExactly("openDoor(self,d1)", "walk(self,kitchen)",
@@ -213,7 +169,7 @@ class PlanningGoalsTest {
         @Condition(condition = {"at(?actor,?from)"}, type = ConditionType.PRE)
         @Condition(condition = {"connects(?door,?from,?to)"}, type = ConditionType.PRE)
         @Condition(condition = {"closed(?door)"}, type = ConditionType.PRE)
-        @Effect(effects = {"open(?door)", "not(closed(?door))"}, type = EffectType.SUCCESS)
+        @Effect(effects = {"worlds.open(?door)", "not(closed(?door))"}, type = EffectType.SUCCESS)
         public void push(Symbol door, Symbol from, Symbol to) {
             if (pushes.incrementAndGet() == 1) {
                 throw new IllegalStateException("the door sticks");
@@ -224,7 +180,7 @@ class PlanningGoalsTest {
     @Test
     void aFailingStepMakesItPlanAgainAndBadActionsAreNeverPlanned() {
         StickyDoor door = new StickyDoor();
-        GoalManagerImpl gm = open(GoalManagerImpl.builder().dbFile(HOUSEHOLD).beliefInit(HOUSE)
+        GoalManagerImpl gm = worlds.open(GoalManagerImpl.builder().dbFile(HOUSEHOLD).beliefInit(HOUSE)
                 .component(door).badAction("openDoor"));
         long id = gm.submitGoal("at(self,kitchen)");
         assertThat(run(gm, id)).isEqualTo(GoalStatus.SUCCEEDED);
@@ -245,7 +201,7 @@ class PlanningGoalsTest {
 
     @Test
     void givesUpAfterTheLastReplanWithTheStepsFailure() {
-        GoalManagerImpl gm = open(GoalManagerImpl.builder().dbFile(HOUSEHOLD).beliefInit(HOUSE)
+        GoalManagerImpl gm = worlds.open(GoalManagerImpl.builder().dbFile(HOUSEHOLD).beliefInit(HOUSE)
                 .component(new AlwaysStuck()).badAction("openDoor").planner(PlannerSettings.defaults().withMaxReplans(2)));
         long id = gm.submitGoal("at(self,kitchen)");
         assertThat(run(gm, id)).isEqualTo(GoalStatus.FAILED);
@@ -258,7 +214,7 @@ class PlanningGoalsTest {
     public static final class AlwaysStuck {
         @Action
         @Condition(condition = {"closed(?door)"}, type = ConditionType.PRE)
-        @Effect(effects = {"open(?door)", "not(closed(?door))"}, type = EffectType.SUCCESS)
+        @Effect(effects = {"worlds.open(?door)", "not(closed(?door))"}, type = EffectType.SUCCESS)
         public void push(Symbol door) {
             throw new IllegalStateException("stuck for good");
         }
@@ -266,13 +222,13 @@ class PlanningGoalsTest {
 
     @Test
     void anUnexpectedChangeOfTheStateMakesItPlanAgain() {
-        GoalManagerImpl gm = household();
+        GoalManagerImpl gm = worlds.household();
         AtomicBoolean blown = new AtomicBoolean();
         // the wind shuts d1 once, right after the robot opened it (its last effect)
         gm.getStateMachine().addListener(change -> {
             if (change.getKind() == StateChange.Kind.RETRACT && change.getFact().toString().equals("closed(d1)")
                     && change.getCause().getGoalId() > 0 && blown.compareAndSet(false, true)) {
-                gm.getStateMachine().retractFact("open(d1)");
+                gm.getStateMachine().retractFact("worlds.open(d1)");
                 gm.getStateMachine().assertFact("closed(d1)");
             }
         });
@@ -290,7 +246,7 @@ class PlanningGoalsTest {
     @Test
     void badStatesAreNeverPlannedThrough() {
         // the book is in the bedroom and the robot may not enter it
-        GoalManagerImpl gm = open(GoalManagerImpl.builder().dbFile(HOUSEHOLD).beliefInit(HOUSE)
+        GoalManagerImpl gm = worlds.open(GoalManagerImpl.builder().dbFile(HOUSEHOLD).beliefInit(HOUSE)
                 .badState("at(self,bedroom)"));
         long book = gm.submitGoal("holding(self,book)");
         long mug = gm.submitGoal("holding(self,mug)");
@@ -303,9 +259,9 @@ class PlanningGoalsTest {
 
     @Test
     void aConjunctionWithABadStateIsForbidden() {
-        GoalManagerImpl gm = open(GoalManagerImpl.builder().dbFile(HOUSEHOLD).beliefInit(HOUSE)
+        GoalManagerImpl gm = worlds.open(GoalManagerImpl.builder().dbFile(HOUSEHOLD).beliefInit(HOUSE)
                 .badState("at(?who,bedroom)"));
-        long id = gm.submitGoal("and(open(d1),at(self,bedroom))");
+        long id = gm.submitGoal("and(worlds.open(d1),at(self,bedroom))");
         assertThat(run(gm, id)).isEqualTo(GoalStatus.FAILED);
         assertThat(gm.getActionStatus(id)).isEqualTo(ActionStatus.FAIL_FORBIDDEN);
         assertThat(gm.getGoal(id).getFailCondition()).hasToString("forbidden(at(?who,bedroom))");
@@ -313,7 +269,7 @@ class PlanningGoalsTest {
 
     @Test
     void aSimulatedGoalPlansOnACopyOfTheState() {
-        GoalManagerImpl gm = household();
+        GoalManagerImpl gm = worlds.household();
         long id = gm.submitGoal("holding(self,mug)", ExecutionType.SIMULATE);
         assertThat(run(gm, id)).isEqualTo(GoalStatus.SUCCEEDED);
         Goal g = gm.getGoal(id);
@@ -325,115 +281,6 @@ class PlanningGoalsTest {
         assertThat(gm.getStateMachine().holds("closed(d1)")).isTrue();
         assertThat(gm.getStateMachine().holds("in(mug,kitchen)")).isTrue();
         assertThat(gm.getStateMachine().holds("holding(self,mug)")).isFalse();
-    }
-
-    @Test
-    void aPlanThatUndoesAnotherGoalsPlanIsOrderedAfterItAndKeepsItsGoal() throws Exception {
-        GoalManagerImpl gm = blocks(GoalManagerImpl.builder());
-        gm.getStateMachine().assertFact("ontable(d)");
-        gm.getStateMachine().assertFact("clear(d)");
-        AtomicLong first = new AtomicLong(-1);
-        AtomicLong second = new AtomicLong(-1);
-        CountDownLatch firstStepping = new CountDownLatch(1);
-        // hold the first goal inside its first step until the second goal has its plan
-        StateListener gate = gate(gm, first, second, firstStepping);
-        gm.getStateMachine().addListener(gate);
-        // the gate must know the id before the goal can change the state (it may run at once)
-        first.set(nextGoalId(gm));
-        assertThat(gm.submitGoal("and(on(a,b),on(b,c))")).isEqualTo(first.get());
-        assertThat(firstStepping.await(10, TimeUnit.SECONDS)).isTrue();
-        // from the state now, d on a would first take c off a: the same arm, and a's top blocked
-        second.set(gm.submitGoal("on(d,a)"));
-        assertThat(run(gm, first.get())).isEqualTo(GoalStatus.SUCCEEDED);
-        assertThat(run(gm, second.get())).isEqualTo(GoalStatus.SUCCEEDED);
-        GoalPlan p2 = gm.getGoal(second.get()).getPlans().get(0);
-        assertThat(p2.after()).containsExactly(first.get());
-        assertThat(p2.reason()).contains("ordered after goal(s) [" + first.get() + "]");
-        // planned from the state the first goal leaves (c is off a by then) and ends with d on a
-        assertThat(p2.steps()).doesNotContain("unstack(self,c,a)").last().isEqualTo("stack(self,d,a)");
-        for (String f : List.of("on(a,b)", "on(b,c)", "on(d,a)")) {
-            assertThat(gm.getStateMachine().holds(f)).as(f).isTrue();
-        }
-        // and its first step started after the first goal's plan had ended
-        ContextRecord plan1 = planNodes(gm.getGoal(first.get())).get(0);
-        ContextRecord plan2 = planNodes(gm.getGoal(second.get())).get(0);
-        assertThat(plan2.getChildren().get(0).getStarted()).isGreaterThanOrEqualTo(plan1.getEnded());
-    }
-
-    /** The id the next submitted goal gets (ids increase by one from the last). */
-    private static long nextGoalId(GoalManagerImpl gm) {
-        return gm.getGoals().stream().mapToLong(io.goalmanager.goal.GoalInfo::id).max().orElse(0) + 1;
-    }
-
-    /** Holds goal {@code first}'s first state change until goal {@code second} has a plan. */
-    private static StateListener gate(GoalManagerImpl gm, AtomicLong first, AtomicLong second, CountDownLatch holding) {
-        AtomicBoolean held = new AtomicBoolean();
-        return change -> {
-            if (change.getCause().getGoalId() != first.get() || !held.compareAndSet(false, true)) {
-                return;
-            }
-            holding.countDown();
-            long deadline = System.currentTimeMillis() + 10_000;
-            while (System.currentTimeMillis() < deadline) {
-                Goal g2 = second.get() < 0 ? null : gm.getGoal(second.get());
-                if (g2 != null && !g2.getPlans().isEmpty()) {
-                    return;
-                }
-                try {
-                    Thread.sleep(5);
-                } catch (InterruptedException e) {
-                    return;
-                }
-            }
-        };
-    }
-
-    @Test
-    void plansThatNeedTheSameLockAreOrdered() throws Exception {
-        GoalManagerImpl gm = open(GoalManagerImpl.builder().planner(PlannerSettings.defaults()));
-        assertThat(gm.loadScriptText(String.join("\n",
-                "() = paint(Symbol ?x) { locks : brush; effects : { success : painted(?x); } }",
-                "() = varnish(Symbol ?x) {",
-                "  locks : brush;",
-                "  conditions : { pre : painted(?x); }",
-                "  effects : { success : varnished(?x); }",
-                "}"), "paint.asl").ok()).isTrue();
-        AtomicLong first = new AtomicLong(-1);
-        AtomicLong second = new AtomicLong(-1);
-        CountDownLatch holding = new CountDownLatch(1);
-        gm.getStateMachine().addListener(gate(gm, first, second, holding));
-        // the gate must know the id before the goal can change the state (it may run at once)
-        first.set(nextGoalId(gm));
-        assertThat(gm.submitGoal("varnished(chair)")).isEqualTo(first.get());
-        assertThat(holding.await(10, TimeUnit.SECONDS)).isTrue();
-        second.set(gm.submitGoal("varnished(table)"));
-        assertThat(run(gm, first.get())).isEqualTo(GoalStatus.SUCCEEDED);
-        assertThat(run(gm, second.get())).isEqualTo(GoalStatus.SUCCEEDED);
-        GoalPlan p2 = gm.getGoal(second.get()).getPlans().get(0);
-        assertThat(p2.steps()).containsExactly("paint(self,table)", "varnish(self,table)");
-        assertThat(p2.after()).containsExactly(first.get());
-        assertThat(p2.reason()).endsWith("needs lock brush too");
-        ContextRecord plan1 = planNodes(gm.getGoal(first.get())).get(0);
-        ContextRecord plan2 = planNodes(gm.getGoal(second.get())).get(0);
-        assertThat(plan2.getChildren().get(0).getStarted()).isGreaterThanOrEqualTo(plan1.getEnded());
-    }
-
-    @Test
-    void independentPlansRunSideBySide() {
-        // two arms, two disjoint towers: no conflict, no waiting
-        GoalManagerImpl gm = open(GoalManagerImpl.builder().dbFile(BLOCKS));
-        for (String f : List.of("ontable(a)", "ontable(b)", "clear(a)", "clear(b)", "handempty(left)",
-                "ontable(x)", "ontable(y)", "clear(x)", "clear(y)", "handempty(right)")) {
-            gm.getStateMachine().assertFact(f);
-        }
-        long l = gm.submitGoal("goal(left,and(on(a,b)))");
-        long r = gm.submitGoal("goal(right,and(on(x,y)))");
-        assertThat(run(gm, l)).isEqualTo(GoalStatus.SUCCEEDED);
-        assertThat(run(gm, r)).isEqualTo(GoalStatus.SUCCEEDED);
-        assertThat(gm.getGoal(l).getPlan()).containsExactly("pickup(left,a)", "stack(left,a,b)");
-        assertThat(gm.getGoal(r).getPlan()).containsExactly("pickup(right,x)", "stack(right,x,y)");
-        assertThat(gm.getGoal(l).getPlans().get(0).after()).isEmpty();
-        assertThat(gm.getGoal(r).getPlans().get(0).after()).isEmpty();
     }
 
     @Test
@@ -451,7 +298,7 @@ class PlanningGoalsTest {
         logger.addAppender(appender);
         logger.setLevel(Level.DEBUG);
         try {
-            GoalManagerImpl gm = open(GoalManagerImpl.builder().dbFile(HOUSEHOLD).beliefInit(HOUSE)
+            GoalManagerImpl gm = worlds.open(GoalManagerImpl.builder().dbFile(HOUSEHOLD).beliefInit(HOUSE)
                     .planner(PlannerSettings.defaults().withOutDir(out)));
             long id = gm.submitGoal("at(self,kitchen)");
             assertThat(run(gm, id)).isEqualTo(GoalStatus.SUCCEEDED);
@@ -475,7 +322,7 @@ class PlanningGoalsTest {
     @Test
     void aGoalCancelledWhilePlanningEndsCancelled() throws Exception {
         // no plan puts b1 on b2 and b2 on b1, but each alone is reachable: the search runs to its bound
-        GoalManagerImpl gm = open(GoalManagerImpl.builder().dbFile(BLOCKS)
+        GoalManagerImpl gm = worlds.open(GoalManagerImpl.builder().dbFile(BLOCKS)
                 .planner(PlannerSettings.defaults().withTimeoutMillis(3_000)));
         for (var f : Pddl4jPlannerTest.towers(10)) {
             gm.getStateMachine().getBelief().assertFact(f);
@@ -493,7 +340,7 @@ class PlanningGoalsTest {
 
     @Test
     void aSearchThatRunsOutOfTimeFailsWithTimeoutPlan() {
-        GoalManagerImpl gm = open(GoalManagerImpl.builder().dbFile(BLOCKS)
+        GoalManagerImpl gm = worlds.open(GoalManagerImpl.builder().dbFile(BLOCKS)
                 .planner(PlannerSettings.defaults().withTimeoutMillis(300)));
         for (var f : Pddl4jPlannerTest.towers(10)) {
             gm.getStateMachine().getBelief().assertFact(f);
@@ -518,15 +365,15 @@ class PlanningGoalsTest {
     @Test
     void theCommandLineSetsThePlanner() {
         GoalManagerImpl gm = GoalManagerImpl.fromArgs("-planner", "none", "-dbfile", HOUSEHOLD.toString());
-        opened.add(gm);
+        worlds.adopt(gm);
         assertThat(gm.getPlannerSettings().kind()).isEqualTo(PlannerSettings.Kind.NONE);
         GoalManagerImpl gm2 = GoalManagerImpl.fromArgs("-plantimeout", "500", "-maxreplans", "1", "-planout", "/tmp/x",
                 "-dbfile", HOUSEHOLD.toString());
-        opened.add(gm2);
+        worlds.adopt(gm2);
         assertThat(gm2.getPlannerSettings()).isEqualTo(new PlannerSettings(PlannerSettings.Kind.PDDL4J, 500, 1,
                 Path.of("/tmp/x"), PlannerSettings.DEFAULT_CONFLICT_WAIT_MILLIS));
         GoalManagerImpl gm3 = GoalManagerImpl.fromArgs("-dbfile", HOUSEHOLD.toString());
-        opened.add(gm3);
+        worlds.adopt(gm3);
         assertThat(gm3.getPlannerSettings()).isEqualTo(PlannerSettings.defaults());
     }
 }
