@@ -75,14 +75,14 @@ class PlanningGoalsTest {
         assertThat(children(nodes.get(0))).containsExactly("openDoor(self,d1) SUCCESS", "walk(self,kitchen) SUCCESS");
         assertThat(gm.getStateMachine().holds("at(self,kitchen)")).isTrue();
         assertThat(gm.getStateMachine().holds("at(self,hall)")).isFalse();
-        assertThat(gm.getStateMachine().holds("worlds.open(d1)")).isTrue();
+        assertThat(gm.getStateMachine().holds("open(d1)")).isTrue();
     }
 
     @Test
     void aGoalOneActionReachesDoesNotPlan() {
         GoalManagerImpl gm = worlds.household();
         gm.getStateMachine().retractFact("closed(d1)");
-        gm.getStateMachine().assertFact("worlds.open(d1)");
+        gm.getStateMachine().assertFact("open(d1)");
         long id = gm.submitGoal("at(self,kitchen)");
         assertThat(run(gm, id)).isEqualTo(GoalStatus.SUCCEEDED);
         assertThat(gm.getGoal(id).getPlans()).isEmpty();
@@ -138,7 +138,7 @@ class PlanningGoalsTest {
         GoalManagerImpl gm = worlds.open(GoalManagerImpl.builder().dbFile(HOUSEHOLD).beliefInit(HOUSE)
                 .planner(PlannerSettings.none()));
         long id = gm.submitGoal("at(self,kitchen)");
-        long and = gm.submitGoal("and(at(self,kitchen),worlds.open(d1))");
+        long and = gm.submitGoal("and(at(self,kitchen),open(d1))");
         assertThat(run(gm, id)).isEqualTo(GoalStatus.FAILED);
         assertThat(run(gm, and)).isEqualTo(GoalStatus.FAILED);
         assertThat(gm.getActionStatus(id)).isEqualTo(ActionStatus.FAIL_PRECONDITIONS);
@@ -169,7 +169,7 @@ class PlanningGoalsTest {
         @Condition(condition = {"at(?actor,?from)"}, type = ConditionType.PRE)
         @Condition(condition = {"connects(?door,?from,?to)"}, type = ConditionType.PRE)
         @Condition(condition = {"closed(?door)"}, type = ConditionType.PRE)
-        @Effect(effects = {"worlds.open(?door)", "not(closed(?door))"}, type = EffectType.SUCCESS)
+        @Effect(effects = {"open(?door)", "not(closed(?door))"}, type = EffectType.SUCCESS)
         public void push(Symbol door, Symbol from, Symbol to) {
             if (pushes.incrementAndGet() == 1) {
                 throw new IllegalStateException("the door sticks");
@@ -214,7 +214,7 @@ class PlanningGoalsTest {
     public static final class AlwaysStuck {
         @Action
         @Condition(condition = {"closed(?door)"}, type = ConditionType.PRE)
-        @Effect(effects = {"worlds.open(?door)", "not(closed(?door))"}, type = EffectType.SUCCESS)
+        @Effect(effects = {"open(?door)", "not(closed(?door))"}, type = EffectType.SUCCESS)
         public void push(Symbol door) {
             throw new IllegalStateException("stuck for good");
         }
@@ -228,7 +228,7 @@ class PlanningGoalsTest {
         gm.getStateMachine().addListener(change -> {
             if (change.getKind() == StateChange.Kind.RETRACT && change.getFact().toString().equals("closed(d1)")
                     && change.getCause().getGoalId() > 0 && blown.compareAndSet(false, true)) {
-                gm.getStateMachine().retractFact("worlds.open(d1)");
+                gm.getStateMachine().retractFact("open(d1)");
                 gm.getStateMachine().assertFact("closed(d1)");
             }
         });
@@ -261,7 +261,7 @@ class PlanningGoalsTest {
     void aConjunctionWithABadStateIsForbidden() {
         GoalManagerImpl gm = worlds.open(GoalManagerImpl.builder().dbFile(HOUSEHOLD).beliefInit(HOUSE)
                 .badState("at(?who,bedroom)"));
-        long id = gm.submitGoal("and(worlds.open(d1),at(self,bedroom))");
+        long id = gm.submitGoal("and(open(d1),at(self,bedroom))");
         assertThat(run(gm, id)).isEqualTo(GoalStatus.FAILED);
         assertThat(gm.getActionStatus(id)).isEqualTo(ActionStatus.FAIL_FORBIDDEN);
         assertThat(gm.getGoal(id).getFailCondition()).hasToString("forbidden(at(?who,bedroom))");
