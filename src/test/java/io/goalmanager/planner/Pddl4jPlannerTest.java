@@ -1,12 +1,12 @@
 package io.goalmanager.planner;
 
 import io.goalmanager.GoalManagerImpl;
+import io.goalmanager.action.ActionConstraints;
 import io.goalmanager.asl.LoadResult;
 import io.goalmanager.db.ActionEntry;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
-import io.goalmanager.goal.ActionConstraints;
 import io.goalmanager.state.StateMachine;
 import org.junit.jupiter.api.AfterEach;
 import org.junit.jupiter.api.Test;
@@ -45,7 +45,7 @@ class Pddl4jPlannerTest {
     }
 
     private List<ActionEntry> blocks() throws Exception {
-        return actions(java.nio.file.Files.readString(PlanningGoalsTest.BLOCKS));
+        return actions(java.nio.file.Files.readString(io.goalmanager.testsupport.PlannerWorlds.BLOCKS));
     }
 
     private static Set<Term> facts(String... fs) {

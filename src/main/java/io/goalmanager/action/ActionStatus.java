@@ -1,4 +1,4 @@
-package io.goalmanager.goal;
+package io.goalmanager.action;
 
 /** The state of the execution of an action ({@code docs/semantics.md#statuses}). */
 public enum ActionStatus {
