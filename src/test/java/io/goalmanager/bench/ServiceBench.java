@@ -26,29 +26,33 @@ import java.util.concurrent.atomic.AtomicLong;
  * Benchmark {@code service}: the HTTP API in-process on loopback; concurrent clients each submit a
  * one-step goal ({@code POST /goals}) and long-poll it ({@code GET /goals/{id}?wait=}) until it
  * SUCCEEDED, again and again. Prints goals per second and the submit-to-SUCCEEDED latency, against
- * the targets (5,000 goals/s, 5 ms median); then the same with {@code POST /goals?wait=} (one round
- * trip per goal) as {@code service.submit_wait.*}.
+ * the targets (20,000 goals/s, 2 ms median); then the same with {@code POST /goals?wait=} (one round
+ * trip per goal, target 30,000 goals/s) as {@code service.submit_wait.*}.
  *
  * <pre>
- * bin/bench service [--clients 16] [--rounds 3] [--seconds 4] [--warmup 5] [--client socket|jdk] [--server both|jetty|jdk]
+ * bin/bench service [--clients 16] [--rounds 3] [--seconds 4] [--warmup 5] [--client nio|socket|jdk]
+ *                   [--server all|jetty] [--no-reference]
  * </pre>
  *
- * <p>The service (on Jetty) is measured beside {@link JdkGoalApi}, the same two requests on the JDK's
- * HTTP server as the service ran before, each with a Goal Manager of its own ({@code service.jdk.*},
- * and {@code service.ratio_vs_jdk}): in rounds that alternate the two, each figure the median of the
- * rounds. Reference figures follow (skip them
- * with {@code --no-reference}): the same goals submitted in-process without HTTP, and both servers
- * with an empty handler under the same clients, the ceiling of any service on them on this machine
- * at this moment.
+ * <p>The baseline is {@link BareJetty}: Jetty configured like the service with a handler that answers
+ * a fixed ended goal at once, driven by the same clients through the same two flows
+ * ({@code service.bare_jetty.*}, and {@code service.ratio_vs_bare_jetty}). The service is also measured
+ * beside {@link JdkGoalApi}, the same two requests on the JDK's HTTP server as the service ran before
+ * ({@code service.jdk.*}, {@code service.ratio_vs_jdk}). Each server has a Goal Manager of its own;
+ * rounds alternate the servers (and which goes first), each figure is the median of the rounds.
+ * Reference figures follow (skip them with {@code --no-reference}): the same goals submitted
+ * in-process without HTTP, and the JDK server with an empty handler.
  *
- * <p>{@code --client socket} (the default) is a minimal keep-alive HTTP/1.1 client, {@code jdk} the
- * JDK's {@code java.net.http.HttpClient}. Clients run in the same process as the server and share its
- * cores, so a heavier client lowers the figures. The access log is off (one line per request would
- * measure the console).
+ * <p>{@code --client nio} (the default, {@link NioLoad}) drives every client's keep-alive connection
+ * from one thread, as wrk does; {@code socket} is a thread per client on a minimal blocking client,
+ * {@code jdk} a thread per client on the JDK's {@code java.net.http.HttpClient}. Clients run in the
+ * same process as the server and share its two cores, so a heavier client lowers the figures. The
+ * access log is off (one line per request would measure the console).
  */
 public final class ServiceBench {
-    static final double TARGET_GOALS_PER_SECOND = 5_000;
-    static final double TARGET_MEDIAN_MS = 5;
+    static final double TARGET_GOALS_PER_SECOND = 20_000;
+    static final double TARGET_ONE_REQUEST_GOALS_PER_SECOND = 30_000;
+    static final double TARGET_MEDIAN_MS = 2;
     private static final String SCRIPT = "() = step() {\n    !x = op:+(1, 2);\n}\n";
     private static final byte[] SUBMIT = "{\"goal\": \"step()\"}".getBytes(StandardCharsets.UTF_8);
 
@@ -80,8 +84,8 @@ public final class ServiceBench {
         double seconds = 4;
         int rounds = 3;
         double warmup = 5;
-        String kind = "socket";
-        String servers = "both";
+        String kind = "nio";
+        String servers = "all";
         boolean reference = true;
         for (int i = 0; i < args.length; i++) {
             switch (args[i]) {
@@ -94,35 +98,30 @@ public final class ServiceBench {
                 case "--server" -> servers = args[++i];
                 default -> {
                     System.err.println("usage: bin/bench service [--clients N] [--rounds R] [--seconds S] [--warmup S]"
-                            + " [--client socket|jdk] [--server both|jetty|jdk] [--no-reference]");
+                            + " [--client nio|socket|jdk] [--server all|jetty] [--no-reference]");
                     System.exit(2);
                 }
             }
         }
-        if (!kind.equals("socket") && !kind.equals("jdk")) {
-            System.err.println("bin/bench service: --client is socket or jdk");
+        if (!List.of("nio", "socket", "jdk").contains(kind)) {
+            System.err.println("bin/bench service: --client is nio, socket or jdk");
             System.exit(2);
         }
-        if (!List.of("both", "jetty", "jdk").contains(servers)) {
-            System.err.println("bin/bench service: --server is both, jetty or jdk");
+        if (!List.of("all", "jetty").contains(servers)) {
+            System.err.println("bin/bench service: --server is all (with the JDK server) or jetty");
             System.exit(2);
         }
-        boolean withJetty = !servers.equals("jdk");
         boolean withJdk = !servers.equals("jetty");
         try (GoalManagerImpl jettyGm = goalManager(); GoalManagerImpl jdkGm = goalManager();
-             AgentService service = withJetty ? AgentService.start(jettyGm,
-                     ServiceConfig.builder().port(0).accessLog(false).build()) : null;
+             AgentService service = AgentService.start(jettyGm, ServiceConfig.builder().port(0).accessLog(false).build());
+             BareJetty bare = new BareJetty();
              JdkGoalApi jdk = withJdk ? new JdkGoalApi(jdkGm) : null) {
-            System.out.printf(Locale.ROOT, "service: %d clients (%s), %.0f s warm-up, %d rounds of %.0f s per figure, %d cores;"
-                            + " Jetty %s, JDK server (bench/JdkGoalApi) %s%n", clients, kind, warmup, rounds, seconds,
-                    Runtime.getRuntime().availableProcessors(), service == null ? "-" : service.getUrl(),
+            System.out.printf(Locale.ROOT, "service: %d clients (%s), %.0f s warm-up, %d rounds of %.0f s per figure, %d cores, %s;"
+                            + " Jetty %s, bare Jetty http://127.0.0.1:%d, JDK server (bench/JdkGoalApi) %s%n", clients, kind, warmup,
+                    rounds, seconds, Runtime.getRuntime().availableProcessors(), jvmFlags(), service.getUrl(), bare.port(),
                     jdk == null ? "-" : "http://127.0.0.1:" + jdk.port());
-            List<String> names = new ArrayList<>();
-            List<Integer> ports = new ArrayList<>();
-            if (service != null) {
-                names.add("service");
-                ports.add(service.getPort());
-            }
+            List<String> names = new ArrayList<>(List.of("service", "service.bare_jetty"));
+            List<Integer> ports = new ArrayList<>(List.of(service.getPort(), bare.port()));
             if (jdk != null) {
                 names.add("service.jdk");
                 ports.add(jdk.port());
@@ -132,7 +131,7 @@ public final class ServiceBench {
                 run(ports.get(v), kind, clients, warmup / 2, true);
             }
             // rounds alternate the servers (and which goes first), so that the machine's load, which
-            // changes by the second here, falls on both alike
+            // changes by the second here, falls on all alike
             List<List<Result>> flow = new ArrayList<>();
             List<List<Result>> one = new ArrayList<>();
             for (int v = 0; v < names.size(); v++) {
@@ -150,24 +149,53 @@ public final class ServiceBench {
             }
             double[] flowRate = new double[names.size()];
             double[] oneRate = new double[names.size()];
+            double[] flowMedian = new double[names.size()];
+            double[] oneMedian = new double[names.size()];
             for (int v = 0; v < names.size(); v++) {
-                flowRate[v] = report(names.get(v), flow.get(v), v == 0 && service != null);
-                oneRate[v] = report(names.get(v) + ".submit_wait", one.get(v), false);
+                double[] f = report(names.get(v), flow.get(v));
+                double[] o = report(names.get(v) + ".submit_wait", one.get(v));
+                flowRate[v] = f[0];
+                flowMedian[v] = f[1];
+                oneRate[v] = o[0];
+                oneMedian[v] = o[1];
             }
-            if (names.size() == 2) {
+            targets("service", flowRate[0], flowMedian[0], TARGET_GOALS_PER_SECOND);
+            targets("service.submit_wait", oneRate[0], oneMedian[0], TARGET_ONE_REQUEST_GOALS_PER_SECOND);
+            System.out.printf(Locale.ROOT, "service.ratio_vs_bare_jetty: %.2f (goals/s of the service over the empty handler's, POST"
+                    + " then long poll, same clients; 1 would be the server's whole capacity)%n", flowRate[0] / flowRate[1]);
+            System.out.printf(Locale.ROOT, "service.submit_wait.ratio_vs_bare_jetty: %.2f (the same for POST /goals?wait=)%n",
+                    oneRate[0] / oneRate[1]);
+            if (jdk != null) {
                 System.out.printf(Locale.ROOT, "service.ratio_vs_jdk: %.2f (goals/s on Jetty over the JDK server's, POST then"
-                        + " long poll; above 1: Jetty is faster)%n", flowRate[0] / flowRate[1]);
+                        + " long poll; above 1: Jetty is faster)%n", flowRate[0] / flowRate[2]);
                 System.out.printf(Locale.ROOT, "service.submit_wait.ratio_vs_jdk: %.2f (the same for POST /goals?wait=)%n",
-                        oneRate[0] / oneRate[1]);
+                        oneRate[0] / oneRate[2]);
             }
             if (reference) {
-                References.goalsInProcess(withJetty ? jettyGm : jdkGm, clients, 5);
+                References.goalsInProcess(jettyGm, clients, 5);
             }
         }
         if (reference) {
-            References.bareJetty(clients, 5);
             References.bareHttp(clients, 5);
         }
+    }
+
+    /** The collector and heap flags of this JVM, for the first line. */
+    private static String jvmFlags() {
+        List<String> flags = new ArrayList<>();
+        for (String a : java.lang.management.ManagementFactory.getRuntimeMXBean().getInputArguments()) {
+            if (a.startsWith("-XX:+Use") || a.startsWith("-Xm")) {
+                flags.add(a);
+            }
+        }
+        return "JDK " + Runtime.version().feature() + (flags.isEmpty() ? ", default JVM flags" : ", " + String.join(" ", flags));
+    }
+
+    private static void targets(String name, double gps, double median, double target) {
+        System.out.printf(Locale.ROOT, "%s.ratio_vs_target_throughput: %.2f (target >= %.0f goals/s; 1 or more meets it)%n",
+                name, gps / target, target);
+        System.out.printf(Locale.ROOT, "%s.ratio_vs_target_latency: %.2f (target median <= %.0f ms; 1 or more meets it)%n",
+                name, median == 0 ? 0 : TARGET_MEDIAN_MS / median, TARGET_MEDIAN_MS);
     }
 
     private static GoalManagerImpl goalManager() {
@@ -254,6 +282,9 @@ public final class ServiceBench {
     }
 
     private static Result run(int port, String kind, int clients, double seconds, boolean oneRequest) throws Exception {
+        if (kind.equals("nio")) {
+            return NioLoad.run(port, clients, seconds, oneRequest ? NioLoad.Flow.ONE_REQUEST : NioLoad.Flow.TWO_REQUESTS);
+        }
         AtomicBoolean stop = new AtomicBoolean();
         AtomicLong errors = new AtomicLong();
         List<long[]> latencies = new ArrayList<>();
@@ -326,9 +357,9 @@ public final class ServiceBench {
 
     /**
      * Prints a figure measured in several rounds: goals/s, the latency median and p99 are the medians of
-     * the rounds' figures. Returns the goals/s.
+     * the rounds' figures. Returns the goals/s and the latency median (ms).
      */
-    private static double report(String name, List<Result> rounds, boolean ratios) {
+    private static double[] report(String name, List<Result> rounds) {
         int n = rounds.size();
         double[] gpsR = new double[n];
         double[] medR = new double[n];
@@ -352,15 +383,9 @@ public final class ServiceBench {
         System.out.printf(Locale.ROOT, "%s.goals: %d goals in %.1f s (%d rounds: %s goals/s), %d errors%n", name, goals, time, n,
                 each, errors);
         System.out.printf(Locale.ROOT, "%s.goals_per_second: %.0f goals/s%n", name, gps);
-        System.out.printf(Locale.ROOT, "%s.latency_median: %.2f ms%n", name, median);
+        System.out.printf(Locale.ROOT, "%s.latency_median: %.3f ms%n", name, median);
         System.out.printf(Locale.ROOT, "%s.latency_p99: %.2f ms%n", name, p99);
-        if (ratios) {
-            System.out.printf(Locale.ROOT, "%s.ratio_vs_target_throughput: %.2f (target >= %.0f goals/s; 1 or more meets it)%n",
-                    name, gps / TARGET_GOALS_PER_SECOND, TARGET_GOALS_PER_SECOND);
-            System.out.printf(Locale.ROOT, "%s.ratio_vs_target_latency: %.2f (target median <= %.0f ms; 1 or more meets it)%n",
-                    name, median == 0 ? 0 : TARGET_MEDIAN_MS / median, TARGET_MEDIAN_MS);
-        }
-        return gps;
+        return new double[] {gps, median};
     }
 
     static double percentile(long[] sorted, double p) {

@@ -1,0 +1,286 @@
+package io.goalmanager.bench;
+
+import java.io.IOException;
+import java.net.InetSocketAddress;
+import java.net.StandardSocketOptions;
+import java.nio.ByteBuffer;
+import java.nio.channels.SelectionKey;
+import java.nio.channels.Selector;
+import java.nio.channels.SocketChannel;
+import java.nio.charset.StandardCharsets;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+
+/**
+ * The benchmark's load generator: {@code connections} keep-alive HTTP/1.1 connections driven by one
+ * thread through a selector (as wrk does), each with one request in flight, each acting as one client
+ * of the goal API. One thread for all clients keeps the generator's share of the two cores small: no
+ * thread per client to wake for every answer. Answers are read as they come ({@code Content-Length}
+ * bodies only) and only the two fields a client needs ({@code "id"}, {@code "status"}) are scanned.
+ *
+ * <p>A goal is counted when its client has seen it {@code SUCCEEDED}: with {@link Flow#TWO_REQUESTS}
+ * after {@code POST /goals} and {@code GET /goals/{id}?wait=} (again while the answer says PENDING or
+ * ACTIVE), with {@link Flow#ONE_REQUEST} after {@code POST /goals?wait=}. The latency is from the first
+ * byte of the POST to the last byte of the answer that ends the goal.
+ */
+final class NioLoad {
+    /** How a client reaches a goal's end. */
+    enum Flow { TWO_REQUESTS, ONE_REQUEST }
+
+    private static final byte[] BODY = "{\"goal\": \"step()\"}".getBytes(StandardCharsets.US_ASCII);
+    private static final byte[] HEADER_END = {'\r', '\n', '\r', '\n'};
+    private static final byte[] CONTENT_LENGTH = "content-length:".getBytes(StandardCharsets.US_ASCII);
+    private static final byte[] ID = "\"id\":".getBytes(StandardCharsets.US_ASCII);
+    private static final byte[] STATUS = "\"status\":\"".getBytes(StandardCharsets.US_ASCII);
+    private static final byte[] SUCCEEDED = "SUCCEEDED".getBytes(StandardCharsets.US_ASCII);
+
+    private NioLoad() {
+    }
+
+    /**
+     * Runs {@code connections} clients against {@code 127.0.0.1:port} for {@code seconds}; returns the
+     * goals done, the time and every goal's latency (sorted).
+     */
+    static ServiceBench.Result run(int port, int connections, double seconds, Flow flow) throws IOException {
+        String host = "127.0.0.1:" + port; // the service answers only to its own names
+        byte[] post = request("POST", flow == Flow.ONE_REQUEST ? "/goals?wait=10000" : "/goals", host, BODY);
+        try (Selector selector = Selector.open()) {
+            List<Conn> conns = new ArrayList<>();
+            try {
+                for (int i = 0; i < connections; i++) {
+                    SocketChannel ch = SocketChannel.open();
+                    ch.setOption(StandardSocketOptions.TCP_NODELAY, true);
+                    ch.connect(new InetSocketAddress("127.0.0.1", port));
+                    ch.configureBlocking(false);
+                    Conn c = new Conn(ch, host, post, flow);
+                    c.key = ch.register(selector, SelectionKey.OP_READ, c);
+                    conns.add(c);
+                }
+                long start = System.nanoTime();
+                long end = start + (long) (seconds * 1e9);
+                for (Conn c : conns) {
+                    c.startGoal(System.nanoTime());
+                }
+                long now = start;
+                while (now < end) {
+                    selector.select(Math.max(1, (end - now) / 1_000_000));
+                    now = System.nanoTime();
+                    for (SelectionKey k : selector.selectedKeys()) {
+                        Conn c = (Conn) k.attachment();
+                        if (k.isWritable()) {
+                            c.flush();
+                        }
+                        if (k.isReadable()) {
+                            c.readable(now);
+                        }
+                    }
+                    selector.selectedKeys().clear();
+                }
+                double elapsed = (System.nanoTime() - start) / 1e9;
+                long goals = 0;
+                long errors = 0;
+                int kept = 0;
+                for (Conn c : conns) {
+                    goals += c.done;
+                    errors += c.errors;
+                    kept += Math.min(c.done, c.latencies.length);
+                }
+                long[] all = new long[kept];
+                int k = 0;
+                for (Conn c : conns) {
+                    int n = (int) Math.min(c.done, c.latencies.length);
+                    System.arraycopy(c.latencies, 0, all, k, n);
+                    k += n;
+                }
+                Arrays.sort(all);
+                return new ServiceBench.Result(goals, elapsed, all, errors);
+            } finally {
+                for (Conn c : conns) {
+                    c.ch.close();
+                }
+            }
+        }
+    }
+
+    private static byte[] request(String method, String path, String host, byte[] body) {
+        String head = method + " " + path + " HTTP/1.1\r\nHost: " + host
+                + (body == null ? "" : "\r\nContent-Type: application/json")
+                + "\r\nContent-Length: " + (body == null ? 0 : body.length) + "\r\n\r\n";
+        byte[] h = head.getBytes(StandardCharsets.US_ASCII);
+        if (body == null) {
+            return h;
+        }
+        byte[] all = Arrays.copyOf(h, h.length + body.length);
+        System.arraycopy(body, 0, all, h.length, body.length);
+        return all;
+    }
+
+    /** One client: one connection, one request at a time. */
+    private static final class Conn {
+        final SocketChannel ch;
+        final String host;
+        final byte[] post;
+        final Flow flow;
+        final ByteBuffer in = ByteBuffer.allocate(64 * 1024);
+        final long[] latencies = new long[1 << 20];
+        SelectionKey key;
+        ByteBuffer out;
+        long goalStart;
+        boolean posted;
+        long done;
+        long errors;
+
+        Conn(SocketChannel ch, String host, byte[] post, Flow flow) {
+            this.ch = ch;
+            this.host = host;
+            this.post = post;
+            this.flow = flow;
+        }
+
+        void startGoal(long now) throws IOException {
+            goalStart = now;
+            posted = false;
+            send(post);
+        }
+
+        void send(byte[] request) throws IOException {
+            out = ByteBuffer.wrap(request);
+            flush();
+        }
+
+        void flush() throws IOException {
+            ch.write(out);
+            // a request that did not fit waits for the socket; usually it is written at once
+            key.interestOps(out.hasRemaining() ? SelectionKey.OP_READ | SelectionKey.OP_WRITE : SelectionKey.OP_READ);
+        }
+
+        void readable(long now) throws IOException {
+            if (ch.read(in) < 0) {
+                throw new IOException("the server closed a connection");
+            }
+            // one request in flight: at most one answer in the buffer
+            int limit = in.position();
+            byte[] b = in.array();
+            int headEnd = indexOf(b, 0, limit, HEADER_END);
+            if (headEnd < 0) {
+                return;
+            }
+            int bodyStart = headEnd + 4;
+            int length = contentLength(b, bodyStart);
+            if (limit < bodyStart + length) {
+                return;
+            }
+            int status = (b[9] - '0') * 100 + (b[10] - '0') * 10 + (b[11] - '0');
+            int bodyEnd = bodyStart + length;
+            answer(now, status, b, bodyStart, bodyEnd);
+            // keep what follows (nothing, with one request in flight)
+            in.limit(limit).position(bodyEnd);
+            in.compact();
+        }
+
+        private void answer(long now, int status, byte[] b, int from, int to) throws IOException {
+            if (status != 200 && status != 201) {
+                errors++;
+                startGoal(now);
+                return;
+            }
+            if (flow == Flow.TWO_REQUESTS && !posted) {
+                posted = true;
+                long id = number(b, from, to, ID);
+                send(request("GET", "/goals/" + id + "?wait=10000", host, null));
+                return;
+            }
+            int s = indexOf(b, from, to, STATUS);
+            if (s < 0) {
+                errors++;
+                startGoal(now);
+                return;
+            }
+            s += STATUS.length;
+            if (startsWith(b, s, to, SUCCEEDED)) {
+                if (done < latencies.length) {
+                    latencies[(int) done] = now - goalStart;
+                }
+                done++;
+                startGoal(now);
+            } else if (b[s] == 'P' || b[s] == 'A') {
+                // PENDING or ACTIVE when the wait ran out: ask again
+                send(request("GET", "/goals/" + number(b, from, to, ID) + "?wait=10000", host, null));
+            } else {
+                errors++;
+                startGoal(now);
+            }
+        }
+    }
+
+    private static int contentLength(byte[] b, int headEnd) {
+        int i = 0;
+        while (i < headEnd) {
+            if ((b[i] | 0x20) == 'c' && regionMatchesLower(b, i, CONTENT_LENGTH)) {
+                int j = i + CONTENT_LENGTH.length;
+                while (b[j] == ' ') {
+                    j++;
+                }
+                int n = 0;
+                while (b[j] >= '0' && b[j] <= '9') {
+                    n = n * 10 + (b[j++] - '0');
+                }
+                return n;
+            }
+            i++;
+        }
+        return 0;
+    }
+
+    private static boolean regionMatchesLower(byte[] b, int at, byte[] lower) {
+        for (int k = 0; k < lower.length; k++) {
+            byte c = b[at + k];
+            if (c >= 'A' && c <= 'Z') {
+                c = (byte) (c | 0x20);
+            }
+            if (c != lower[k]) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    private static long number(byte[] b, int from, int to, byte[] field) {
+        int i = indexOf(b, from, to, field);
+        if (i < 0) {
+            return -1;
+        }
+        i += field.length;
+        long n = 0;
+        while (i < to && b[i] >= '0' && b[i] <= '9') {
+            n = n * 10 + (b[i++] - '0');
+        }
+        return n;
+    }
+
+    private static boolean startsWith(byte[] b, int at, int to, byte[] p) {
+        if (at + p.length > to) {
+            return false;
+        }
+        for (int k = 0; k < p.length; k++) {
+            if (b[at + k] != p[k]) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    private static int indexOf(byte[] b, int from, int to, byte[] p) {
+        outer:
+        for (int i = from; i <= to - p.length; i++) {
+            for (int k = 0; k < p.length; k++) {
+                if (b[i + k] != p[k]) {
+                    continue outer;
+                }
+            }
+            return i;
+        }
+        return -1;
+    }
+}
