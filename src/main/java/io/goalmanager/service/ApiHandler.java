@@ -13,17 +13,28 @@ import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.security.MessageDigest;
 import java.util.ArrayList;
+import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import java.util.Set;
 
 /**
  * The one handler of the server. In order: 503 while stopping; 403 for a foreign {@code Host} or
  * {@code Origin} ({@link OriginPolicy}); CORS preflights of allowed origins; the token (401); the
  * route (404, or 405 with {@code Allow}); the body's media type (415); the body, read without holding
  * a thread (413, 408); then the endpoint, whose failures become {@code {"error": "..."}} answers.
+ *
+ * <p>The handler never blocks, so Jetty runs it on the thread that read the request (its selector)
+ * instead of handing every request to a worker: on two cores, a thread hand-off costs more than a
+ * goal's submission. The checks, the answers and the endpoints that take microseconds (submitting a
+ * goal with a small body, reading one goal, parking a long poll) run right there; every other endpoint
+ * (belief queries, scripts, lists, the context tree, the event stream, large bodies) is handed to the
+ * worker threads, where it may take its time.
  */
 final class ApiHandler extends Handler.Abstract {
+    /** Bodies up to this size are handled on the selector; larger ones (up to the body limit) on a worker. */
+    static final int INLINE_BODY_BYTES = 4096;
     private static final Logger LOG = LogManager.getLogger(ApiHandler.class);
     /** Media type of JSON bodies. */
     static final String JSON_TYPE = "application/json";
@@ -42,7 +53,8 @@ final class ApiHandler extends Handler.Abstract {
         void check();
     }
 
-    private record Route(String pattern, String[] segments, Map<String, Endpoint> methods, String bodyType, Gate gate) {
+    private record Route(String pattern, String[] segments, Map<String, Endpoint> methods, String bodyType, Gate gate,
+                         Set<String> inline) {
         String allow() {
             List<String> m = new ArrayList<>(methods.keySet());
             m.add("OPTIONS");
@@ -58,13 +70,16 @@ final class ApiHandler extends Handler.Abstract {
 
     ApiHandler(ServiceContext ctx, OriginPolicy origins, GoalEndpoints goals, BeliefEndpoints beliefs,
                DatabaseEndpoints db, EventHub events) {
+        super(InvocationType.NON_BLOCKING);
         this.ctx = ctx;
         this.origins = origins;
         String t = ctx.config().token();
         this.token = t == null ? null : ("Bearer " + t).getBytes(StandardCharsets.UTF_8);
         route("/", "GET", this::index);
         route("/goals", "GET", goals::list, "POST", goals::submit);
+        inline("/goals", "POST");
         route("/goals/*", "GET", goals::get);
+        inline("/goals/*", "GET");
         route("/goals/*/context", "GET", goals::context);
         route("/goals/*/cancel", "POST", (r, a) -> goals.control(r, a, "cancel"));
         route("/goals/*/suspend", "POST", (r, a) -> goals.control(r, a, "suspend"));
@@ -72,7 +87,7 @@ final class ApiHandler extends Handler.Abstract {
         route("/actions", "GET", db::actions);
         Map<String, Endpoint> scripts = new LinkedHashMap<>();
         scripts.put("POST", db::load);
-        routes.add(new Route("/scripts", split("/scripts"), scripts, ASL_TYPE, db::checkScriptsAllowed));
+        routes.add(new Route("/scripts", split("/scripts"), scripts, ASL_TYPE, db::checkScriptsAllowed, new HashSet<>()));
         route("/beliefs", "GET", beliefs::query, "POST", beliefs::change);
         route("/beliefs/facts", "GET", beliefs::facts);
         route("/events", "GET", (r, a) -> events.subscribe(r));
@@ -81,14 +96,23 @@ final class ApiHandler extends Handler.Abstract {
     private void route(String pattern, String method, Endpoint e) {
         Map<String, Endpoint> m = new LinkedHashMap<>();
         m.put(method, e);
-        routes.add(new Route(pattern, split(pattern), m, JSON_TYPE, null));
+        routes.add(new Route(pattern, split(pattern), m, JSON_TYPE, null, new HashSet<>()));
+    }
+
+    /** Marks an endpoint as quick and never blocking: it runs on the thread that read its request. */
+    private void inline(String pattern, String method) {
+        for (Route r : routes) {
+            if (r.pattern().equals(pattern)) {
+                r.inline().add(method);
+            }
+        }
     }
 
     private void route(String pattern, String method1, Endpoint e1, String method2, Endpoint e2) {
         Map<String, Endpoint> m = new LinkedHashMap<>();
         m.put(method1, e1);
         m.put(method2, e2);
-        routes.add(new Route(pattern, split(pattern), m, JSON_TYPE, null));
+        routes.add(new Route(pattern, split(pattern), m, JSON_TYPE, null, new HashSet<>()));
     }
 
     private static String[] split(String path) {
@@ -144,10 +168,12 @@ final class ApiHandler extends Handler.Abstract {
                 route.gate().check();
             }
             checkMediaType(r, route);
+            boolean inline = route.inline().contains(r.method()) && r.bodyAtMost(INLINE_BODY_BYTES);
+            Runnable work = inline ? () -> run(r, e, args) : () -> dispatch(r, e, args);
             if (r.hasBody()) {
-                r.readBody(() -> run(r, e, args));
+                r.readBody(work);
             } else {
-                run(r, e, args);
+                work.run();
             }
         } catch (ApiError x) {
             r.error(x);
@@ -155,6 +181,13 @@ final class ApiHandler extends Handler.Abstract {
             internalError(r, x);
         }
         return true;
+    }
+
+    /** Runs an endpoint on a worker thread: it may block or take long. */
+    private void dispatch(Request r, Endpoint e, List<String> args) {
+        if (!ctx.dispatch(() -> run(r, e, args))) {
+            r.error(new ApiError(503, "the service is stopping", Map.of("Connection", "close")));
+        }
     }
 
     /** Runs an endpoint (on a Jetty thread; after its body arrived) and answers its failures. */

@@ -20,8 +20,6 @@ import java.util.Set;
 /** {@code /goals}: submit, list, read (with long poll), cancel, suspend, resume, and the context tree. */
 final class GoalEndpoints {
     private static final Set<String> SUBMIT_FIELDS = Set.of("goal", "type");
-    /** A long poll first waits this long on its worker thread before it is parked. */
-    static final long SPIN_MILLIS = 1;
 
     private final ServiceContext ctx;
     private final JsonViews views;
@@ -114,12 +112,9 @@ final class GoalEndpoints {
         answerWhenDone(r, g, wait, 200);
     }
 
+    /** Answers now, or (with a wait and a goal still running) parks the request: it never blocks its thread. */
     private void answerWhenDone(Request r, Goal g, long wait, int status) {
-        if (wait > 0 && !g.getStatus().isTerminated()) {
-            // most goals end within a millisecond: waiting that long here is cheaper than parking
-            gm().joinOnGoal(g.getId(), Math.min(wait, SPIN_MILLIS));
-        }
-        if (wait <= SPIN_MILLIS || g.getStatus().isTerminated()) {
+        if (wait <= 0 || g.getStatus().isTerminated()) {
             r.json(status, detail(g));
             return;
         }

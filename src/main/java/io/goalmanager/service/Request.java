@@ -132,6 +132,19 @@ final class Request {
         return cl != null && !cl.trim().equals("0");
     }
 
+    /** True when the body is declared ({@code Content-Length}) to be at most {@code max} bytes (chunked: false). */
+    boolean bodyAtMost(int max) {
+        HttpFields h = req.getHeaders();
+        if (h.contains(HttpHeader.TRANSFER_ENCODING)) {
+            return false;
+        }
+        try {
+            return h.getLongField(HttpHeader.CONTENT_LENGTH) <= max; // -1 when there is none
+        } catch (NumberFormatException e) {
+            return false; // readBody answers it
+        }
+    }
+
     /** The media type of the body, lower case without parameters ({@code application/json}), or null. */
     String mediaType() {
         String ct = req.getHeaders().get(HttpHeader.CONTENT_TYPE);

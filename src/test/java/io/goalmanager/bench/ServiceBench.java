@@ -73,10 +73,27 @@ public final class ServiceBench {
     }
 
     /** Figures of one flow: goals done, time, latencies (sorted), failures. */
-    record Result(long goals, double seconds, long[] latencyNanos, long errors) {
+    record Result(long goals, double seconds, long[] latencyNanos, long errors, double cpuMicrosPerGoal) {
+        Result(long goals, double seconds, long[] latencyNanos, long errors) {
+            this(goals, seconds, latencyNanos, errors, Double.NaN);
+        }
+
         double perSecond() {
             return goals / seconds;
         }
+
+        Result withCpu(double micros) {
+            return new Result(goals, seconds, latencyNanos, errors, micros);
+        }
+    }
+
+    /** CPU time of this process (server and clients, all threads), ns; -1 when the JVM does not say. */
+    private static long processCpuNanos() {
+        if (java.lang.management.ManagementFactory.getOperatingSystemMXBean()
+                instanceof com.sun.management.OperatingSystemMXBean os) {
+            return os.getProcessCpuTime();
+        }
+        return -1;
     }
 
     public static void main(String[] args) throws Exception {
@@ -281,7 +298,15 @@ public final class ServiceBench {
         };
     }
 
+    /** One timed run, with the process's CPU time per goal (less moved by the neighbours' load than goals/s). */
     private static Result run(int port, String kind, int clients, double seconds, boolean oneRequest) throws Exception {
+        long cpu0 = processCpuNanos();
+        Result r = runClients(port, kind, clients, seconds, oneRequest);
+        long cpu1 = processCpuNanos();
+        return cpu0 < 0 || r.goals() == 0 ? r : r.withCpu((cpu1 - cpu0) / 1e3 / r.goals());
+    }
+
+    private static Result runClients(int port, String kind, int clients, double seconds, boolean oneRequest) throws Exception {
         if (kind.equals("nio")) {
             return NioLoad.run(port, clients, seconds, oneRequest ? NioLoad.Flow.ONE_REQUEST : NioLoad.Flow.TWO_REQUESTS);
         }
@@ -364,6 +389,7 @@ public final class ServiceBench {
         double[] gpsR = new double[n];
         double[] medR = new double[n];
         double[] p99R = new double[n];
+        double[] cpuR = new double[n];
         long goals = 0;
         long errors = 0;
         double time = 0;
@@ -372,6 +398,7 @@ public final class ServiceBench {
             gpsR[i] = r.perSecond();
             medR[i] = percentile(r.latencyNanos(), 0.50) / 1e6;
             p99R[i] = percentile(r.latencyNanos(), 0.99) / 1e6;
+            cpuR[i] = r.cpuMicrosPerGoal();
             goals += r.goals();
             errors += r.errors();
             time += r.seconds();
@@ -385,6 +412,8 @@ public final class ServiceBench {
         System.out.printf(Locale.ROOT, "%s.goals_per_second: %.0f goals/s%n", name, gps);
         System.out.printf(Locale.ROOT, "%s.latency_median: %.3f ms%n", name, median);
         System.out.printf(Locale.ROOT, "%s.latency_p99: %.2f ms%n", name, p99);
+        System.out.printf(Locale.ROOT, "%s.cpu_per_goal: %.1f us (CPU time of the whole process, clients included, per goal)%n",
+                name, Report.median(cpuR));
         return new double[] {gps, median};
     }
 
