@@ -67,10 +67,7 @@ final class GoalEndpoints {
             answerWhenDone(r, gm().getGoal(id), wait, 201);
             return;
         }
-        ObjectNode out = ctx.json().createObjectNode();
-        out.put("id", id);
-        out.put("status", gm().getGoalStatus(id).name());
-        r.json(201, out);
+        r.jsonBytes(201, views.submitted(id, gm().getGoalStatus(id)));
     }
 
     /** {@code GET /goals[?status=ACTIVE,PENDING][&limit=N]}: every goal (or the last N) in submission order. */
@@ -115,12 +112,31 @@ final class GoalEndpoints {
     /** Answers now, or (with a wait and a goal still running) parks the request: it never blocks its thread. */
     private void answerWhenDone(Request r, Goal g, long wait, int status) {
         if (wait <= 0 || g.getStatus().isTerminated()) {
-            r.json(status, detail(g));
+            if (g.getType() == ExecutionType.ACT) {
+                r.jsonBytes(status, views.goalBytes(g.info()));
+            } else {
+                r.json(status, detail(g));
+            }
             return;
         }
         // parked without a thread; answered by the goal's end or the timer
         r.keepOpen();
-        waiters.await(g.getId(), wait, () -> g.getStatus().isTerminated(), () -> r.json(status, detail(g)));
+        boolean act = g.getType() == ExecutionType.ACT;
+        waiters.await(g.getId(), wait, () -> g.getStatus().isTerminated(), new GoalWaiters.Answer() {
+            @Override
+            public void send(GoalInfo ended) {
+                if (ended != null && act) {
+                    r.jsonBytes(status, views.goalBytes(ended)); // the goal object, as detail(g) makes it for an ACT goal
+                } else {
+                    r.json(status, detail(g));
+                }
+            }
+
+            @Override
+            public boolean quick() {
+                return act;
+            }
+        });
     }
 
     /** The goal object, plus the facts of the simulated state once a SIMULATE goal has ended. */

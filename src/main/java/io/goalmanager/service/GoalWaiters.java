@@ -1,6 +1,8 @@
 package io.goalmanager.service;
 
 import io.goalmanager.goal.GoalInfo;
+import org.apache.logging.log4j.LogManager;
+import org.apache.logging.log4j.Logger;
 import org.eclipse.jetty.util.thread.Scheduler;
 
 import java.util.ArrayList;
@@ -14,9 +16,30 @@ import java.util.concurrent.atomic.AtomicBoolean;
 /**
  * Long polls ({@code ?wait=MS}) without a thread each: a waiting request is parked here and answered
  * when its goal ends (told by the goal listener) or its time is up (told by the timer), whichever
- * comes first. The answer is written on the server's threads, never on the goal thread that ended the goal.
+ * comes first.
+ *
+ * <p>A waiter that says it may ({@link Answer#quick()}: an ACT goal, whose answer is the goal object)
+ * is answered on the goal thread that ended the goal, with the snapshot the listener got: formatting
+ * it and the non-blocking write take a few microseconds, less than waking a server thread to do it
+ * (on two cores the hand-off was the larger cost). The write never waits for the client: what the
+ * socket does not take at once is written by the server's selector. Every other answer (the timer's,
+ * a SIMULATE goal's with its facts, the ones made when stopping) is written on the server's threads.
  */
 final class GoalWaiters {
+    private static final Logger LOG = LogManager.getLogger(GoalWaiters.class);
+
+    /** The answer of a parked request. */
+    interface Answer {
+        /**
+         * Answers: {@code ended} is the goal as it ended when told by its end (on the goal thread, and
+         * only when {@link #quick()}), else null (read the goal now).
+         */
+        void send(GoalInfo ended);
+
+        /** True when {@link #send} with the ended goal is quick and never blocks: it may run on the goal thread. */
+        boolean quick();
+    }
+
     private final ServiceContext ctx;
     private final Map<Long, Set<Waiter>> byGoal = new ConcurrentHashMap<>();
 
@@ -28,12 +51,12 @@ final class GoalWaiters {
      * Parks {@code answer} until goal {@code id} is terminal or {@code millis} pass. {@code terminal}
      * is asked after parking, so that a goal ending meanwhile is not missed.
      */
-    void await(long id, long millis, java.util.function.BooleanSupplier terminal, Runnable answer) {
+    void await(long id, long millis, java.util.function.BooleanSupplier terminal, Answer answer) {
         Waiter w = new Waiter(id, answer);
         byGoal.computeIfAbsent(id, k -> ConcurrentHashMap.newKeySet()).add(w);
-        w.timeout = ctx.scheduler().schedule(w::fire, millis, TimeUnit.MILLISECONDS);
+        w.timeout = ctx.scheduler().schedule(() -> w.fire(null), millis, TimeUnit.MILLISECONDS);
         if (terminal.getAsBoolean()) {
-            w.fire();
+            w.fire(null);
         }
     }
 
@@ -45,7 +68,7 @@ final class GoalWaiters {
         Set<Waiter> ws = byGoal.remove(g.id());
         if (ws != null) {
             for (Waiter w : ws) {
-                w.fire();
+                w.fire(g);
             }
         }
     }
@@ -66,22 +89,23 @@ final class GoalWaiters {
             all.addAll(s);
         }
         for (Waiter w : all) {
-            w.fire();
+            w.fire(null);
         }
     }
 
     private final class Waiter {
         private final long id;
-        private final Runnable answer;
+        private final Answer answer;
         private final AtomicBoolean done = new AtomicBoolean();
         private volatile Scheduler.Task timeout;
 
-        Waiter(long id, Runnable answer) {
+        Waiter(long id, Answer answer) {
             this.id = id;
             this.answer = answer;
         }
 
-        void fire() {
+        /** Answers once; {@code ended}: the goal's end as its listener was told (on the goal thread), else null. */
+        void fire(GoalInfo ended) {
             if (!done.compareAndSet(false, true)) {
                 return;
             }
@@ -93,8 +117,16 @@ final class GoalWaiters {
             if (s != null) {
                 s.remove(this); // an empty set stays until the goal ends: removing it could lose a newcomer
             }
-            if (!ctx.dispatch(answer)) {
-                answer.run(); // the pool is gone (stopping): answer here, the connection is closing anyway
+            if (ended != null && answer.quick()) {
+                try {
+                    answer.send(ended);
+                } catch (RuntimeException | StackOverflowError e) {
+                    LOG.error("answering a long poll of goal {} failed", id, e); // never the goal's failure
+                }
+                return;
+            }
+            if (!ctx.dispatch(() -> answer.send(null))) {
+                answer.send(null); // the pool is gone (stopping): answer here, the connection is closing anyway
             }
         }
     }

@@ -1,5 +1,7 @@
 package io.goalmanager.service;
 
+import com.fasterxml.jackson.core.JsonGenerator;
+import com.fasterxml.jackson.core.util.ByteArrayBuilder;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
@@ -15,7 +17,11 @@ import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
 import io.goalmanager.fol.Variable;
 import io.goalmanager.goal.GoalInfo;
+import io.goalmanager.goal.GoalStatus;
 
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
@@ -50,6 +56,51 @@ final class JsonViews {
             g.plan().forEach(plan::add);
         }
         return n;
+    }
+
+    /**
+     * The same goal object as {@link #goal} as bytes, written straight from the snapshot without a tree
+     * (the answers of submit, read and long poll: the service's hot path). Same fields, order and values.
+     */
+    byte[] goalBytes(GoalInfo g) {
+        ByteArrayBuilder out = new ByteArrayBuilder(256);
+        try (JsonGenerator w = json.getFactory().createGenerator(out)) {
+            w.writeStartObject();
+            w.writeNumberField("id", g.id());
+            w.writeStringField("goal", g.goal());
+            w.writeStringField("actor", g.actor());
+            w.writeStringField("type", g.type().name());
+            w.writeStringField("status", g.status().name());
+            w.writeStringField("actionStatus", g.actionStatus().name());
+            w.writeStringField("failCondition", g.failCondition());
+            time(w, "submitted", g.submitted());
+            time(w, "started", g.started());
+            time(w, "ended", g.ended());
+            if (g.plan() != null && !g.plan().isEmpty()) {
+                w.writeArrayFieldStart("plan");
+                for (String step : g.plan()) {
+                    w.writeString(step);
+                }
+                w.writeEndArray();
+            }
+            w.writeEndObject();
+        } catch (IOException e) {
+            throw new UncheckedIOException("writing a goal object", e); // not for a byte array
+        }
+        return out.toByteArray();
+    }
+
+    /** {@code {"id":7,"status":"PENDING"}}: the answer of {@code POST /goals}. */
+    byte[] submitted(long id, GoalStatus status) {
+        return ("{\"id\":" + id + ",\"status\":\"" + status.name() + "\"}").getBytes(StandardCharsets.US_ASCII);
+    }
+
+    private static void time(JsonGenerator w, String field, long millis) throws IOException {
+        if (millis > 0) {
+            w.writeNumberField(field, millis);
+        } else {
+            w.writeNullField(field);
+        }
     }
 
     private static void time(ObjectNode n, String field, long millis) {

@@ -255,6 +255,11 @@ final class Request {
         send(status, JSON, b, Map.of());
     }
 
+    /** Answers with JSON already written ({@link JsonViews#goalBytes}). */
+    void jsonBytes(int status, byte[] json) {
+        send(status, JSON, json, Map.of());
+    }
+
     /** Answers with {@code {"error": message}}. */
     void error(ApiError e) {
         send(e.status(), JSON, errorBody(ctx.json(), e.getMessage()), e.headers());

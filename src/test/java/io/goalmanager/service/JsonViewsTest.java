@@ -1,0 +1,40 @@
+package io.goalmanager.service;
+
+import com.fasterxml.jackson.databind.ObjectMapper;
+import io.goalmanager.goal.ActionStatus;
+import io.goalmanager.goal.ExecutionType;
+import io.goalmanager.goal.GoalInfo;
+import io.goalmanager.goal.GoalStatus;
+import org.junit.jupiter.api.Test;
+
+import java.nio.charset.StandardCharsets;
+import java.util.List;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+/** The goal object written straight to bytes (the hot path) is the one the tree form gives, byte for byte. */
+class JsonViewsTest {
+    private final ObjectMapper json = new ObjectMapper();
+    private final JsonViews views = new JsonViews(json);
+
+    @Test
+    void goalBytesAreTheTreeFormByteForByte() throws Exception {
+        List<GoalInfo> goals = List.of(
+                new GoalInfo(7, "at(self,kitchen)", "self", ExecutionType.ACT, GoalStatus.PENDING, ActionStatus.INITIALIZED,
+                        null, 1797154394659L, 0, 0),
+                new GoalInfo(8, "say(self,\"h\u00e9 \\\"x\\\"\n\")", "robot\u20ac", ExecutionType.SIMULATE, GoalStatus.FAILED,
+                        ActionStatus.FAIL_PRECONDITIONS, "not(free(door))", 1, 2, 3),
+                new GoalInfo(Long.MAX_VALUE, "on(a,b)", "self", ExecutionType.ACT, GoalStatus.SUCCEEDED, ActionStatus.SUCCESS,
+                        null, 10, 11, 12, List.of("unstack(self,c,a)", "putDown(self,c)")));
+        for (GoalInfo g : goals) {
+            String tree = json.writeValueAsString(views.goal(g));
+            assertThat(new String(views.goalBytes(g), StandardCharsets.UTF_8)).isEqualTo(tree);
+        }
+    }
+
+    @Test
+    void submittedIsIdAndStatus() throws Exception {
+        assertThat(json.readTree(views.submitted(42, GoalStatus.PENDING)))
+                .isEqualTo(json.createObjectNode().put("id", 42).put("status", "PENDING"));
+    }
+}
