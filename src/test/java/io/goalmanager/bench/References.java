@@ -41,14 +41,18 @@ final class References {
             threads.add(t);
             t.start();
         }
+        long cpu0 = ServiceBench.processCpuNanos();
         long t0 = System.nanoTime();
         Thread.sleep((long) (seconds * 1000));
         stop.set(true);
         double elapsed = (System.nanoTime() - t0) / 1e9;
+        long n = done.get();
+        long cpu1 = ServiceBench.processCpuNanos();
         for (Thread t : threads) {
             t.join(10_000);
         }
-        System.out.printf(Locale.ROOT, "service.reference.goals_in_process: %.0f goals/s (no HTTP)%n", done.get() / elapsed);
+        System.out.printf(Locale.ROOT, "service.reference.goals_in_process: %.0f goals/s (no HTTP)%n", n / elapsed);
+        System.out.printf(Locale.ROOT, "service.reference.goals_in_process.cpu_per_goal: %.1f us%n", (cpu1 - cpu0) / 1e3 / n);
     }
 
     /** A fixed goal object, the answer of both empty handlers. */

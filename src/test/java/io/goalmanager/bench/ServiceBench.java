@@ -88,7 +88,7 @@ public final class ServiceBench {
     }
 
     /** CPU time of this process (server and clients, all threads), ns; -1 when the JVM does not say. */
-    private static long processCpuNanos() {
+    static long processCpuNanos() {
         if (java.lang.management.ManagementFactory.getOperatingSystemMXBean()
                 instanceof com.sun.management.OperatingSystemMXBean os) {
             return os.getProcessCpuTime();
