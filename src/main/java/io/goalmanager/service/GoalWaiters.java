@@ -6,9 +6,9 @@ import org.apache.logging.log4j.Logger;
 import org.eclipse.jetty.util.thread.Scheduler;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.Map;
-import java.util.Set;
 import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
@@ -41,7 +41,8 @@ final class GoalWaiters {
     }
 
     private final ServiceContext ctx;
-    private final Map<Long, Set<Waiter>> byGoal = new ConcurrentHashMap<>();
+    // most goals have one waiter: a small array per goal, changed only inside the map's atomic compute
+    private final Map<Long, Waiter[]> byGoal = new ConcurrentHashMap<>();
 
     GoalWaiters(ServiceContext ctx) {
         this.ctx = ctx;
@@ -53,7 +54,14 @@ final class GoalWaiters {
      */
     void await(long id, long millis, java.util.function.BooleanSupplier terminal, Answer answer) {
         Waiter w = new Waiter(id, answer);
-        byGoal.computeIfAbsent(id, k -> ConcurrentHashMap.newKeySet()).add(w);
+        byGoal.compute(id, (k, ws) -> {
+            if (ws == null) {
+                return new Waiter[] {w};
+            }
+            Waiter[] more = Arrays.copyOf(ws, ws.length + 1);
+            more[ws.length] = w;
+            return more;
+        });
         w.timeout = ctx.scheduler().schedule(() -> w.fire(null), millis, TimeUnit.MILLISECONDS);
         if (terminal.getAsBoolean()) {
             w.fire(null);
@@ -65,7 +73,7 @@ final class GoalWaiters {
         if (!g.status().isTerminated() || byGoal.isEmpty()) {
             return;
         }
-        Set<Waiter> ws = byGoal.remove(g.id());
+        Waiter[] ws = byGoal.remove(g.id());
         if (ws != null) {
             for (Waiter w : ws) {
                 w.fire(g);
@@ -76,8 +84,8 @@ final class GoalWaiters {
     /** Number of parked requests. */
     int size() {
         int n = 0;
-        for (Set<Waiter> s : byGoal.values()) {
-            n += s.size();
+        for (Waiter[] ws : byGoal.values()) {
+            n += ws.length;
         }
         return n;
     }
@@ -85,8 +93,8 @@ final class GoalWaiters {
     /** Answers every parked request now (the service is stopping). */
     void releaseAll() {
         List<Waiter> all = new ArrayList<>();
-        for (Set<Waiter> s : byGoal.values()) {
-            all.addAll(s);
+        for (Waiter[] ws : byGoal.values()) {
+            all.addAll(Arrays.asList(ws));
         }
         for (Waiter w : all) {
             w.fire(null);
@@ -113,10 +121,20 @@ final class GoalWaiters {
             if (t != null) {
                 t.cancel();
             }
-            Set<Waiter> s = byGoal.get(id);
-            if (s != null) {
-                s.remove(this); // an empty set stays until the goal ends: removing it could lose a newcomer
-            }
+            // atomic per goal: a newcomer is either in the array seen here or makes a new one
+            byGoal.computeIfPresent(id, (k, ws) -> {
+                int i = Arrays.asList(ws).indexOf(this);
+                if (i < 0) {
+                    return ws;
+                }
+                if (ws.length == 1) {
+                    return null;
+                }
+                Waiter[] fewer = new Waiter[ws.length - 1];
+                System.arraycopy(ws, 0, fewer, 0, i);
+                System.arraycopy(ws, i + 1, fewer, i, ws.length - i - 1);
+                return fewer;
+            });
             if (ended != null && answer.quick()) {
                 try {
                     answer.send(ended);

@@ -84,6 +84,31 @@ class GoalApiTest {
     }
 
     @Test
+    void severalLongPollsOfOneGoalAreEachAnsweredOnceAndNoneStaysParked() throws Exception {
+        long id = f.submit("sleepy(600)");
+        java.util.concurrent.ExecutorService pool = java.util.concurrent.Executors.newFixedThreadPool(4);
+        try {
+            List<java.util.concurrent.Future<JsonNode>> polls = new ArrayList<>();
+            for (int i = 0; i < 3; i++) {
+                polls.add(pool.submit(() -> json(f.get("/goals/" + id + "?wait=10000"))));
+            }
+            // one that gives up while the goal runs: its timer answers it, the others stay parked
+            JsonNode early = pool.submit(() -> json(f.get("/goals/" + id + "?wait=100"))).get(5, java.util.concurrent.TimeUnit.SECONDS);
+            assertThat(early.get("status").asText()).isIn("PENDING", "ACTIVE");
+            for (java.util.concurrent.Future<JsonNode> p : polls) {
+                assertThat(p.get(10, java.util.concurrent.TimeUnit.SECONDS).get("status").asText()).isEqualTo("SUCCEEDED");
+            }
+            long deadline = System.currentTimeMillis() + 5_000;
+            while (f.service.getParkedRequests() > 0 && System.currentTimeMillis() < deadline) {
+                Thread.sleep(10);
+            }
+            assertThat(f.service.getParkedRequests()).isZero();
+        } finally {
+            pool.shutdownNow();
+        }
+    }
+
+    @Test
     void submitWithWaitAnswersWithTheEndedGoalInOneRoundTrip() {
         HttpResponse<String> r = f.post("/goals?wait=10000", "{\"goal\": \"sleepy(100)\"}");
         assertThat(r.statusCode()).isEqualTo(201);
