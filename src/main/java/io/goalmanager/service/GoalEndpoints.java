@@ -122,19 +122,11 @@ final class GoalEndpoints {
         // parked without a thread; answered by the goal's end or the timer
         r.keepOpen();
         boolean act = g.getType() == ExecutionType.ACT;
-        waiters.await(g.getId(), wait, () -> g.getStatus().isTerminated(), new GoalWaiters.Answer() {
-            @Override
-            public void send(GoalInfo ended) {
-                if (ended != null && act) {
-                    r.jsonBytes(status, views.goalBytes(ended)); // the goal object, as detail(g) makes it for an ACT goal
-                } else {
-                    r.json(status, detail(g));
-                }
-            }
-
-            @Override
-            public boolean quick() {
-                return act;
+        waiters.await(g.getId(), wait, () -> g.getStatus().isTerminated(), ended -> {
+            if (ended != null && act) {
+                r.jsonBytes(status, views.goalBytes(ended)); // the goal object, as detail(g) makes it for an ACT goal
+            } else {
+                r.json(status, detail(g));
             }
         });
     }

@@ -1,8 +1,6 @@
 package io.goalmanager.service;
 
 import io.goalmanager.goal.GoalInfo;
-import org.apache.logging.log4j.LogManager;
-import org.apache.logging.log4j.Logger;
 import org.eclipse.jetty.util.thread.Scheduler;
 
 import java.util.ArrayList;
@@ -18,26 +16,16 @@ import java.util.concurrent.atomic.AtomicBoolean;
  * when its goal ends (told by the goal listener) or its time is up (told by the timer), whichever
  * comes first.
  *
- * <p>A waiter that says it may ({@link Answer#quick()}: an ACT goal, whose answer is the goal object)
- * is answered on the goal thread that ended the goal, with the snapshot the listener got: formatting
- * it and the non-blocking write take a few microseconds, less than waking a server thread to do it
- * (on two cores the hand-off was the larger cost). The write never waits for the client: what the
- * socket does not take at once is written by the server's selector. Every other answer (the timer's,
- * a SIMULATE goal's with its facts, the ones made when stopping) is written on the server's threads.
+ * <p>The answer is written on the server's threads, never on the goal thread that ended the goal.
+ * That costs a hand-off, and answering on the goal thread (a non-blocking write) was tried: it cost
+ * more CPU per goal in the two-request flow (docs/benchmarks.md, "Service"). An answer told by the
+ * goal's end gets the snapshot the listener got, so it need not read the goal again.
  */
 final class GoalWaiters {
-    private static final Logger LOG = LogManager.getLogger(GoalWaiters.class);
-
     /** The answer of a parked request. */
     interface Answer {
-        /**
-         * Answers: {@code ended} is the goal as it ended when told by its end (on the goal thread, and
-         * only when {@link #quick()}), else null (read the goal now).
-         */
+        /** Answers (on a server thread): {@code ended} is the goal as it ended when told by its end, else null (read the goal now). */
         void send(GoalInfo ended);
-
-        /** True when {@link #send} with the ended goal is quick and never blocks: it may run on the goal thread. */
-        boolean quick();
     }
 
     private final ServiceContext ctx;
@@ -112,7 +100,7 @@ final class GoalWaiters {
             this.answer = answer;
         }
 
-        /** Answers once; {@code ended}: the goal's end as its listener was told (on the goal thread), else null. */
+        /** Answers once; {@code ended}: the goal's end as its listener was told, else null. */
         void fire(GoalInfo ended) {
             if (!done.compareAndSet(false, true)) {
                 return;
@@ -135,15 +123,7 @@ final class GoalWaiters {
                 System.arraycopy(ws, i + 1, fewer, i, ws.length - i - 1);
                 return fewer;
             });
-            if (ended != null && answer.quick()) {
-                try {
-                    answer.send(ended);
-                } catch (RuntimeException | StackOverflowError e) {
-                    LOG.error("answering a long poll of goal {} failed", id, e); // never the goal's failure
-                }
-                return;
-            }
-            if (!ctx.dispatch(() -> answer.send(null))) {
+            if (!ctx.dispatch(() -> answer.send(ended))) {
                 answer.send(null); // the pool is gone (stopping): answer here, the connection is closing anyway
             }
         }
