@@ -1,7 +1,7 @@
 package io.goalmanager.service;
 
 import com.fasterxml.jackson.databind.ObjectMapper;
-import io.goalmanager.goal.ActionStatus;
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.goal.ExecutionType;
 import io.goalmanager.goal.GoalInfo;
 import io.goalmanager.goal.GoalStatus;
