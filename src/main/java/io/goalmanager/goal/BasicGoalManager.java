@@ -1,5 +1,6 @@
 package io.goalmanager.goal;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.execution.ActionFailure;
 import io.goalmanager.execution.ActionInterpreter;
 import io.goalmanager.execution.CancelSignal;
@@ -15,15 +16,15 @@ import org.apache.logging.log4j.Logger;
 import org.apache.logging.log4j.ThreadContext;
 
 import java.util.ArrayList;
-import java.util.List;
 import java.util.Comparator;
+import java.util.List;
 import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.RejectedExecutionException;
 import java.util.concurrent.atomic.AtomicLong;
 
 /**
- * Goal submission and tracking (seed section 3.1.2): each goal gets an {@link ActionInterpreter}
+ * Goal submission and tracking ({@code docs/semantics.md#statuses}, {@code #goal-control}): each goal gets an {@link ActionInterpreter}
  * running on the environment's goal threads, concurrently with the others. A SIMULATE goal runs
  * on a copy of the state machine. Cancel, suspend and resume work on pending and active goals.
  */
@@ -220,9 +221,13 @@ public final class BasicGoalManager implements AutoCloseable {
     private void finish(Goal g, GoalStatus s, ActionStatus a, Term condition) {
         boolean ended;
         synchronized (g.events) {
-            ended = g.finish(s, a, condition);
+            // the context tree's root ends first: whoever the goal's end wakes sees it ended too
+            ended = !g.getStatus().isTerminated();
             if (ended) {
                 g.interpreter().endRoot(a, condition);
+                ended = g.finish(s, a, condition);
+            }
+            if (ended) {
                 publish(g);
             }
         }

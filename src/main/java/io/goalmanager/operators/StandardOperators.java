@@ -1,9 +1,9 @@
 package io.goalmanager.operators;
 
+import io.goalmanager.action.Values;
 import io.goalmanager.db.Operator;
 import io.goalmanager.db.OperatorContext;
 import io.goalmanager.db.OperatorDatabase;
-import io.goalmanager.execution.Values;
 import io.goalmanager.fol.Factory;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
@@ -23,10 +23,17 @@ import java.util.Set;
 
 /**
  * The standard {@code op:} library: arithmetic, comparison, logic, sleep/random/log, Java object
- * creation and reflective calls, and collections (seed section 2.3; SPEC.md section 2).
+ * creation and reflective calls, and collections ({@code docs/semantics.md#operators}, {@code docs/language.md#operators}).
  */
 public final class StandardOperators {
     private StandardOperators() {
+    }
+
+    /** A database with the standard operator library ({@code docs/semantics.md#operators}). */
+    public static OperatorDatabase database() {
+        OperatorDatabase db = new OperatorDatabase();
+        registerAll(db);
+        return db;
     }
 
     /** Registers every standard operator into {@code db}. */

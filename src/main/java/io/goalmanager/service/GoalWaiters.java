@@ -4,9 +4,9 @@ import io.goalmanager.goal.GoalInfo;
 import org.eclipse.jetty.util.thread.Scheduler;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import java.util.Map;
-import java.util.Set;
 import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
@@ -14,11 +14,23 @@ import java.util.concurrent.atomic.AtomicBoolean;
 /**
  * Long polls ({@code ?wait=MS}) without a thread each: a waiting request is parked here and answered
  * when its goal ends (told by the goal listener) or its time is up (told by the timer), whichever
- * comes first. The answer is written on the server's threads, never on the goal thread that ended the goal.
+ * comes first.
+ *
+ * <p>The answer is written on the server's threads, never on the goal thread that ended the goal.
+ * That costs a hand-off, and answering on the goal thread (a non-blocking write) was tried: it cost
+ * more CPU per goal in the two-request flow (docs/benchmarks.md, "Service"). An answer told by the
+ * goal's end gets the snapshot the listener got, so it need not read the goal again.
  */
 final class GoalWaiters {
+    /** The answer of a parked request. */
+    interface Answer {
+        /** Answers (on a server thread): {@code ended} is the goal as it ended when told by its end, else null (read the goal now). */
+        void send(GoalInfo ended);
+    }
+
     private final ServiceContext ctx;
-    private final Map<Long, Set<Waiter>> byGoal = new ConcurrentHashMap<>();
+    // most goals have one waiter: a small array per goal, changed only inside the map's atomic compute
+    private final Map<Long, Waiter[]> byGoal = new ConcurrentHashMap<>();
 
     GoalWaiters(ServiceContext ctx) {
         this.ctx = ctx;
@@ -28,12 +40,19 @@ final class GoalWaiters {
      * Parks {@code answer} until goal {@code id} is terminal or {@code millis} pass. {@code terminal}
      * is asked after parking, so that a goal ending meanwhile is not missed.
      */
-    void await(long id, long millis, java.util.function.BooleanSupplier terminal, Runnable answer) {
+    void await(long id, long millis, java.util.function.BooleanSupplier terminal, Answer answer) {
         Waiter w = new Waiter(id, answer);
-        byGoal.computeIfAbsent(id, k -> ConcurrentHashMap.newKeySet()).add(w);
-        w.timeout = ctx.scheduler().schedule(w::fire, millis, TimeUnit.MILLISECONDS);
+        byGoal.compute(id, (k, ws) -> {
+            if (ws == null) {
+                return new Waiter[] {w};
+            }
+            Waiter[] more = Arrays.copyOf(ws, ws.length + 1);
+            more[ws.length] = w;
+            return more;
+        });
+        w.timeout = ctx.scheduler().schedule(() -> w.fire(null), millis, TimeUnit.MILLISECONDS);
         if (terminal.getAsBoolean()) {
-            w.fire();
+            w.fire(null);
         }
     }
 
@@ -42,10 +61,10 @@ final class GoalWaiters {
         if (!g.status().isTerminated() || byGoal.isEmpty()) {
             return;
         }
-        Set<Waiter> ws = byGoal.remove(g.id());
+        Waiter[] ws = byGoal.remove(g.id());
         if (ws != null) {
             for (Waiter w : ws) {
-                w.fire();
+                w.fire(g);
             }
         }
     }
@@ -53,8 +72,8 @@ final class GoalWaiters {
     /** Number of parked requests. */
     int size() {
         int n = 0;
-        for (Set<Waiter> s : byGoal.values()) {
-            n += s.size();
+        for (Waiter[] ws : byGoal.values()) {
+            n += ws.length;
         }
         return n;
     }
@@ -62,26 +81,27 @@ final class GoalWaiters {
     /** Answers every parked request now (the service is stopping). */
     void releaseAll() {
         List<Waiter> all = new ArrayList<>();
-        for (Set<Waiter> s : byGoal.values()) {
-            all.addAll(s);
+        for (Waiter[] ws : byGoal.values()) {
+            all.addAll(Arrays.asList(ws));
         }
         for (Waiter w : all) {
-            w.fire();
+            w.fire(null);
         }
     }
 
     private final class Waiter {
         private final long id;
-        private final Runnable answer;
+        private final Answer answer;
         private final AtomicBoolean done = new AtomicBoolean();
         private volatile Scheduler.Task timeout;
 
-        Waiter(long id, Runnable answer) {
+        Waiter(long id, Answer answer) {
             this.id = id;
             this.answer = answer;
         }
 
-        void fire() {
+        /** Answers once; {@code ended}: the goal's end as its listener was told, else null. */
+        void fire(GoalInfo ended) {
             if (!done.compareAndSet(false, true)) {
                 return;
             }
@@ -89,12 +109,22 @@ final class GoalWaiters {
             if (t != null) {
                 t.cancel();
             }
-            Set<Waiter> s = byGoal.get(id);
-            if (s != null) {
-                s.remove(this); // an empty set stays until the goal ends: removing it could lose a newcomer
-            }
-            if (!ctx.dispatch(answer)) {
-                answer.run(); // the pool is gone (stopping): answer here, the connection is closing anyway
+            // atomic per goal: a newcomer is either in the array seen here or makes a new one
+            byGoal.computeIfPresent(id, (k, ws) -> {
+                int i = Arrays.asList(ws).indexOf(this);
+                if (i < 0) {
+                    return ws;
+                }
+                if (ws.length == 1) {
+                    return null;
+                }
+                Waiter[] fewer = new Waiter[ws.length - 1];
+                System.arraycopy(ws, 0, fewer, 0, i);
+                System.arraycopy(ws, i + 1, fewer, i, ws.length - i - 1);
+                return fewer;
+            });
+            if (!ctx.dispatch(() -> answer.send(ended))) {
+                answer.send(null); // the pool is gone (stopping): answer here, the connection is closing anyway
             }
         }
     }

@@ -1,7 +1,7 @@
 package io.goalmanager.execution;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.fol.Term;
-import io.goalmanager.goal.ActionStatus;
 import io.goalmanager.goal.GoalStatus;
 import io.goalmanager.testsupport.ScriptRun;
 import io.goalmanager.testsupport.ScriptRun.Outcome;
@@ -9,7 +9,7 @@ import org.junit.jupiter.api.Test;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-/** Recursive scripts and the depth limit (SPEC.md section 3). */
+/** Recursive scripts and the depth limit (docs/semantics.md#recursion). */
 class RecursionTest {
     private static ScriptRun start(int maxDepth) {
         return ScriptRun.with().resource("asl/execution/recursion.asl").configure(b -> b.maxDepth(maxDepth)).start();

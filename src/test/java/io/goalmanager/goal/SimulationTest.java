@@ -1,5 +1,6 @@
 package io.goalmanager.goal;
 
+import io.goalmanager.action.ActionStatus;
 import io.goalmanager.state.StateMachine;
 import io.goalmanager.testsupport.ScriptRun;
 import io.goalmanager.testsupport.ScriptRun.Outcome;
@@ -8,7 +9,7 @@ import org.junit.jupiter.api.Test;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-/** SIMULATE goals (seed 3.1.2; SPEC.md section 5): primitives not invoked, effects assumed, real state untouched. */
+/** SIMULATE goals (docs/semantics.md#simulation): primitives not invoked, effects assumed, real state untouched. */
 class SimulationTest {
     private final TestRobot robot = new TestRobot("mug");
 

@@ -1,10 +1,8 @@
-package io.goalmanager.cli;
+package io.goalmanager;
 
-import io.goalmanager.GoalManagerImpl;
 import io.goalmanager.belief.PrologLimits;
 import io.goalmanager.planner.PlannerSettings;
 import io.goalmanager.selector.ActionSelector;
-import io.goalmanager.service.ServiceConfig;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -14,12 +12,16 @@ import java.util.ArrayList;
 import java.util.List;
 
 /**
- * The command line of the Goal Manager: the seed's flags (section 1.2) and SPEC.md's (sections 6
- * and 7). Flags are written with one dash as in the seed; two dashes work too.
+ * The command line of the Goal Manager: DIARC's flags and this implementation's
+ * ({@code docs/service.md}, {@code docs/semantics.md#cli}). Flags are written with one dash as in DIARC; two
+ * dashes work too.
  */
 @Command(name = "goal-manager", mixinStandardHelpOptions = false, sortOptions = false,
         description = "Manages and executes the goals of robots and other agents.")
 public final class Options {
+    /** The environment variable that gives the token when {@code -token} is not given. */
+    public static final String TOKEN_ENV = "GOAL_MANAGER_TOKEN";
+
     /** A command-line problem: the message is for the user. */
     public static final class UsageException extends RuntimeException {
         public UsageException(String message) {
@@ -178,14 +180,6 @@ public final class Options {
                 throw new UsageException("-token needs a secret: an empty token would leave the HTTP API open"
                         + " (leave -token out for no token)");
             }
-            ServiceConfig.Builder check = ServiceConfig.builder();
-            try {
-                o.allowHosts.forEach(check::allowHost);
-                o.allowOrigins.forEach(check::allowOrigin);
-            } catch (IllegalArgumentException e) {
-                throw new UsageException(e.getMessage().replace("allowed host", "-allowhost")
-                        .replace("allowed origin", "-alloworigin"));
-            }
             for (String f : List.of("-grpchost", "-grpccert", "-grpckey")) {
                 if (r.hasMatchedOption(f)) {
                     o.grpcFlags.add(f);
@@ -198,7 +192,7 @@ public final class Options {
             String hint = suggestions.isEmpty() ? "" : ", did you mean " + suggestions.get(0) + "?";
             throw new UsageException((first.startsWith("-") ? "unknown flag " : "unexpected argument ") + first + hint);
         } catch (CommandLine.ParameterException e) {
-            // picocli names an option by its longest name (--port); the seed's flags have one dash
+            // picocli names an option by its longest name (--port); DIARC's flags have one dash
             throw new UsageException(e.getMessage().replaceAll("'--([a-z]+)'", "-$1"));
         }
         return o;
@@ -298,7 +292,7 @@ public final class Options {
         }
         try {
             return io.goalmanager.remote.RemoteConfig.builder().host(grpcHost).port(grpcPort)
-                    .token(token != null ? token : System.getenv(ServiceLauncher.TOKEN_ENV))
+                    .token(token != null ? token : System.getenv(TOKEN_ENV))
                     .tls(grpcCert, grpcKey).build();
         } catch (IllegalArgumentException e) {
             throw new UsageException("-grpcport " + grpcPort + ": " + e.getMessage());
@@ -324,11 +318,11 @@ public final class Options {
     }
 
     /**
-     * Files named with {@code -k FILE} (or {@code -init FILE}) inside {@code -beliefargs}: the seed's
+     * Files named with {@code -k FILE} (or {@code -init FILE}) inside {@code -beliefargs}: DIARC's
      * "arguments for the belief", which in one process can only mean what to load into it (and
      * the bounds of its Prolog, below). Anything else is a usage error rather than silently dropped.
      */
-    List<Path> beliefArgFiles() {
+    public List<Path> beliefArgFiles() {
         List<Path> out = new ArrayList<>();
         parseBeliefArgs(out);
         return out;
@@ -338,7 +332,7 @@ public final class Options {
      * The bounds of the belief's Prolog queries: the defaults, changed by {@code -timeout MS},
      * {@code -inferences N}, {@code -solutions N} and {@code -engines N} inside {@code -beliefargs}.
      */
-    PrologLimits beliefLimits() {
+    public PrologLimits beliefLimits() {
         return parseBeliefArgs(new ArrayList<>());
     }
 
@@ -415,5 +409,72 @@ public final class Options {
             Throwable t = e.getCause() != null ? e.getCause() : e;
             throw new UsageException(flag + " " + cls + ": cannot create it: " + t);
         }
+    }
+
+    // ------------------------------------------------------------------ flags the command line reads
+
+    /** {@code -allowhost}, each given. */
+    public List<String> allowHosts() {
+        return List.copyOf(allowHosts);
+    }
+
+    /** {@code -alloworigin}, each given. */
+    public List<String> allowOrigins() {
+        return List.copyOf(allowOrigins);
+    }
+
+    /** {@code -allowscripts}. */
+    public boolean allowScripts() {
+        return allowScripts;
+    }
+
+    /** {@code -belief}. */
+    public boolean belief() {
+        return belief;
+    }
+
+    /** {@code -beliefcomponent}. */
+    public String beliefComponent() {
+        return beliefComponent;
+    }
+
+    /** {@code -check}. */
+    public boolean check() {
+        return check;
+    }
+
+    /** {@code -dbfile}, each given. */
+    public List<Path> dbFiles() {
+        return List.copyOf(dbFiles);
+    }
+
+    /** {@code -editor}. */
+    public boolean editor() {
+        return editor;
+    }
+
+    /** {@code -host}. */
+    public String host() {
+        return host;
+    }
+
+    /** {@code -once}. */
+    public boolean once() {
+        return once;
+    }
+
+    /** {@code -port}. */
+    public Integer port() {
+        return port;
+    }
+
+    /** {@code -strict}. */
+    public boolean strict() {
+        return strict;
+    }
+
+    /** {@code -token}. */
+    public String token() {
+        return token;
     }
 }
