@@ -4,20 +4,26 @@ import java.util.Arrays;
 
 /**
  * The facts of one functor by the value of one argument position, keyed by the value's hash: an
- * open-addressing table (linear probing) of {@code long} words, {@code hash << 32 | entry}, where
- * the entry is one fact id ({@code id + 1}) or a bucket of several ({@code -(bucket + 1)}).
+ * open-addressing table (linear probing, at most three quarters full) of {@code long} words,
+ * {@code hash << 32 | entry}, where the entry is one fact id ({@code id + 1}) or a bucket of
+ * several ({@code -(bucket + 1)}).
  *
  * <p>Keys are hashes, not values: two values with the same hash share a bucket, which only adds
  * candidates that the caller's match rejects. So a lookup reads one word and never the value, and
  * most values (object names) name one fact and need no bucket at all.
  *
- * <p>A fact's position inside its bucket is kept by the caller ({@link FunctorIndex}'s per-fact
- * record), so removing it is one write.
+ * <p>A bucket lists its facts' positions in the functor's assertion order ({@link IdList}), in
+ * that order. Removing a fact from a bucket only counts it out: its entry goes stale (the fact's
+ * record no longer holds that position), which saves a write to a cold line per change. Stale
+ * entries go when the functor compacts its order (every bucket is rewritten then), or, for a
+ * bucket where they outnumber the live ones two to one, at once.
  */
 final class ArgIndex {
     private static final long LOW = 0xFFFFFFFFL;
+    /** Stale entries per live one that make a bucket compact itself. */
+    private static final int BUCKET_STALE = 2;
+
     private long[] words;
-    private int bits;
     private int count;
     private IdList[] buckets;
     private int[] freeBuckets;
@@ -25,17 +31,15 @@ final class ArgIndex {
     private int bucketCount;
 
     ArgIndex() {
-        this.bits = 4;
-        this.words = new long[1 << bits];
+        this.words = new long[8];
         this.buckets = new IdList[4];
         this.freeBuckets = new int[4];
     }
 
     ArgIndex(ArgIndex from) {
-        this.bits = from.bits;
         this.words = from.words.clone();
         this.count = from.count;
-        this.buckets = new IdList[from.buckets.length];
+        this.buckets = new IdList[Math.max(4, from.bucketCount)];
         for (int i = 0; i < from.bucketCount; i++) {
             IdList b = from.buckets[i];
             buckets[i] = b == null ? null : new IdList(b);
@@ -45,11 +49,11 @@ final class ArgIndex {
         this.bucketCount = from.bucketCount;
     }
 
-    /** Files fact {@code id} under {@code key}, recording its bucket position in {@code rec[id * stride + offset]}. */
-    void add(int key, int id, int[] rec, int stride, int offset) {
+    /** Files fact {@code id}, at assertion-order position {@code pos}, under {@code key}. */
+    void add(int key, int id, int pos, FactTable table) {
         int slot = find(key);
         if (slot < 0) {
-            if ((count + 1) * 2 > words.length) {
+            if ((count + 1) * 4L > words.length * 3L) {
                 grow();
             }
             insert(key, id + 1);
@@ -57,19 +61,21 @@ final class ArgIndex {
         }
         int entry = (int) words[slot];
         if (entry > 0) {
-            int first = entry - 1;
+            // a second fact under this key: the two go to a bucket, the older first
             int b = newBucket();
-            IdList list = buckets[b];
-            rec[first * stride + offset] = list.add(first);
-            rec[id * stride + offset] = list.add(id);
+            buckets[b].add(table.orderPos(entry - 1));
+            buckets[b].add(pos);
             words[slot] = ((long) key << 32) | ((-(b + 1)) & LOW);
         } else {
-            rec[id * stride + offset] = buckets[-entry - 1].add(id);
+            buckets[-entry - 1].add(pos);
         }
     }
 
-    /** Removes fact {@code id} from under {@code key}. */
-    void remove(int key, int id, int[] rec, int stride, int offset) {
+    /**
+     * Counts fact {@code id} (at position {@code pos}) out from under {@code key}; with
+     * {@code newest}, {@code pos} was the last position of the order and its entry is dropped.
+     */
+    void remove(int key, int id, int pos, boolean newest, FunctorIndex owner) {
         int slot = find(key);
         if (slot < 0) {
             return;
@@ -83,7 +89,7 @@ final class ArgIndex {
         }
         int b = -entry - 1;
         IdList list = buckets[b];
-        list.remove(rec[id * stride + offset]);
+        list.removed(newest && list.span() > 0 && list.at(list.span() - 1) == pos);
         if (list.live() == 0) {
             buckets[b] = null;
             if (freeBucketCount == freeBuckets.length) {
@@ -91,8 +97,8 @@ final class ArgIndex {
             }
             freeBuckets[freeBucketCount++] = b;
             delete(slot);
-        } else if (list.sparse()) {
-            list.compact(rec, stride, offset);
+        } else if (list.stale(BUCKET_STALE)) {
+            list.retain(owner::liveAt, null);
         }
     }
 
@@ -106,16 +112,26 @@ final class ArgIndex {
         return (int) words[slot] - 1;
     }
 
-    /** The bucket that {@link #lookup} named by {@code -(bucket + 2)}. */
+    /** The bucket that {@link #lookup} named by {@code -(bucket + 2)}: assertion-order positions. */
     IdList bucket(int looked) {
         return buckets[-looked - 2];
+    }
+
+    /** The order was compacted: every bucket's position {@code p} becomes {@code newPos[p]} (stale ones are -1 and go). */
+    void remap(int[] newPos) {
+        for (int i = 0; i < bucketCount; i++) {
+            IdList b = buckets[i];
+            if (b != null) {
+                b.retain(p -> newPos[p] >= 0, newPos);
+            }
+        }
     }
 
     // ------------------------------------------------------------------ table
 
     private int find(int key) {
-        int mask = words.length - 1;
-        for (int i = FactKey.home(key, bits); ; i = (i + 1) & mask) {
+        int cap = words.length;
+        for (int i = FactKey.home(key, cap); ; i = i + 1 == cap ? 0 : i + 1) {
             long w = words[i];
             if (w == 0) {
                 return -1;
@@ -127,10 +143,10 @@ final class ArgIndex {
     }
 
     private void insert(int key, int entry) {
-        int mask = words.length - 1;
-        int i = FactKey.home(key, bits);
+        int cap = words.length;
+        int i = FactKey.home(key, cap);
         while (words[i] != 0) {
-            i = (i + 1) & mask;
+            i = i + 1 == cap ? 0 : i + 1;
         }
         words[i] = ((long) key << 32) | (entry & LOW);
         count++;
@@ -138,15 +154,15 @@ final class ArgIndex {
 
     /** Backward-shift deletion: no tombstones, so probe runs stay short however many changes. */
     private void delete(int hole) {
-        int mask = words.length - 1;
+        int cap = words.length;
         int j = hole;
         while (true) {
-            j = (j + 1) & mask;
+            j = j + 1 == cap ? 0 : j + 1;
             long w = words[j];
             if (w == 0) {
                 break;
             }
-            int home = FactKey.home((int) (w >>> 32), bits);
+            int home = FactKey.home((int) (w >>> 32), cap);
             if (!FactKey.staysPast(hole, home, j)) {
                 words[hole] = w;
                 hole = j;
@@ -158,8 +174,7 @@ final class ArgIndex {
 
     private void grow() {
         long[] old = words;
-        bits++;
-        words = new long[1 << bits];
+        words = new long[old.length + (old.length >> 1)];
         count = 0;
         for (long w : old) {
             if (w != 0) {

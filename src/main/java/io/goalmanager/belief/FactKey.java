@@ -1,28 +1,49 @@
 package io.goalmanager.belief;
 
+import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
 
+import java.nio.charset.StandardCharsets;
 import java.util.List;
 
 /**
- * The arguments of a ground fact as one flat byte string, and the hashes the fact store files
- * facts under.
+ * The arguments of a ground fact as one flat byte string: the only form in which the fact store
+ * keeps a fact (it keeps no {@link Term}), and the hashes it files facts under.
  *
- * <p>Why bytes: checking that a stored fact equals a probe by {@link Term#equals} walks the stored
- * term, its argument list, each argument, its name and the name's characters, five objects that
- * are all out of cache once a belief holds 100,000 facts. A short key fits in the fact table's
- * slot ({@link FactTable}), so the check costs no memory access beyond the slot itself.
+ * <p>Why bytes: a stored {@code Term} is five to eight objects (term, argument list, symbols, their
+ * names and the names' bytes). At a million facts every one of them is a cache miss when a fact
+ * is compared or read, and every fact asserted is an object graph that survives young
+ * collections and is later old garbage the collector must find. A key of up to 24 bytes sits in
+ * three {@code long}s of the fact's record ({@link FactTable}); a query decodes only the values it
+ * returns.
  *
- * <p>The encoding is injective: each argument is a tag ({@code S} symbol, {@code Y} typed symbol,
- * {@code T} compound), its name's length in characters, its characters (one byte below 0x80, two
- * below 0x800, three otherwise, as in UTF-8 but surrogates one by one), then for a compound its
- * arity and arguments. Numbers and strings are symbols whose names the belief has made canonical.
+ * <p>The encoding, argument after argument, is prefix-free (so zero padding cannot make two keys
+ * of one functor equal): a header byte, then the bytes of text, where text is a string's
+ * characters one by one (one byte below 0x80, two below 0x800, three otherwise, as in UTF-8 but
+ * surrogates one by one):
+ * <ul>
+ *   <li>{@code 0x00-0xEF}: a symbol whose name takes that many bytes, which follow;</li>
+ *   <li>{@link #LONG_SYMBOL}: a symbol, its name's byte length (varint), the bytes;</li>
+ *   <li>{@link #TYPED}: a typed symbol: name and type, each as length and bytes;</li>
+ *   <li>{@link #COMPOUND}: a compound term: name as length and bytes, the arity (varint), the
+ *       arguments.</li>
+ * </ul>
+ * {@code 0xFF} never starts a key: a record whose first word is {@link #OVERFLOW} holds a key
+ * longer than 24 bytes beside it. Numbers and strings are symbols whose names the belief has
+ * made canonical; stored facts are untyped, compounds are {@link Predicate}s, as
+ * {@link Terms#normalize} makes them.
  */
 final class FactKey {
-    private static final byte SYMBOL = 'S';
-    private static final byte TYPED = 'Y';
-    private static final byte COMPOUND = 'T';
+    /** Bytes of a key held in a record's three words. */
+    static final int INLINE = 24;
+    /** The first word of a record (or probe) whose key is longer than {@link #INLINE}. */
+    static final long OVERFLOW = 0xFF;
+
+    private static final int SHORT_MAX = 0xEF;
+    private static final int LONG_SYMBOL = 0xF0;
+    private static final int TYPED = 0xF1;
+    private static final int COMPOUND = 0xF2;
 
     private FactKey() {
     }
@@ -43,9 +64,12 @@ final class FactKey {
         return h;
     }
 
-    /** The table slot for a hash in a table of {@code 1 << bits} slots (Fibonacci hashing). */
-    static int home(int hash, int bits) {
-        return (hash * 0x9E3779B1) >>> (32 - bits);
+    /**
+     * The home slot of a hash in a table of {@code capacity} slots: the hash is mixed (Fibonacci
+     * hashing) and mapped by multiplication, so capacities need not be powers of two.
+     */
+    static int home(int hash, int capacity) {
+        return (int) (((hash * 0x9E3779B1) & 0xFFFFFFFFL) * capacity >>> 32);
     }
 
     /**
@@ -57,6 +81,100 @@ final class FactKey {
         return hole <= j ? (hole < home && home <= j) : (hole < home || home <= j);
     }
 
+    // ------------------------------------------------------------------ probes
+
+    /**
+     * A fact being looked for, added or removed: its hash and key, as the three words a record
+     * holds ({@code bytes} is set, and the words are {@link #OVERFLOW}, 0, 0, when the key is longer).
+     * Made per call: the JIT keeps it in registers when the call is inlined.
+     */
+    static final class Probe {
+        final int hash;
+        long w0;
+        long w1;
+        long w2;
+        byte[] bytes;
+
+        Probe(List<Symbol> args) {
+            this.hash = hash(args);
+            if (!packAscii(args)) {
+                byte[] key = encode(args);
+                if (key.length > INLINE) {
+                    bytes = key;
+                    w0 = OVERFLOW;
+                    w1 = 0;
+                    w2 = 0;
+                } else {
+                    w0 = word(key, 0);
+                    w1 = word(key, 1);
+                    w2 = word(key, 2);
+                }
+            }
+        }
+
+        boolean isLong() {
+            return bytes != null;
+        }
+
+        /**
+         * The usual case, without an intermediate array: plain symbols with ASCII names that fit in
+         * 24 bytes, written straight into the words. False (words unspecified) for anything else.
+         */
+        private boolean packAscii(List<Symbol> args) {
+            long acc = 0;
+            int at = 0;
+            for (int i = 0; i < args.size(); i++) {
+                Symbol s = args.get(i);
+                if (s instanceof Term || s.hasType()) {
+                    return false;
+                }
+                String name = s.getName();
+                int n = name.length();
+                if (at + 1 + n > INLINE) {
+                    return false;
+                }
+                acc |= (long) n << ((at & 7) << 3);
+                if ((++at & 7) == 0) {
+                    store(at, acc);
+                    acc = 0;
+                }
+                for (int c = 0; c < n; c++) {
+                    char ch = name.charAt(c);
+                    if (ch >= 0x80) {
+                        return false;
+                    }
+                    acc |= (long) ch << ((at & 7) << 3);
+                    if ((++at & 7) == 0) {
+                        store(at, acc);
+                        acc = 0;
+                    }
+                }
+            }
+            if ((at & 7) != 0) {
+                store(at + 8, acc);
+            }
+            return true;
+        }
+
+        /** Sets the word that ends before byte {@code end} (a multiple of 8, 8 to 24). */
+        private void store(int end, long v) {
+            switch (end >>> 3) {
+                case 1 -> w0 = v;
+                case 2 -> w1 = v;
+                default -> w2 = v;
+            }
+        }
+    }
+
+    /** Word {@code w} (0-2) of a key of at most 24 bytes, little endian, zero padded. */
+    private static long word(byte[] key, int w) {
+        long v = 0;
+        for (int b = Math.min(8, key.length - w * 8) - 1; b >= 0; b--) {
+            v = (v << 8) | (key[w * 8 + b] & 0xFF);
+        }
+        return v;
+    }
+
     // ------------------------------------------------------------------ encoding
 
     /** The key of a fact's (ground, canonical) arguments. */
@@ -65,6 +183,15 @@ final class FactKey {
         for (int i = 0; i < args.size(); i++) {
             n += length(args.get(i));
         }
+        return encode(args, n);
+    }
+
+    /** The encoding of one argument on its own (what it contributes to a key). */
+    static byte[] encodeArg(Symbol arg) {
+        return encode(List.of(arg), length(arg));
+    }
+
+    private static byte[] encode(List<Symbol> args, int n) {
         byte[] out = new byte[n];
         int at = 0;
         for (int i = 0; i < args.size(); i++) {
@@ -76,23 +203,24 @@ final class FactKey {
     private static int length(Symbol s) {
         if (s instanceof Term) {
             Term t = (Term) s;
-            int n = 1 + textLength(t.getName()) + varintLength(t.size());
+            int n = 1 + textWithLength(t.getName()) + varintLength(t.size());
             for (Symbol a : t.getArgs()) {
                 n += length(a);
             }
             return n;
         }
         if (s.hasType()) {
-            return 1 + textLength(s.getName()) + textLength(s.getType());
+            return 1 + textWithLength(s.getName()) + textWithLength(s.getType());
         }
-        return 1 + textLength(s.getName());
+        int t = textLength(s.getName());
+        return t <= SHORT_MAX ? 1 + t : 1 + varintLength(t) + t;
     }
 
     private static int write(Symbol s, byte[] out, int at) {
         if (s instanceof Term) {
             Term t = (Term) s;
-            out[at++] = COMPOUND;
-            at = writeText(t.getName(), out, at);
+            out[at++] = (byte) COMPOUND;
+            at = writeTextWithLength(t.getName(), out, at);
             at = writeVarint(t.size(), out, at);
             for (Symbol a : t.getArgs()) {
                 at = write(a, out, at);
@@ -100,27 +228,155 @@ final class FactKey {
             return at;
         }
         if (s.hasType()) {
-            out[at++] = TYPED;
-            at = writeText(s.getName(), out, at);
-            return writeText(s.getType(), out, at);
+            out[at++] = (byte) TYPED;
+            at = writeTextWithLength(s.getName(), out, at);
+            return writeTextWithLength(s.getType(), out, at);
         }
-        out[at++] = SYMBOL;
-        return writeText(s.getName(), out, at);
+        int t = textLength(s.getName());
+        if (t <= SHORT_MAX) {
+            out[at++] = (byte) t;
+            return writeText(s.getName(), out, at);
+        }
+        out[at++] = (byte) LONG_SYMBOL;
+        return writeTextWithLength(s.getName(), out, at);
+    }
+
+    // ------------------------------------------------------------------ decoding
+
+    /** The fact {@code name(args)} whose arguments' key is {@code key}. */
+    static Term decode(String name, int arity, byte[] key) {
+        Symbol[] args = new Symbol[arity];
+        int[] at = {0};
+        for (int i = 0; i < arity; i++) {
+            args[i] = read(key, at);
+        }
+        return new Predicate(name, args);
+    }
+
+    /** The argument starting at {@code at}: decoded, and the position after it ({@link #skip}). */
+    static Symbol readArg(byte[] key, int at) {
+        return read(key, new int[] {at});
+    }
+
+    /** The position just after the argument that starts at {@code at}. */
+    static int skip(byte[] key, int at) {
+        int h = key[at++] & 0xFF;
+        if (h <= SHORT_MAX) {
+            return at + h;
+        }
+        switch (h) {
+            case LONG_SYMBOL:
+                return skipText(key, at);
+            case TYPED:
+                return skipText(key, skipText(key, at));
+            case COMPOUND: {
+                at = skipText(key, at);
+                int[] pos = {at};
+                int arity = readVarint(key, pos);
+                at = pos[0];
+                for (int i = 0; i < arity; i++) {
+                    at = skip(key, at);
+                }
+                return at;
+            }
+            default:
+                throw new IllegalStateException("not a fact key: header " + h);
+        }
+    }
+
+    private static Symbol read(byte[] key, int[] pos) {
+        int at = pos[0];
+        int h = key[at++] & 0xFF;
+        if (h <= SHORT_MAX) {
+            pos[0] = at + h;
+            return new Symbol(text(key, at, h));
+        }
+        pos[0] = at;
+        switch (h) {
+            case LONG_SYMBOL:
+                return new Symbol(readText(key, pos));
+            case TYPED: {
+                String name = readText(key, pos);
+                return new Symbol(name, readText(key, pos));
+            }
+            case COMPOUND: {
+                String name = readText(key, pos);
+                int arity = readVarint(key, pos);
+                Symbol[] args = new Symbol[arity];
+                for (int i = 0; i < arity; i++) {
+                    args[i] = read(key, pos);
+                }
+                return new Predicate(name, args);
+            }
+            default:
+                throw new IllegalStateException("not a fact key: header " + h);
+        }
+    }
+
+    private static String readText(byte[] key, int[] pos) {
+        int n = readVarint(key, pos);
+        String s = text(key, pos[0], n);
+        pos[0] += n;
+        return s;
+    }
+
+    private static int skipText(byte[] key, int at) {
+        int[] pos = {at};
+        int n = readVarint(key, pos);
+        return pos[0] + n;
+    }
+
+    /** The string whose text is {@code n} bytes at {@code at}. */
+    private static String text(byte[] key, int at, int n) {
+        boolean ascii = true;
+        for (int i = at; i < at + n; i++) {
+            if (key[i] < 0) {
+                ascii = false;
+                break;
+            }
+        }
+        if (ascii) {
+            return new String(key, at, n, StandardCharsets.ISO_8859_1);
+        }
+        StringBuilder sb = new StringBuilder(n);
+        int end = at + n;
+        while (at < end) {
+            int b = key[at++] & 0xFF;
+            if (b < 0x80) {
+                sb.append((char) b);
+            } else if (b < 0xE0) {
+                sb.append((char) (((b & 0x1F) << 6) | (key[at++] & 0x3F)));
+            } else {
+                int c = ((b & 0x0F) << 12) | ((key[at++] & 0x3F) << 6);
+                sb.append((char) (c | (key[at++] & 0x3F)));
+            }
+        }
+        return sb.toString();
     }
 
     // ------------------------------------------------------------------ text
 
     private static int textLength(String s) {
-        int n = varintLength(s.length());
+        int n = s.length();
         for (int i = 0; i < s.length(); i++) {
             char c = s.charAt(i);
-            n += c < 0x80 ? 1 : c < 0x800 ? 2 : 3;
+            if (c >= 0x80) {
+                n += c < 0x800 ? 1 : 2;
+            }
         }
         return n;
     }
 
+    private static int textWithLength(String s) {
+        int t = textLength(s);
+        return varintLength(t) + t;
+    }
+
+    private static int writeTextWithLength(String s, byte[] out, int at) {
+        return writeText(s, out, writeVarint(textLength(s), out, at));
+    }
+
     private static int writeText(String s, byte[] out, int at) {
-        at = writeVarint(s.length(), out, at);
         for (int i = 0; i < s.length(); i++) {
             char c = s.charAt(i);
             if (c < 0x80) {
@@ -152,5 +408,21 @@ final class FactKey {
         }
         out[at++] = (byte) v;
         return at;
+    }
+
+    private static int readVarint(byte[] key, int[] pos) {
+        int at = pos[0];
+        int v = 0;
+        int shift = 0;
+        while (true) {
+            int b = key[at++] & 0xFF;
+            v |= (b & 0x7F) << shift;
+            if (b < 0x80) {
+                break;
+            }
+            shift += 7;
+        }
+        pos[0] = at;
+        return v;
     }
 }

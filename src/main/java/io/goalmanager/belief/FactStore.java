@@ -5,7 +5,6 @@ import io.goalmanager.fol.Term;
 import io.goalmanager.fol.Variable;
 
 import java.util.ArrayList;
-import java.util.Collection;
 import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.LinkedHashSet;
@@ -55,7 +54,7 @@ final class FactStore {
         Functor f = Functor.of(fact);
         FunctorIndex idx = byFunctor.get(f);
         if (idx == null) {
-            idx = new FunctorIndex(f.arity());
+            idx = new FunctorIndex(f.name(), f.arity());
             byFunctor.put(f, idx);
         } else if (idx.isShared()) {
             if (idx.contains(fact)) {
@@ -122,12 +121,14 @@ final class FactStore {
             }
             return one;
         }
-        Collection<Term> cands = idx.candidates(q);
-        List<Term> out = new ArrayList<>(Math.min(cands.size(), 16));
+        FunctorIndex.Cursor c = idx.cursor(q);
+        KeyPattern k = new KeyPattern(p);
+        List<Term> out = new ArrayList<>(Math.min(c.size(), 16));
         Symbol[] values = new Symbol[p.slotCount()];
-        for (Term t : cands) {
-            if (p.match(t, values)) {
-                out.add(t);
+        for (int id = c.next(); id >= 0; id = c.next()) {
+            byte[] key = idx.key(id);
+            if (k.match(key, values)) {
+                out.add(FactKey.decode(q.getName(), q.size(), key));
             }
         }
         return out;
@@ -143,9 +144,11 @@ final class FactStore {
         if (q.isGround()) {
             return idx.contains(q);
         }
+        FunctorIndex.Cursor c = idx.cursor(q);
+        KeyPattern k = new KeyPattern(p);
         Symbol[] values = new Symbol[p.slotCount()];
-        for (Term t : idx.candidates(q)) {
-            if (p.match(t, values)) {
+        for (int id = c.next(); id >= 0; id = c.next()) {
+            if (k.match(idx.key(id), values)) {
                 return true;
             }
         }
@@ -169,11 +172,12 @@ final class FactStore {
             }
             return one;
         }
-        Collection<Term> cands = idx.candidates(q);
-        List<Map<Variable, Symbol>> out = new ArrayList<>(Math.min(cands.size(), 16));
+        FunctorIndex.Cursor c = idx.cursor(q);
+        KeyPattern k = new KeyPattern(p);
+        List<Map<Variable, Symbol>> out = new ArrayList<>(Math.min(c.size(), 16));
         Symbol[] values = new Symbol[p.slotCount()];
-        for (Term t : cands) {
-            if (p.match(t, values)) {
+        for (int id = c.next(); id >= 0; id = c.next()) {
+            if (k.match(idx.key(id), values)) {
                 Map<Variable, Symbol> m = new HashMap<>(keys.size() * 2);
                 for (int i = 0; i < keySlots.length; i++) {
                     m.put(keys.get(i), values[keySlots[i]]);

@@ -1,205 +1,227 @@
 package io.goalmanager.belief;
 
-import io.goalmanager.fol.Symbol;
-
 import java.util.Arrays;
-import java.util.List;
 
 /**
- * The facts of one functor by content: an open-addressing table (linear probing, at most half
- * full) from a fact's {@link FactKey} to its id.
+ * The facts of one functor: a record per fact id, and an open-addressing table (linear probing, at
+ * most three quarters full) from a fact's key to its id.
  *
- * <p>Each slot is four {@code long}s: {@code hash << 32 | id + 1}, then the key itself when it fits
- * in 23 bytes (a length byte, the key, zero padding), which it does for the facts robots mostly
- * hold ({@code at(cup3,kitchen)} takes 17). So finding a fact, checking that it is the one asked
- * for, and deleting it all happen in the slot's cache line: at 100,000 facts, where each extra
- * object reached is a cache miss, a separate key array per fact doubled the cost of a change.
- * Longer keys are kept whole beside the table and compared there.
+ * <p>A record is four {@code long}s in one array (struct of arrays would put each field in a cache
+ * line of its own): the key's three words ({@link FactKey.Probe}), then the fact's position in
+ * its functor's assertion order (low half; -1 for a free id) and its hash (high half). A key
+ * longer than 24 bytes is kept whole beside the records, by id. A table slot is one {@code long},
+ * {@code hash << 32 | id + 1}: eight to a cache line, so a probe run rarely leaves its first line,
+ * and a record is read only when the 32-bit hash matches. Finding a fact reads its slot and its
+ * record; nothing else.
  *
  * <p>Deletion shifts later entries back instead of leaving tombstones, so probe runs stay short
- * however many changes a long-running belief sees.
+ * however many changes a long-running belief sees. Tables and records grow by half, not double,
+ * so that at most a third of either is slack.
  */
 final class FactTable {
-    private static final int W = 4;
-    private static final int INLINE = 23;
-    private static final long OVERFLOW = 0xFF;
+    /** Longs per record. */
+    static final int REC = 4;
     private static final long LOW = 0xFFFFFFFFL;
 
     private long[] slots;
-    /** Keys longer than {@link #INLINE} bytes, by slot; null until the first. */
-    private byte[][] overflow;
-    private int bits;
     private int count;
 
+    private long[] rec;
+    /** Keys longer than {@link FactKey#INLINE} bytes, by id; null until the first. */
+    private byte[][] longKeys;
+    private int[] freeIds;
+    private int freeCount;
+    private int nextId;
+
     FactTable() {
-        this.bits = 3;
-        this.slots = new long[(1 << bits) * W];
+        this.slots = new long[8];
+        this.rec = new long[4 * REC];
+        this.freeIds = new int[4];
     }
 
     FactTable(FactTable from) {
-        this.bits = from.bits;
         this.slots = from.slots.clone();
-        this.overflow = from.overflow == null ? null : from.overflow.clone();
         this.count = from.count;
+        this.rec = Arrays.copyOf(from.rec, from.nextId * REC);
+        this.longKeys = from.longKeys == null ? null : Arrays.copyOf(from.longKeys, from.nextId);
+        this.freeIds = Arrays.copyOf(from.freeIds, Math.max(4, from.freeCount));
+        this.freeCount = from.freeCount;
+        this.nextId = from.nextId;
     }
 
     int size() {
         return count;
     }
 
-    /** The id of the fact with these (canonical) arguments and {@link FactKey#hash}, or -1. */
-    int find(List<Symbol> args, int hash) {
-        int slot = slotOf(args, hash, null);
-        return slot < 0 ? -1 : (int) slots[slot * W] - 1;
+    /** One more than the largest id ever given out: ids are {@code 0 .. idLimit() - 1}. */
+    int idLimit() {
+        return nextId;
     }
 
-    /** Removes the fact with these arguments; returns its id, or -1 when it is not held. */
-    int remove(List<Symbol> args, int hash) {
-        int slot = slotOf(args, hash, null);
-        if (slot < 0) {
+    // ------------------------------------------------------------------ by content
+
+    /** The id of the fact with this key, or -1. */
+    int find(FactKey.Probe p) {
+        int slot = slotOf(p);
+        return slot < 0 ? -1 : (int) slots[slot] - 1;
+    }
+
+    /** Adds a fact under its key; returns its new id, or -1 when a fact with that key is held. */
+    int add(FactKey.Probe p) {
+        if (slotOf(p) >= 0) {
             return -1;
         }
-        int id = (int) slots[slot * W] - 1;
-        delete(slot);
+        if ((count + 1) * 4L > slots.length * 3L) {
+            grow();
+        }
+        int id = newId();
+        int r = id * REC;
+        rec[r] = p.w0;
+        rec[r + 1] = p.w1;
+        rec[r + 2] = p.w2;
+        rec[r + 3] = ((long) p.hash << 32) | LOW;
+        if (p.isLong()) {
+            if (longKeys == null) {
+                longKeys = new byte[rec.length / REC][];
+            }
+            longKeys[id] = p.bytes;
+        }
+        int cap = slots.length;
+        int i = FactKey.home(p.hash, cap);
+        while (slots[i] != 0) {
+            i = i + 1 == cap ? 0 : i + 1;
+        }
+        slots[i] = ((long) p.hash << 32) | (id + 1);
+        count++;
         return id;
     }
 
     /**
-     * Adds a fact under its key unless a fact with that key is held.
-     *
-     * @return -1 when added, else the id already holding the key
+     * Removes the fact with this key from the table; returns its id, or -1 when it is not held.
+     * The id's record stays readable until {@link #free}.
      */
-    int add(List<Symbol> args, int hash, byte[] key, int id) {
-        int slot = slotOf(args, hash, key);
-        if (slot >= 0) {
-            return (int) slots[slot * W] - 1;
+    int remove(FactKey.Probe p) {
+        int slot = slotOf(p);
+        if (slot < 0) {
+            return -1;
         }
-        if ((count + 1) * 2 > (1 << bits)) {
-            grow();
+        int id = (int) slots[slot] - 1;
+        delete(slot);
+        return id;
+    }
+
+    /** Gives back the id of a fact {@link #remove}d: its record is free (position -1) for the next fact. */
+    void free(int id) {
+        int r = id * REC + 3;
+        rec[r] |= LOW;
+        if (longKeys != null) {
+            longKeys[id] = null;
         }
-        put(hash, id, key);
-        return -1;
+        if (freeCount == freeIds.length) {
+            freeIds = Arrays.copyOf(freeIds, freeCount * 2);
+        }
+        freeIds[freeCount++] = id;
+    }
+
+    // ------------------------------------------------------------------ by id
+
+    /** The fact's position in its functor's assertion order; -1 for a free id. */
+    int orderPos(int id) {
+        return (int) rec[id * REC + 3];
+    }
+
+    void setOrderPos(int id, int pos) {
+        int r = id * REC + 3;
+        rec[r] = (rec[r] & ~LOW) | (pos & LOW);
+    }
+
+    /** The fact's key as bytes (read-only; an inline key is padded with zeros to 24 bytes). */
+    byte[] key(int id) {
+        int r = id * REC;
+        if (rec[r] == FactKey.OVERFLOW && rec[r + 1] == 0 && rec[r + 2] == 0 && longKeys != null && longKeys[id] != null) {
+            return longKeys[id];
+        }
+        byte[] out = new byte[FactKey.INLINE];
+        for (int w = 0; w < 3; w++) {
+            long v = rec[r + w];
+            for (int b = 0; b < 8; b++) {
+                out[w * 8 + b] = (byte) (v >>> (b * 8));
+            }
+        }
+        return out;
     }
 
     // ------------------------------------------------------------------ slots
 
-    /**
-     * The slot holding these arguments, or -1. The probe's key is encoded only when a slot's hash
-     * matches (a successful lookup encodes it once; most misses never do).
-     */
-    private int slotOf(List<Symbol> args, int hash, byte[] key) {
-        int mask = (1 << bits) - 1;
-        boolean packed = false;
-        long k0 = 0;
-        long k1 = 0;
-        long k2 = 0;
-        for (int i = FactKey.home(hash, bits); ; i = (i + 1) & mask) {
-            int o = i * W;
-            long w = slots[o];
+    /** The slot holding this key, or -1; a record is read only for a slot whose hash matches. */
+    private int slotOf(FactKey.Probe p) {
+        int cap = slots.length;
+        int hash = p.hash;
+        for (int i = FactKey.home(hash, cap); ; i = i + 1 == cap ? 0 : i + 1) {
+            long w = slots[i];
             if (w == 0) {
                 return -1;
             }
             if ((int) (w >>> 32) != hash) {
                 continue;
             }
-            if (!packed) {
-                if (key == null) {
-                    key = FactKey.encode(args);
-                }
-                k0 = word(key, 0);
-                k1 = word(key, 1);
-                k2 = word(key, 2);
-                packed = true;
-            }
-            if (slots[o + 1] == k0 && slots[o + 2] == k1 && slots[o + 3] == k2
-                    && (k0 != OVERFLOW || Arrays.equals(overflow[i], key))) {
+            int id = (int) w - 1;
+            int r = id * REC;
+            if (rec[r] == p.w0 && rec[r + 1] == p.w1 && rec[r + 2] == p.w2
+                    && (p.bytes == null || Arrays.equals(longKeys[id], p.bytes))) {
                 return i;
             }
         }
     }
 
-    private void put(int hash, int id, byte[] key) {
-        int mask = (1 << bits) - 1;
-        int i = FactKey.home(hash, bits);
-        while (slots[i * W] != 0) {
-            i = (i + 1) & mask;
-        }
-        int o = i * W;
-        slots[o] = ((long) hash << 32) | ((id + 1) & LOW);
-        slots[o + 1] = word(key, 0);
-        slots[o + 2] = word(key, 1);
-        slots[o + 3] = word(key, 2);
-        if (key.length > INLINE) {
-            if (overflow == null) {
-                overflow = new byte[1 << bits][];
-            }
-            overflow[i] = key;
-        }
-        count++;
-    }
-
     private void delete(int hole) {
-        int mask = (1 << bits) - 1;
+        int cap = slots.length;
         int j = hole;
         while (true) {
-            j = (j + 1) & mask;
-            long w = slots[j * W];
+            j = j + 1 == cap ? 0 : j + 1;
+            long w = slots[j];
             if (w == 0) {
                 break;
             }
-            int home = FactKey.home((int) (w >>> 32), bits);
+            int home = FactKey.home((int) (w >>> 32), cap);
             if (!FactKey.staysPast(hole, home, j)) {
-                System.arraycopy(slots, j * W, slots, hole * W, W);
-                if (overflow != null) {
-                    overflow[hole] = overflow[j];
-                }
+                slots[hole] = w;
                 hole = j;
             }
         }
-        Arrays.fill(slots, hole * W, hole * W + W, 0L);
-        if (overflow != null) {
-            overflow[hole] = null;
-        }
+        slots[hole] = 0;
         count--;
     }
 
     private void grow() {
         long[] old = slots;
-        byte[][] oldOverflow = overflow;
-        bits++;
-        slots = new long[(1 << bits) * W];
-        overflow = oldOverflow == null ? null : new byte[1 << bits][];
-        int mask = (1 << bits) - 1;
-        for (int s = 0; s < old.length / W; s++) {
-            long w = old[s * W];
+        int cap = old.length + (old.length >> 1);
+        slots = new long[cap];
+        for (long w : old) {
             if (w == 0) {
                 continue;
             }
-            int i = FactKey.home((int) (w >>> 32), bits);
-            while (slots[i * W] != 0) {
-                i = (i + 1) & mask;
+            int i = FactKey.home((int) (w >>> 32), cap);
+            while (slots[i] != 0) {
+                i = i + 1 == cap ? 0 : i + 1;
             }
-            System.arraycopy(old, s * W, slots, i * W, W);
-            if (oldOverflow != null) {
-                overflow[i] = oldOverflow[s];
-            }
+            slots[i] = w;
         }
     }
 
-    /**
-     * Word {@code w} (0-2) of a key's inline form: byte 0 is the length, bytes 1-23 the key, little
-     * endian. A key too long to fit is the word {@link #OVERFLOW}, then zeros.
-     */
-    private static long word(byte[] key, int w) {
-        if (key.length > INLINE) {
-            return w == 0 ? OVERFLOW : 0;
+    private int newId() {
+        if (freeCount > 0) {
+            // the id freed last: its record is still in cache after a retract
+            return freeIds[--freeCount];
         }
-        int from = w * 8;
-        int to = Math.min(from + 8, key.length + 1);
-        long v = w == 0 ? key.length : 0;
-        for (int p = Math.max(from, 1); p < to; p++) {
-            v |= (long) (key[p - 1] & 0xFF) << ((p - from) * 8);
+        if ((nextId + 1) * REC > rec.length) {
+            int ids = rec.length / REC;
+            int more = Math.max(4, ids + (ids >> 1));
+            rec = Arrays.copyOf(rec, more * REC);
+            if (longKeys != null) {
+                longKeys = Arrays.copyOf(longKeys, more);
+            }
         }
-        return v;
+        return nextId++;
     }
 }

@@ -4,9 +4,7 @@ import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
 
 import java.util.AbstractCollection;
-import java.util.Arrays;
 import java.util.Collection;
-import java.util.Collections;
 import java.util.Iterator;
 import java.util.List;
 import java.util.NoSuchElementException;
@@ -16,18 +14,20 @@ import java.util.concurrent.atomic.AtomicInteger;
  * The ground facts of one functor, in assertion order, indexed by the value of every argument
  * position (so a query with any bound argument reads one bucket instead of every fact).
  *
- * <p>Laid out for few memory accesses per change: at 100,000 facts almost every access is a cache
- * miss (70-200 ns on the 2-core machines this is measured on, once the working set passes a few
- * MB), and a chain of dependent misses is what makes a plain hash set of terms 3-4x slower at
- * 100,000 facts than at 1,000:
+ * <p>Laid out for few memory accesses per change and no objects per fact: at a million facts
+ * almost every access is a cache miss (100-200 ns on the 2-core machines this is measured on),
+ * and every object a fact keeps is work for the garbage collector:
  * <ul>
- *   <li>Each fact gets a small int id. The {@link FactTable} finds it by content, in one slot
- *       that holds its hash, id and (mostly) its whole {@link FactKey}: never the stored term.</li>
- *   <li>{@code rec[id * stride]} holds the fact's position in the assertion-order list and in each
- *       argument bucket, so removing it writes those slots directly.</li>
- *   <li>Argument indexes are keyed by value hash ({@link ArgIndex}), their buckets and the
- *       assertion-order list leave holes on removal ({@link IdList}).</li>
+ *   <li>A fact is its key ({@link FactKey}, bytes) in a record of the {@link FactTable}, under a
+ *       small int id; no {@link Term} is kept. Queries decode the values they return.</li>
+ *   <li>The record also holds the fact's position in the assertion-order list. An entry of that
+ *       list, or of an argument bucket, is live while its fact's record holds its position, so a
+ *       removal writes only the record: the list entries go stale, and are dropped when stale
+ *       entries outnumber live ones ({@link #compact}).</li>
+ *   <li>Argument indexes are keyed by value hash ({@link ArgIndex}).</li>
  * </ul>
+ * A retract reads the fact's table slot and record and each argument's index word; an assert
+ * that follows finds them in cache.
  *
  * <p>Shared copy-on-write between a belief and its copies: {@link #share()} counts holders, and a
  * holder that wants to change a shared index clones it first ({@link FactStore}). A shared index is
@@ -35,49 +35,32 @@ import java.util.concurrent.atomic.AtomicInteger;
  * change an index (no compaction on read).
  */
 final class FunctorIndex {
+    private final String name;
     private final int arity;
-    /** Ints per fact in {@link #rec}: its position in {@link #order}, then one per indexed argument. */
-    private final int stride;
-
     private final FactTable table;
-
-    // per fact id
-    private Term[] terms;
-    private int[] rec;
-    private int[] freeIds;
-    private int freeCount;
-    private int nextId;
-
+    /** Fact ids in assertion order; the entry at {@code p} is live when its fact's record holds {@code p}. */
     private final IdList order;
     /** Per argument position; null below arity 2 (the fact table and order suffice). */
     private final ArgIndex[] byArg;
     private final AtomicInteger holders = new AtomicInteger(1);
 
-    FunctorIndex(int arity) {
+    FunctorIndex(String name, int arity) {
+        this.name = name;
         this.arity = arity;
         this.byArg = arity < 2 ? null : new ArgIndex[arity];
-        this.stride = 1 + (byArg == null ? 0 : arity);
         if (byArg != null) {
             for (int i = 0; i < arity; i++) {
                 byArg[i] = new ArgIndex();
             }
         }
         this.table = new FactTable();
-        this.terms = new Term[4];
-        this.rec = new int[4 * stride];
-        this.freeIds = new int[4];
         this.order = new IdList(4);
     }
 
     private FunctorIndex(FunctorIndex from) {
+        this.name = from.name;
         this.arity = from.arity;
-        this.stride = from.stride;
         this.table = new FactTable(from.table);
-        this.terms = from.terms.clone();
-        this.rec = from.rec.clone();
-        this.freeIds = from.freeIds.clone();
-        this.freeCount = from.freeCount;
-        this.nextId = from.nextId;
         this.order = new IdList(from.order);
         this.byArg = from.byArg == null ? null : new ArgIndex[arity];
         if (byArg != null) {
@@ -111,30 +94,21 @@ final class FunctorIndex {
     }
 
     boolean contains(Term fact) {
-        List<Symbol> args = fact.getArgs();
-        return table.find(args, FactKey.hash(args)) >= 0;
-    }
-
-    /** Every fact, in assertion order. */
-    Collection<Term> all() {
-        return new Facts(order, terms);
+        return table.find(new FactKey.Probe(fact.getArgs())) >= 0;
     }
 
     /** Adds a canonical ground fact; false when it was already there. */
     boolean add(Term fact) {
         List<Symbol> args = fact.getArgs();
-        int hash = FactKey.hash(args);
-        int id = newId();
-        if (table.add(args, hash, FactKey.encode(args), id) >= 0) {
-            freeId(id);
+        int id = table.add(new FactKey.Probe(args));
+        if (id < 0) {
             return false;
         }
-        terms[id] = fact;
-        int base = id * stride;
-        rec[base] = order.add(id);
+        int pos = order.add(id);
+        table.setOrderPos(id, pos);
         if (byArg != null) {
             for (int i = 0; i < arity; i++) {
-                byArg[i].add(FactKey.argHash(args.get(i)), id, rec, stride, 1 + i);
+                byArg[i].add(FactKey.argHash(args.get(i)), id, pos, table);
             }
         }
         return true;
@@ -143,23 +117,85 @@ final class FunctorIndex {
     /** Removes a canonical ground fact; false when it was not there. */
     boolean remove(Term fact) {
         List<Symbol> args = fact.getArgs();
-        int id = table.remove(args, FactKey.hash(args));
+        int id = table.remove(new FactKey.Probe(args));
         if (id < 0) {
             return false;
         }
-        int base = id * stride;
-        order.remove(rec[base]);
-        if (order.sparse()) {
-            order.compact(rec, stride, 0);
-        }
+        int pos = table.orderPos(id);
+        table.free(id);
+        // the newest fact going (an assert undone) gives its position back, so that
+        // assert-retract cycles do not grow the lists
+        boolean newest = pos == order.span() - 1;
+        order.removed(newest);
         if (byArg != null) {
             for (int i = 0; i < arity; i++) {
-                byArg[i].remove(FactKey.argHash(args.get(i)), id, rec, stride, 1 + i);
+                byArg[i].remove(FactKey.argHash(args.get(i)), id, pos, newest, this);
             }
         }
-        terms[id] = null;
-        freeId(id);
+        if (order.stale(1)) {
+            compact();
+        }
         return true;
+    }
+
+    /** True when the order entry at {@code pos} is a held fact's. */
+    boolean liveAt(int pos) {
+        if (pos >= order.span()) {
+            return false;
+        }
+        int id = order.at(pos);
+        return table.orderPos(id) == pos;
+    }
+
+    /**
+     * Drops the stale entries of the order and of every bucket, renumbering positions. Reads the
+     * records in id order and the lists front to back: no random walk through the facts.
+     */
+    private void compact() {
+        int span = order.span();
+        int[] newPos = new int[span];
+        java.util.Arrays.fill(newPos, -1);
+        for (int id = 0, n = table.idLimit(); id < n; id++) {
+            int p = table.orderPos(id);
+            if (p >= 0) {
+                newPos[p] = 0;
+            }
+        }
+        int next = 0;
+        for (int p = 0; p < span; p++) {
+            if (newPos[p] == 0) {
+                newPos[p] = next++;
+            }
+        }
+        for (int id = 0, n = table.idLimit(); id < n; id++) {
+            int p = table.orderPos(id);
+            if (p >= 0) {
+                table.setOrderPos(id, newPos[p]);
+            }
+        }
+        order.compactTo(newPos);
+        if (byArg != null) {
+            for (ArgIndex a : byArg) {
+                a.remap(newPos);
+            }
+        }
+    }
+
+    // ------------------------------------------------------------------ reading
+
+    /** The fact with id {@code id}. */
+    Term fact(int id) {
+        return FactKey.decode(name, arity, table.key(id));
+    }
+
+    /** The key of the fact with id {@code id} (read-only). */
+    byte[] key(int id) {
+        return table.key(id);
+    }
+
+    /** Every fact, in assertion order (decoded as iterated). */
+    Collection<Term> all() {
+        return new Facts(cursor(null));
     }
 
     /**
@@ -168,8 +204,13 @@ final class FunctorIndex {
      * chosen by hash and may hold facts with another value there).
      */
     Collection<Term> candidates(Term pattern) {
-        if (byArg == null) {
-            return all();
+        return new Facts(cursor(pattern));
+    }
+
+    /** The ids of {@link #candidates}, in assertion order. A view valid until the index changes. */
+    Cursor cursor(Term pattern) {
+        if (byArg == null || pattern == null) {
+            return new Cursor(this, order, false, -1);
         }
         IdList best = null;
         List<Symbol> args = pattern.getArgs();
@@ -180,80 +221,99 @@ final class FunctorIndex {
             }
             int found = byArg[i].lookup(FactKey.argHash(a));
             if (found == -1) {
-                return Collections.emptyList();
+                return new Cursor(this, null, false, -1);
             }
             if (found >= 0) {
-                return Collections.singletonList(terms[found]);
+                return new Cursor(this, null, false, found);
             }
             IdList bucket = byArg[i].bucket(found);
             if (best == null || bucket.live() < best.live()) {
                 best = bucket;
             }
         }
-        return best == null ? all() : new Facts(best, terms);
+        return best == null ? new Cursor(this, order, false, -1) : new Cursor(this, best, true, -1);
     }
 
-    // ------------------------------------------------------------------ ids
+    /** Walks candidate ids: one id, or the live entries of the order or of a bucket. */
+    static final class Cursor {
+        private final FunctorIndex idx;
+        private final IdList list;
+        /** True when {@link #list} holds order positions (a bucket), false for ids (the order). */
+        private final boolean positions;
+        private final int span;
+        private final int live;
+        private int single;
+        private int at;
 
-    private int newId() {
-        if (freeCount > 0) {
-            // the id freed last: its record is still in cache after a retract
-            return freeIds[--freeCount];
+        Cursor(FunctorIndex idx, IdList list, boolean positions, int single) {
+            this.idx = idx;
+            this.list = list;
+            this.positions = positions;
+            this.single = single;
+            this.span = list == null ? 0 : list.span();
+            this.live = list == null ? (single >= 0 ? 1 : 0) : list.live();
         }
-        if (nextId == terms.length) {
-            terms = Arrays.copyOf(terms, nextId * 2);
-            rec = Arrays.copyOf(rec, nextId * 2 * stride);
+
+        /** How many ids {@link #next} gives in all. */
+        int size() {
+            return live;
         }
-        return nextId++;
+
+        /** The next candidate's id, or -1 at the end. */
+        int next() {
+            if (list == null) {
+                int s = single;
+                single = -1;
+                return s;
+            }
+            while (at < span) {
+                int p = at++;
+                int id;
+                if (positions) {
+                    id = idx.order.at(list.at(p));
+                    p = list.at(p);
+                } else {
+                    id = list.at(p);
+                }
+                if (idx.table.orderPos(id) == p) {
+                    return id;
+                }
+            }
+            return -1;
+        }
     }
 
-    private void freeId(int id) {
-        if (freeCount == freeIds.length) {
-            freeIds = Arrays.copyOf(freeIds, freeCount * 2);
-        }
-        freeIds[freeCount++] = id;
-    }
+    /** The facts of a cursor, decoded as iterated; a view valid until the index changes. */
+    private final class Facts extends AbstractCollection<Term> {
+        private final Cursor proto;
 
-    /** The live facts of an id list, as terms; a view valid until the index changes. */
-    private static final class Facts extends AbstractCollection<Term> {
-        private final IdList ids;
-        private final Term[] terms;
-
-        Facts(IdList ids, Term[] terms) {
-            this.ids = ids;
-            this.terms = terms;
+        Facts(Cursor c) {
+            this.proto = c;
         }
 
         @Override
         public int size() {
-            return ids.live();
+            return proto.size();
         }
 
         @Override
         public Iterator<Term> iterator() {
+            Cursor c = new Cursor(proto.idx, proto.list, proto.positions, proto.single);
             return new Iterator<>() {
-                private final int span = ids.span();
-                private int pos = skip(0);
-
-                private int skip(int from) {
-                    while (from < span && ids.at(from) < 0) {
-                        from++;
-                    }
-                    return from;
-                }
+                private int next = c.next();
 
                 @Override
                 public boolean hasNext() {
-                    return pos < span;
+                    return next >= 0;
                 }
 
                 @Override
                 public Term next() {
-                    if (pos >= span) {
+                    if (next < 0) {
                         throw new NoSuchElementException();
                     }
-                    Term t = terms[ids.at(pos)];
-                    pos = skip(pos + 1);
+                    Term t = fact(next);
+                    next = c.next();
                     return t;
                 }
             };

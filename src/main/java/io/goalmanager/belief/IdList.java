@@ -3,13 +3,12 @@ package io.goalmanager.belief;
 import java.util.Arrays;
 
 /**
- * Fact ids in the order they were added, where a removal leaves a hole ({@code -1}) instead of
- * shifting the rest: removing is one write at a position the caller remembers, and the order
- * (Prolog's clause order) survives. When holes outnumber ids the list is compacted and the
- * callers' remembered positions are rewritten.
+ * An append-only list of ints (fact ids in assertion order, or a bucket's assertion-order
+ * positions) with a count of the entries still live. Removing a fact writes nothing here: its
+ * entry goes stale, and {@link FunctorIndex} tells live entries from stale ones by the position
+ * kept in the fact's record. The owner compacts a list when stale entries pile up.
  */
 final class IdList {
-    private static final int HOLE = -1;
     private int[] ids;
     private int size;
     private int live;
@@ -24,65 +23,74 @@ final class IdList {
         this.live = from.live;
     }
 
-    /** Ids held (not counting holes). */
+    /** Entries whose fact is still held. */
     int live() {
         return live;
     }
 
-    /** Positions in use, holes included (the bound of {@link #at}). */
+    /** Entries in use, stale ones included (the bound of {@link #at}). */
     int span() {
         return size;
     }
 
-    /** The id at a position, or -1 for a hole. */
     int at(int pos) {
         return ids[pos];
     }
 
-    /** Appends an id; returns its position. */
-    int add(int id) {
+    /** Appends a live entry; returns its position. */
+    int add(int v) {
         if (size == ids.length) {
-            ids = Arrays.copyOf(ids, size * 2);
+            ids = Arrays.copyOf(ids, size + Math.max(2, size >> 1));
         }
-        ids[size] = id;
+        ids[size] = v;
         live++;
         return size++;
     }
 
-    /** Removes the id at a position (one the list gave out and that still holds it). */
-    void remove(int pos) {
-        ids[pos] = HOLE;
+    /** An entry's fact went; with {@code last}, that entry was the last one and is dropped. */
+    void removed(boolean last) {
         live--;
-        if (pos == size - 1) {
-            // the newest went: trim trailing holes so a retract-then-assert of it does not grow the list
-            while (size > 0 && ids[size - 1] == HOLE) {
-                size--;
-            }
+        if (last) {
+            size--;
         }
     }
 
-    /** True when holes are at least half of a list worth compacting. */
-    boolean sparse() {
-        return size >= 8 && live * 2 <= size;
+    /** True when stale entries outnumber live ones {@code factor} to one in a list worth compacting. */
+    boolean stale(int factor) {
+        return size >= 8 && size - live > factor * live;
     }
 
     /**
-     * Closes the holes, keeping the order, and records each id's new position in
-     * {@code positions[id * stride + offset]}. Shrinks the backing array when it is mostly empty.
+     * Keeps the entries {@code keep} says are live, in order, each replaced by {@code map} of it
+     * (identity when {@code map} is null); shrinks the array when it is mostly empty.
      */
-    void compact(int[] positions, int stride, int offset) {
+    void retain(java.util.function.IntPredicate keep, int[] map) {
         int to = 0;
         for (int from = 0; from < size; from++) {
-            int id = ids[from];
-            if (id != HOLE) {
-                ids[to] = id;
-                positions[id * stride + offset] = to;
-                to++;
+            int v = ids[from];
+            if (keep.test(v)) {
+                ids[to++] = map == null ? v : map[v];
             }
         }
         size = to;
-        if (ids.length > 64 && size * 4 < ids.length) {
-            ids = Arrays.copyOf(ids, Math.max(2, size * 2));
+        live = to;
+        if (ids.length > 16 && size * 3 < ids.length) {
+            ids = Arrays.copyOf(ids, Math.max(2, size + (size >> 1)));
+        }
+    }
+
+    /** Keeps the positions {@code from}..: each entry {@code i} at position {@code newPos[i]}, dropping those mapped to -1 (order list compaction). */
+    void compactTo(int[] newPos) {
+        int to = 0;
+        for (int from = 0; from < size; from++) {
+            if (newPos[from] >= 0) {
+                ids[to++] = ids[from];
+            }
+        }
+        size = to;
+        live = to;
+        if (ids.length > 16 && size * 3 < ids.length) {
+            ids = Arrays.copyOf(ids, Math.max(2, size + (size >> 1)));
         }
     }
 }

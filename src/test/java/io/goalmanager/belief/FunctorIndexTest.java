@@ -86,7 +86,7 @@ class FunctorIndexTest {
 
     private static void run(int arity, long seed) {
         Random rnd = new Random(seed);
-        FunctorIndex idx = new FunctorIndex(arity);
+        FunctorIndex idx = new FunctorIndex("p", arity);
         LinkedHashSet<Term> model = new LinkedHashSet<>();
         FunctorIndex snapshot = null;
         List<Term> snapshotModel = null;
@@ -129,7 +129,7 @@ class FunctorIndexTest {
 
     @Test
     void growingAndShrinkingKeepsOrderAndIndexes() {
-        FunctorIndex idx = new FunctorIndex(2);
+        FunctorIndex idx = new FunctorIndex("at", 2);
         LinkedHashSet<Term> model = new LinkedHashSet<>();
         for (int round = 0; round < 3; round++) {
             for (int i = 0; i < 5_000; i++) {
@@ -153,7 +153,7 @@ class FunctorIndexTest {
     void longKeysSurviveTheTableGrowingAndShifting() {
         // short and long keys mixed: the long ones move with their slots when the table grows
         // and when a deletion shifts a run back
-        FunctorIndex idx = new FunctorIndex(2);
+        FunctorIndex idx = new FunctorIndex("at", 2);
         LinkedHashSet<Term> model = new LinkedHashSet<>();
         for (int i = 0; i < 600; i++) {
             String name = i % 2 == 0 ? "o" + i : "a_rather_long_object_name_" + i;
@@ -186,12 +186,12 @@ class FunctorIndexTest {
         Term compound = new Predicate("p", new Term("f", new Symbol("a")), new Symbol("x"));
         Term text = new Predicate("p", new Symbol("f(a)"), new Symbol("x"));
         assertThat(FactKey.encode(compound.getArgs())).isNotEqualTo(FactKey.encode(text.getArgs()));
-        FunctorIndex idx = new FunctorIndex(2);
+        FunctorIndex idx = new FunctorIndex("p", 2);
         // keys too long to sit in the table's slot (more than 23 bytes) are compared whole
         Term longAa = new Predicate("p", new Symbol("AaAaAaAaAaAaAaAaAaAaAaAa"), new Symbol("x"));
         Term longBb = new Predicate("p", new Symbol("BBBBBBBBBBBBBBBBBBBBBBBB"), new Symbol("x"));
         assertThat(longAa.hashCode()).isEqualTo(longBb.hashCode());
-        assertThat(FactKey.encode(longAa.getArgs()).length).isGreaterThan(23);
+        assertThat(FactKey.encode(longAa.getArgs()).length).isGreaterThan(FactKey.INLINE);
         assertThat(idx.add(longAa)).isTrue();
         assertThat(idx.contains(longBb)).isFalse();
         assertThat(idx.add(longBb)).isTrue();
