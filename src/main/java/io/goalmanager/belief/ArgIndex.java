@@ -4,7 +4,8 @@ import java.util.Arrays;
 
 /**
  * The facts of one functor by the value of one argument position, keyed by the value's hash: an
- * open-addressing table (linear probing, at most three quarters full) of {@code long} words,
+ * open-addressing table (linear probing, at most three quarters full, in {@link LongPages}) of
+ * {@code long} words,
  * {@code hash << 32 | entry}, where the entry is one fact id ({@code id + 1}) or a bucket of
  * several ({@code -(bucket + 1)}).
  *
@@ -23,7 +24,7 @@ final class ArgIndex {
     /** Stale entries per live one that make a bucket compact itself. */
     private static final int BUCKET_STALE = 2;
 
-    private long[] words;
+    private LongPages words;
     private int count;
     private IdList[] buckets;
     private int[] freeBuckets;
@@ -31,13 +32,13 @@ final class ArgIndex {
     private int bucketCount;
 
     ArgIndex() {
-        this.words = new long[8];
+        this.words = new LongPages(8);
         this.buckets = new IdList[4];
         this.freeBuckets = new int[4];
     }
 
     ArgIndex(ArgIndex from) {
-        this.words = from.words.clone();
+        this.words = new LongPages(from.words);
         this.count = from.count;
         this.buckets = new IdList[Math.max(4, from.bucketCount)];
         for (int i = 0; i < from.bucketCount; i++) {
@@ -53,19 +54,19 @@ final class ArgIndex {
     void add(int key, int id, int pos, FactTable table) {
         int slot = find(key);
         if (slot < 0) {
-            if ((count + 1) * 4L > words.length * 3L) {
+            if ((count + 1) * 4L > words.capacity() * 3L) {
                 grow();
             }
             insert(key, id + 1);
             return;
         }
-        int entry = (int) words[slot];
+        int entry = (int) words.get(slot);
         if (entry > 0) {
             // a second fact under this key: the two go to a bucket, the older first
             int b = newBucket();
             buckets[b].add(table.orderPos(entry - 1));
             buckets[b].add(pos);
-            words[slot] = ((long) key << 32) | ((-(b + 1)) & LOW);
+            words.set(slot, ((long) key << 32) | ((-(b + 1)) & LOW));
         } else {
             buckets[-entry - 1].add(pos);
         }
@@ -80,7 +81,7 @@ final class ArgIndex {
         if (slot < 0) {
             return;
         }
-        int entry = (int) words[slot];
+        int entry = (int) words.get(slot);
         if (entry > 0) {
             if (entry - 1 == id) {
                 delete(slot);
@@ -109,7 +110,7 @@ final class ArgIndex {
             return -1;
         }
         // one id as id + 1 becomes id; bucket b as -(b + 1) becomes -(b + 2)
-        return (int) words[slot] - 1;
+        return (int) words.get(slot) - 1;
     }
 
     /** The bucket that {@link #lookup} named by {@code -(bucket + 2)}: assertion-order positions. */
@@ -130,9 +131,9 @@ final class ArgIndex {
     // ------------------------------------------------------------------ table
 
     private int find(int key) {
-        int cap = words.length;
+        int cap = words.capacity();
         for (int i = FactKey.home(key, cap); ; i = i + 1 == cap ? 0 : i + 1) {
-            long w = words[i];
+            long w = words.get(i);
             if (w == 0) {
                 return -1;
             }
@@ -143,40 +144,42 @@ final class ArgIndex {
     }
 
     private void insert(int key, int entry) {
-        int cap = words.length;
+        int cap = words.capacity();
         int i = FactKey.home(key, cap);
-        while (words[i] != 0) {
+        while (words.get(i) != 0) {
             i = i + 1 == cap ? 0 : i + 1;
         }
-        words[i] = ((long) key << 32) | (entry & LOW);
+        words.set(i, ((long) key << 32) | (entry & LOW));
         count++;
     }
 
     /** Backward-shift deletion: no tombstones, so probe runs stay short however many changes. */
     private void delete(int hole) {
-        int cap = words.length;
+        int cap = words.capacity();
         int j = hole;
         while (true) {
             j = j + 1 == cap ? 0 : j + 1;
-            long w = words[j];
+            long w = words.get(j);
             if (w == 0) {
                 break;
             }
             int home = FactKey.home((int) (w >>> 32), cap);
             if (!FactKey.staysPast(hole, home, j)) {
-                words[hole] = w;
+                words.set(hole, w);
                 hole = j;
             }
         }
-        words[hole] = 0;
+        words.set(hole, 0);
         count--;
     }
 
     private void grow() {
-        long[] old = words;
-        words = new long[old.length + (old.length >> 1)];
+        LongPages old = words;
+        int oldCap = old.capacity();
+        words = new LongPages(oldCap + (oldCap >> 1));
         count = 0;
-        for (long w : old) {
+        for (int s = 0; s < oldCap; s++) {
+            long w = old.get(s);
             if (w != 0) {
                 insert((int) (w >>> 32), (int) w);
             }

@@ -15,18 +15,19 @@ import java.util.Arrays;
  * record; nothing else.
  *
  * <p>Deletion shifts later entries back instead of leaving tombstones, so probe runs stay short
- * however many changes a long-running belief sees. Tables and records grow by half, not double,
- * so that at most a third of either is slack.
+ * however many changes a long-running belief sees. Tables grow by half, not double, and both
+ * tables and records are {@link LongPages}: a million facts leave less than a page of records as
+ * slack, and no array the collector must treat as humongous.
  */
 final class FactTable {
     /** Longs per record. */
     static final int REC = 4;
     private static final long LOW = 0xFFFFFFFFL;
 
-    private long[] slots;
+    private LongPages slots;
     private int count;
 
-    private long[] rec;
+    private LongPages rec;
     /** Keys longer than {@link FactKey#INLINE} bytes, by id; null until the first. */
     private byte[][] longKeys;
     private int[] freeIds;
@@ -34,16 +35,16 @@ final class FactTable {
     private int nextId;
 
     FactTable() {
-        this.slots = new long[8];
-        this.rec = new long[4 * REC];
+        this.slots = new LongPages(8);
+        this.rec = new LongPages(4 * REC);
         this.freeIds = new int[4];
     }
 
     FactTable(FactTable from) {
-        this.slots = from.slots.clone();
+        this.slots = new LongPages(from.slots);
         this.count = from.count;
-        this.rec = Arrays.copyOf(from.rec, from.nextId * REC);
-        this.longKeys = from.longKeys == null ? null : Arrays.copyOf(from.longKeys, from.nextId);
+        this.rec = new LongPages(from.rec, Math.max(REC, from.nextId * REC));
+        this.longKeys = from.longKeys == null ? null : Arrays.copyOf(from.longKeys, rec.capacity() / REC);
         this.freeIds = Arrays.copyOf(from.freeIds, Math.max(4, from.freeCount));
         this.freeCount = from.freeCount;
         this.nextId = from.nextId;
@@ -63,7 +64,7 @@ final class FactTable {
     /** The id of the fact with this key, or -1. */
     int find(FactKey.Probe p) {
         int slot = slotOf(p);
-        return slot < 0 ? -1 : (int) slots[slot] - 1;
+        return slot < 0 ? -1 : (int) slots.get(slot) - 1;
     }
 
     /** Adds a fact under its key; returns its new id, or -1 when a fact with that key is held. */
@@ -71,27 +72,29 @@ final class FactTable {
         if (slotOf(p) >= 0) {
             return -1;
         }
-        if ((count + 1) * 4L > slots.length * 3L) {
+        if ((count + 1) * 4L > slots.capacity() * 3L) {
             grow();
         }
         int id = newId();
         int r = id * REC;
-        rec[r] = p.w0;
-        rec[r + 1] = p.w1;
-        rec[r + 2] = p.w2;
-        rec[r + 3] = ((long) p.hash << 32) | LOW;
+        long[] page = rec.page(r);
+        int o = r & LongPages.MASK;
+        page[o] = p.w0;
+        page[o + 1] = p.w1;
+        page[o + 2] = p.w2;
+        page[o + 3] = ((long) p.hash << 32) | LOW;
         if (p.isLong()) {
             if (longKeys == null) {
-                longKeys = new byte[rec.length / REC][];
+                longKeys = new byte[rec.capacity() / REC][];
             }
             longKeys[id] = p.bytes;
         }
-        int cap = slots.length;
+        int cap = slots.capacity();
         int i = FactKey.home(p.hash, cap);
-        while (slots[i] != 0) {
+        while (slots.get(i) != 0) {
             i = i + 1 == cap ? 0 : i + 1;
         }
-        slots[i] = ((long) p.hash << 32) | (id + 1);
+        slots.set(i, ((long) p.hash << 32) | (id + 1));
         count++;
         return id;
     }
@@ -105,7 +108,7 @@ final class FactTable {
         if (slot < 0) {
             return -1;
         }
-        int id = (int) slots[slot] - 1;
+        int id = (int) slots.get(slot) - 1;
         delete(slot);
         return id;
     }
@@ -113,7 +116,7 @@ final class FactTable {
     /** Gives back the id of a fact {@link #remove}d: its record is free (position -1) for the next fact. */
     void free(int id) {
         int r = id * REC + 3;
-        rec[r] |= LOW;
+        rec.set(r, rec.get(r) | LOW);
         if (longKeys != null) {
             longKeys[id] = null;
         }
@@ -127,23 +130,25 @@ final class FactTable {
 
     /** The fact's position in its functor's assertion order; -1 for a free id. */
     int orderPos(int id) {
-        return (int) rec[id * REC + 3];
+        return (int) rec.get(id * REC + 3);
     }
 
     void setOrderPos(int id, int pos) {
         int r = id * REC + 3;
-        rec[r] = (rec[r] & ~LOW) | (pos & LOW);
+        rec.set(r, (rec.get(r) & ~LOW) | (pos & LOW));
     }
 
     /** The fact's key as bytes (read-only; an inline key is padded with zeros to 24 bytes). */
     byte[] key(int id) {
         int r = id * REC;
-        if (rec[r] == FactKey.OVERFLOW && rec[r + 1] == 0 && rec[r + 2] == 0 && longKeys != null && longKeys[id] != null) {
+        long[] page = rec.page(r);
+        int o = r & LongPages.MASK;
+        if (page[o] == FactKey.OVERFLOW) {
             return longKeys[id];
         }
         byte[] out = new byte[FactKey.INLINE];
         for (int w = 0; w < 3; w++) {
-            long v = rec[r + w];
+            long v = page[o + w];
             for (int b = 0; b < 8; b++) {
                 out[w * 8 + b] = (byte) (v >>> (b * 8));
             }
@@ -155,10 +160,10 @@ final class FactTable {
 
     /** The slot holding this key, or -1; a record is read only for a slot whose hash matches. */
     private int slotOf(FactKey.Probe p) {
-        int cap = slots.length;
+        int cap = slots.capacity();
         int hash = p.hash;
         for (int i = FactKey.home(hash, cap); ; i = i + 1 == cap ? 0 : i + 1) {
-            long w = slots[i];
+            long w = slots.get(i);
             if (w == 0) {
                 return -1;
             }
@@ -167,7 +172,9 @@ final class FactTable {
             }
             int id = (int) w - 1;
             int r = id * REC;
-            if (rec[r] == p.w0 && rec[r + 1] == p.w1 && rec[r + 2] == p.w2
+            long[] page = rec.page(r);
+            int o = r & LongPages.MASK;
+            if (page[o] == p.w0 && page[o + 1] == p.w1 && page[o + 2] == p.w2
                     && (p.bytes == null || Arrays.equals(longKeys[id], p.bytes))) {
                 return i;
             }
@@ -175,37 +182,39 @@ final class FactTable {
     }
 
     private void delete(int hole) {
-        int cap = slots.length;
+        int cap = slots.capacity();
         int j = hole;
         while (true) {
             j = j + 1 == cap ? 0 : j + 1;
-            long w = slots[j];
+            long w = slots.get(j);
             if (w == 0) {
                 break;
             }
             int home = FactKey.home((int) (w >>> 32), cap);
             if (!FactKey.staysPast(hole, home, j)) {
-                slots[hole] = w;
+                slots.set(hole, w);
                 hole = j;
             }
         }
-        slots[hole] = 0;
+        slots.set(hole, 0);
         count--;
     }
 
     private void grow() {
-        long[] old = slots;
-        int cap = old.length + (old.length >> 1);
-        slots = new long[cap];
-        for (long w : old) {
+        LongPages old = slots;
+        int oldCap = old.capacity();
+        slots = new LongPages(oldCap + (oldCap >> 1));
+        int cap = slots.capacity();
+        for (int s = 0; s < oldCap; s++) {
+            long w = old.get(s);
             if (w == 0) {
                 continue;
             }
             int i = FactKey.home((int) (w >>> 32), cap);
-            while (slots[i] != 0) {
+            while (slots.get(i) != 0) {
                 i = i + 1 == cap ? 0 : i + 1;
             }
-            slots[i] = w;
+            slots.set(i, w);
         }
     }
 
@@ -214,12 +223,13 @@ final class FactTable {
             // the id freed last: its record is still in cache after a retract
             return freeIds[--freeCount];
         }
-        if ((nextId + 1) * REC > rec.length) {
-            int ids = rec.length / REC;
-            int more = Math.max(4, ids + (ids >> 1));
-            rec = Arrays.copyOf(rec, more * REC);
+        if ((nextId + 1) * REC > rec.capacity()) {
+            // by half while one page holds them, then a page at a time
+            int ids = rec.capacity() / REC;
+            long more = Math.max(4, ids + (ids >> 1)) * (long) REC;
+            rec.grow(more <= LongPages.PAGE ? (int) more : Math.max(LongPages.PAGE, (nextId + 1) * REC));
             if (longKeys != null) {
-                longKeys = Arrays.copyOf(longKeys, more);
+                longKeys = Arrays.copyOf(longKeys, rec.capacity() / REC);
             }
         }
         return nextId++;

@@ -1,26 +1,46 @@
 package io.goalmanager.belief;
 
 import java.util.Arrays;
+import java.util.function.IntPredicate;
 
 /**
  * An append-only list of ints (fact ids in assertion order, or a bucket's assertion-order
  * positions) with a count of the entries still live. Removing a fact writes nothing here: its
  * entry goes stale, and {@link FunctorIndex} tells live entries from stale ones by the position
  * kept in the fact's record. The owner compacts a list when stale entries pile up.
+ *
+ * <p>Paged like {@link LongPages} (256 KiB pages once past one), so that a list of a million
+ * entries is no humongous array for G1 and grows without copying itself.
  */
 final class IdList {
-    private int[] ids;
+    private static final int SHIFT = 16;
+    private static final int PAGE = 1 << SHIFT;
+    private static final int MASK = PAGE - 1;
+
+    private int[][] pages;
+    private int capacity;
     private int size;
     private int live;
 
     IdList(int capacity) {
-        this.ids = new int[Math.max(2, capacity)];
+        this.capacity = Math.max(2, capacity);
+        this.pages = new int[][] {new int[this.capacity]};
     }
 
     IdList(IdList from) {
-        this.ids = Arrays.copyOf(from.ids, Math.max(2, from.size));
         this.size = from.size;
         this.live = from.live;
+        int n = Math.max(1, (int) ((from.size + (long) MASK) >>> SHIFT));
+        this.pages = new int[n][];
+        if (n == 1) {
+            pages[0] = Arrays.copyOf(from.pages[0], Math.max(2, Math.min(from.size, PAGE)));
+            this.capacity = pages[0].length;
+        } else {
+            for (int i = 0; i < n; i++) {
+                pages[i] = from.pages[i].clone();
+            }
+            this.capacity = n * PAGE;
+        }
     }
 
     /** Entries whose fact is still held. */
@@ -34,15 +54,15 @@ final class IdList {
     }
 
     int at(int pos) {
-        return ids[pos];
+        return pages[pos >>> SHIFT][pos & MASK];
     }
 
     /** Appends a live entry; returns its position. */
     int add(int v) {
-        if (size == ids.length) {
-            ids = Arrays.copyOf(ids, size + Math.max(2, size >> 1));
+        if (size == capacity) {
+            grow();
         }
-        ids[size] = v;
+        pages[size >>> SHIFT][size & MASK] = v;
         live++;
         return size++;
     }
@@ -57,40 +77,64 @@ final class IdList {
 
     /** True when stale entries outnumber live ones {@code factor} to one in a list worth compacting. */
     boolean stale(int factor) {
-        return size >= 8 && size - live > factor * live;
+        return size >= 8 && size - live > (long) factor * live;
     }
 
     /**
-     * Keeps the entries {@code keep} says are live, in order, each replaced by {@code map} of it
-     * (identity when {@code map} is null); shrinks the array when it is mostly empty.
+     * Keeps the entries {@code keep} accepts, in order, each replaced by {@code map} of it
+     * (unchanged when {@code map} is null); all of them are live afterwards.
      */
-    void retain(java.util.function.IntPredicate keep, int[] map) {
+    void retain(IntPredicate keep, int[] map) {
         int to = 0;
         for (int from = 0; from < size; from++) {
-            int v = ids[from];
+            int v = at(from);
             if (keep.test(v)) {
-                ids[to++] = map == null ? v : map[v];
+                pages[to >>> SHIFT][to & MASK] = map == null ? v : map[v];
+                to++;
             }
         }
         size = to;
         live = to;
-        if (ids.length > 16 && size * 3 < ids.length) {
-            ids = Arrays.copyOf(ids, Math.max(2, size + (size >> 1)));
-        }
+        shrink();
     }
 
-    /** Keeps the positions {@code from}..: each entry {@code i} at position {@code newPos[i]}, dropping those mapped to -1 (order list compaction). */
+    /** Keeps the entry at each position {@code p} with {@code newPos[p] >= 0}, in order (the order list's compaction). */
     void compactTo(int[] newPos) {
         int to = 0;
         for (int from = 0; from < size; from++) {
             if (newPos[from] >= 0) {
-                ids[to++] = ids[from];
+                pages[to >>> SHIFT][to & MASK] = at(from);
+                to++;
             }
         }
         size = to;
         live = to;
-        if (ids.length > 16 && size * 3 < ids.length) {
-            ids = Arrays.copyOf(ids, Math.max(2, size + (size >> 1)));
+        shrink();
+    }
+
+    private void grow() {
+        if (capacity < PAGE) {
+            int next = (int) Math.min(PAGE, capacity + Math.max(2L, capacity >> 1));
+            pages[0] = Arrays.copyOf(pages[0], next);
+            capacity = next;
+            return;
+        }
+        pages = Arrays.copyOf(pages, pages.length + 1);
+        pages[pages.length - 1] = new int[PAGE];
+        capacity += PAGE;
+    }
+
+    /** Lets go of pages (or of most of a lone page) that the entries no longer need. */
+    private void shrink() {
+        if (capacity > PAGE) {
+            int n = Math.max(1, (int) ((size + (long) MASK) >>> SHIFT));
+            if (n < pages.length) {
+                pages = Arrays.copyOf(pages, n);
+                capacity = n * PAGE;
+            }
+        } else if (capacity > 16 && size * 3 < capacity) {
+            pages[0] = Arrays.copyOf(pages[0], Math.max(2, size + (size >> 1)));
+            capacity = pages[0].length;
         }
     }
 }

@@ -14,6 +14,8 @@ import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
 import io.goalmanager.fol.Variable;
 
+import java.lang.management.ManagementFactory;
+import java.lang.management.MemoryMXBean;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -22,7 +24,8 @@ import java.util.Random;
 import java.util.function.IntSupplier;
 
 /**
- * The belief against raw tuProlog doing the same work, at 1k, 10k and 100k facts.
+ * The belief against raw tuProlog doing the same work, at 1k, 10k, 100k and 1M facts, with a
+ * {@code java.util.HashSet} of the same terms as the machine's baseline.
  *
  * <p>Data at size N: 200 {@code connected/2} facts (a hallway linked to 100 rooms, each room to the
  * next), then {@code at(obj<i>,room<i%100>)} and {@code owner(obj<i>,person<i>)}, half each. Rules:
@@ -31,11 +34,20 @@ import java.util.function.IntSupplier;
  *
  * <p>Figures are medians over many timed batches after warm-up, in microseconds per operation.
  * Raw tuProlog's retract is linear in the clauses of a functor, so its retract is measured at 1k
- * and 10k only; its queries at every size.
+ * and 10k only; its queries up to 100k (at 1M one of its scans takes a second). Memory is heap
+ * used after full collections, with and without the belief, per fact.
+ *
+ * <p>{@code -Dbench.label=NAME} prefixes every figure with {@code NAME.} ({@code bin/bench} runs the
+ * benchmark under the default JVM flags, then again as {@code tuned.} under its own).
  */
 final class BeliefBenchmark implements Bench.Benchmark {
-    private static final int[] DEFAULT_SIZES = {1_000, 10_000, 100_000};
+    private static final int[] DEFAULT_SIZES = {1_000, 10_000, 100_000, 1_000_000};
     private static final int RAW_RETRACT_MAX = 10_000;
+    private static final int RAW_MAX = 100_000;
+    /** The sizes whose figures have targets (1 us for a change or a bound query at 1M, 100 bytes per fact). */
+    private static final int TARGET_SIZE = 1_000_000;
+    private static final double TARGET_US = 1.0;
+    private static final double TARGET_BYTES = 100;
     private static final int ROOMS = 100;
     private static final String RULES = "reachable(X) :- connected(hallway,X).\n"
             + "reachable(X) :- connected(hallway,Y), connected(Y,X).\n";
@@ -45,6 +57,14 @@ final class BeliefBenchmark implements Bench.Benchmark {
     private final double budget;
     /** Solutions of the many-solutions query, by size. */
     private final Map<Integer, Integer> solutionsMany = new LinkedHashMap<>();
+    /** Prefix of every figure's name ({@code bench.label}). */
+    private final String label = System.getProperty("bench.label", "").isEmpty() ? "" : System.getProperty("bench.label") + ".";
+    /** Page faults per operation of each timing figure's measurements, by name. */
+    private final Map<String, List<Double>> faults = new LinkedHashMap<>();
+    /** Page faults per operation of the last {@link #measure} (NaN where the system does not say). */
+    private double lastFaults = Double.NaN;
+    /** True under G1: see {@link #measure}. */
+    private final boolean g1 = ManagementFactory.getGarbageCollectorMXBeans().stream().anyMatch(g -> g.getName().startsWith("G1"));
 
     BeliefBenchmark() {
         this(Double.parseDouble(System.getProperty("bench.budget", "0.4")));
@@ -57,8 +77,14 @@ final class BeliefBenchmark implements Bench.Benchmark {
     @Override
     public void run(Report report) throws Exception {
         report.note("belief: PrologBelief vs raw tuProlog 3.3.0; medians in us per operation");
+        report.note("belief: JVM " + System.getProperty("java.version") + ", collector "
+                + ManagementFactory.getGarbageCollectorMXBeans().stream().map(g -> g.getName()).reduce((a, b) -> a + " + " + b).orElse("?")
+                + ", max heap " + (Runtime.getRuntime().maxMemory() >> 20) + " MiB, flags " + ManagementFactory.getRuntimeMXBean().getInputArguments());
         Map<String, Double> figures = new LinkedHashMap<>();
         int[] sizes = sizes();
+        for (int n : sizes) {
+            memory(n, report, figures);
+        }
         int rounds = Integer.getInteger("bench.rounds", 5);
         // A silent pass first: the JIT has compiled the belief and tuProlog before anything counts
         // (without it, the first size's Prolog figures measure the interpreter on a busy 2-core box).
@@ -79,22 +105,28 @@ final class BeliefBenchmark implements Bench.Benchmark {
         }
         for (Map.Entry<String, List<Double>> e : byRound.entrySet()) {
             double[] a = e.getValue().stream().mapToDouble(Double::doubleValue).toArray();
-            put(report, figures, e.getKey(), Report.median(a));
+            put(report, figures, e.getKey(), Report.median(a), "us");
+            faultsNote(report, e.getKey());
             if (e.getKey().startsWith("belief.query_bound_arg2_many.")) {
                 String n = e.getKey().substring("belief.query_bound_arg2_many.".length());
-                report.line("belief.query_bound_arg2_many.solutions." + n, solutionsMany.get(Integer.parseInt(n)), "solutions");
+                line(report, "belief.query_bound_arg2_many.solutions." + n, solutionsMany.get(Integer.parseInt(n)), "solutions");
             }
         }
         if (Boolean.parseBoolean(System.getProperty("bench.raw", "true"))) {
             for (int n : sizes) {
-                benchRaw(n, report, figures);
+                if (n <= RAW_MAX) {
+                    benchRaw(n, report, figures);
+                } else {
+                    report.note("raw." + n + ": not measured (raw tuProlog scans every clause for an unbound first argument: seconds per query)");
+                }
             }
         }
+        ratios(report, figures, sizes);
         for (String op : new String[] {"retract_assert", "query_ground", "query_bound_arg1", "query_bound_arg2"}) {
             Double small = figures.get("belief." + op + ".1000");
             Double big = figures.get("belief." + op + ".100000");
             if (small != null && big != null) {
-                report.line("belief." + op + ".growth_1k_to_100k", big / small, "x");
+                line(report, "belief." + op + ".growth_1k_to_100k", big / small, "x");
             }
         }
         Double setSmall = figures.get("baseline.hashset_remove_add.1000");
@@ -102,8 +134,8 @@ final class BeliefBenchmark implements Bench.Benchmark {
         Double small = figures.get("belief.retract_assert.1000");
         Double big = figures.get("belief.retract_assert.100000");
         if (setSmall != null && setBig != null && small != null && big != null) {
-            report.line("baseline.hashset_remove_add.growth_1k_to_100k", setBig / setSmall, "x");
-            report.line("belief.retract_assert.growth_vs_hashset_growth", (big / small) / (setBig / setSmall), "");
+            line(report, "baseline.hashset_remove_add.growth_1k_to_100k", setBig / setSmall, "x");
+            line(report, "belief.retract_assert.growth_vs_hashset_growth", (big / small) / (setBig / setSmall), "");
         }
         for (String key : new ArrayList<>(figures.keySet())) {
             if (!key.startsWith("raw.")) {
@@ -112,9 +144,89 @@ final class BeliefBenchmark implements Bench.Benchmark {
             String rest = key.substring("raw.".length());
             Double ours = figures.get("belief." + rest);
             if (ours != null) {
-                report.line("belief.ratio_vs_raw." + rest, ours / figures.get(key), "");
+                line(report, "belief.ratio_vs_raw." + rest, ours / figures.get(key), "");
             }
         }
+    }
+
+    /**
+     * Each size's retract+assert over the hash set's remove+add of the same run, and at the target
+     * size the figures over their targets (below 1 meets a target).
+     */
+    private void ratios(Report report, Map<String, Double> figures, int[] sizes) {
+        for (int n : sizes) {
+            Double ours = figures.get("belief.retract_assert." + n);
+            Double set = figures.get("baseline.hashset_remove_add." + n);
+            if (ours != null && set != null) {
+                line(report, "belief.retract_assert.ratio_vs_hashset." + n, ours / set, "");
+            }
+        }
+        String t = "." + TARGET_SIZE;
+        for (String op : new String[] {"retract_assert", "query_bound_arg1", "query_bound_arg2"}) {
+            Double v = figures.get("belief." + op + t);
+            if (v != null) {
+                line(report, "belief." + op + ".ratio_vs_target_1us" + t, v / TARGET_US, "");
+            }
+        }
+        Double mem = figures.get("belief.memory" + t);
+        Double setMem = figures.get("baseline.hashset.memory" + t);
+        if (mem != null && setMem != null) {
+            line(report, "belief.memory.ratio_vs_hashset" + t, mem / setMem, "");
+            line(report, "belief.memory.ratio_vs_target_100B" + t, mem / TARGET_BYTES, "");
+        }
+    }
+
+    /**
+     * Bytes per fact, from heap used after full collections: what the belief holds beyond the
+     * terms it was given (it keeps none of them: that is all it holds), what a {@code HashSet}
+     * holds beyond the same terms, and the terms themselves. Below a million facts, as many
+     * beliefs (and sets) of the same terms as make a million facts, so that the heap's granularity
+     * does not count and each belief's fixed cost does. Deterministic to a few bytes.
+     */
+    private void memory(int n, Report report, Map<String, Double> figures) {
+        int copies = Math.max(1, 1_000_000 / n);
+        List<Term> terms = data(n);
+        long base = usedAfterGc();
+        List<PrologBelief> beliefs = new ArrayList<>(copies);
+        for (int c = 0; c < copies; c++) {
+            PrologBelief b = new PrologBelief();
+            for (Term f : terms) {
+                b.assertFact(f);
+            }
+            beliefs.add(b);
+        }
+        long withBeliefs = usedAfterGc();
+        List<java.util.HashSet<Term>> sets = new ArrayList<>(copies);
+        for (int c = 0; c < copies; c++) {
+            sets.add(new java.util.HashSet<>(terms));
+        }
+        long withSets = usedAfterGc();
+        check(beliefs.get(0).size() == n && sets.get(0).size() == n, "memory sizes");
+        double facts = (double) n * copies;
+        put(report, figures, "belief.memory." + n, (withBeliefs - base) / facts, "bytes/fact");
+        put(report, figures, "baseline.hashset.memory." + n, (withSets - withBeliefs) / facts, "bytes/fact");
+        sets = null;
+        beliefs.forEach(PrologBelief::close);
+        beliefs = null;
+        long termsOnly = usedAfterGc();
+        terms = null;
+        long none = usedAfterGc();
+        put(report, figures, "baseline.terms.memory." + n, (termsOnly - none) / (double) n, "bytes/fact");
+    }
+
+    private static long usedAfterGc() {
+        MemoryMXBean m = ManagementFactory.getMemoryMXBean();
+        long used = Long.MAX_VALUE;
+        // until it stops falling: a collection may finish what the last one left (finalizers, references)
+        for (int i = 0; i < 6; i++) {
+            System.gc();
+            long u = m.getHeapMemoryUsage().getUsed();
+            if (u >= used) {
+                break;
+            }
+            used = u;
+        }
+        return used;
     }
 
     /** {@code -Dbench.sizes=1000,100000} picks other sizes (at least 400 facts each). */
@@ -293,17 +405,50 @@ final class BeliefBenchmark implements Bench.Benchmark {
 
     // ------------------------------------------------------------------ timing
 
-    private static void put(Report report, Map<String, Double> figures, String name, double micros) {
-        figures.put(name, micros);
-        report.line(name, micros, "us");
+    /** A timing figure just {@link #measure}d (its page faults per operation are kept for {@link #faultsNote}). */
+    private void put(Report report, Map<String, Double> figures, String name, double micros) {
+        put(report, figures, name, micros, "us");
+        if (!Double.isNaN(lastFaults)) {
+            faults.computeIfAbsent(name, k -> new ArrayList<>()).add(lastFaults);
+        }
+    }
+
+    /** At the target size, a note with the median page faults per operation of a figure's rounds. */
+    private void faultsNote(Report report, String name) {
+        List<Double> f = faults.get(name);
+        if (name.endsWith("." + TARGET_SIZE) && f != null) {
+            double m = Report.median(f.stream().mapToDouble(Double::doubleValue).toArray());
+            report.note(label + name + ": " + String.format(java.util.Locale.ROOT, "%.4f", m) + " page faults per operation while measured (median of rounds)");
+        }
+    }
+
+    private void put(Report report, Map<String, Double> figures, String name, double value, String unit) {
+        figures.put(name, value);
+        line(report, name, value, unit);
+    }
+
+    private void line(Report report, String name, double value, String unit) {
+        report.line(label + name, value, unit);
     }
 
     /**
      * Median microseconds per call of {@code op}: warm-up for a third of the budget, then timed
      * batches (sized to take about 20 us each, so the clock's cost does not count) for the rest.
+     * Sets {@link #lastFaults}.
+     *
+     * <p>Under the parallel collector a full collection first, so that the garbage of the last
+     * measurement is not collected during this one. Not under G1 ({@code -Dbench.gc} overrides):
+     * there a full collection shrinks the heap, and the next measurement pays the kernel's page
+     * faults for the memory committed again (measured: 0.1-0.25 faults per retract+assert at 1M,
+     * 20-25 us each on these machines, which made the figure 3-4.5 us instead of 0.8); a service
+     * running under G1 reaches a steady heap and no longer faults.
      */
     private double measure(Runnable op) {
-        System.gc(); // the garbage of the last measurement is not collected during this one
+        if (Boolean.parseBoolean(System.getProperty("bench.gc", String.valueOf(!g1)))) {
+            System.gc();
+        }
+        long faults0 = minorFaults();
+        long ops = 0;
         long budgetNs = (long) (budget * 1e9);
         long warmEnd = System.nanoTime() + budgetNs / 3;
         int warm = 0;
@@ -311,6 +456,7 @@ final class BeliefBenchmark implements Bench.Benchmark {
             op.run();
             warm++;
         }
+        ops += warm;
         long t0 = System.nanoTime();
         op.run();
         long one = Math.max(1, System.nanoTime() - t0);
@@ -323,12 +469,27 @@ final class BeliefBenchmark implements Bench.Benchmark {
                 op.run();
             }
             samples.add((System.nanoTime() - s) / 1e3 / batch);
+            ops += batch;
         }
+        long faults1 = minorFaults();
+        lastFaults = faults0 < 0 || faults1 < 0 ? Double.NaN : (faults1 - faults0) / (double) (ops + 1);
         double[] a = new double[samples.size()];
         for (int i = 0; i < a.length; i++) {
             a[i] = samples.get(i);
         }
         return Report.median(a);
+    }
+
+    /** The process's minor page faults so far (Linux), or -1. */
+    private static long minorFaults() {
+        try {
+            String stat = java.nio.file.Files.readString(java.nio.file.Path.of("/proc/self/stat"));
+            // fields after the command name in parentheses: state ppid pgrp session tty tpgid flags minflt
+            String[] f = stat.substring(stat.lastIndexOf(')') + 2).split(" ");
+            return Long.parseLong(f[7]);
+        } catch (java.io.IOException | RuntimeException e) {
+            return -1;
+        }
     }
 
     private static void check(boolean ok, String what) {
