@@ -122,6 +122,10 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
             return;
         }
         int epoch = interp.epoch;
+        GoalThreads threads = interp.env.executor;
+        if (threads.turnRequested()) {
+            awaitTurn(threads, epoch);
+        }
         if (interp.cancelRequested) {
             throw new CancelSignal();
         }
@@ -131,6 +135,27 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
                 throw new CancelSignal();
             }
         }
+        raiseFailures();
+        seenEpoch = epoch;
+    }
+
+    /**
+     * The checkpoint of a wait for something already under way (a primitive running on its own
+     * thread): cancel, timeouts and violated overall conditions stop the wait, a suspension does not
+     * (what runs finishes first, the goal stops before its next step, whose checkpoint still sees it).
+     */
+    private void checkpointWhileRunning() {
+        if ((interp.epoch == seenEpoch && watcher == null) || shield > 0) {
+            return;
+        }
+        if (interp.cancelRequested) {
+            throw new CancelSignal();
+        }
+        raiseFailures();
+    }
+
+    /** Fails the step when an enclosing action timed out or its overall conditions stopped holding. */
+    private void raiseFailures() {
         for (ActionContext c = this; c != null; c = c.parent) {
             if (c.timedOut) {
                 throw ActionFailure.fail("timeout", new Symbol(c.entry == null ? "goal" : c.entry.getName()));
@@ -147,7 +172,28 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
                 throw new ActionFailure(ActionStatus.FAIL_OVERALLCONDITIONS, failed);
             }
         }
-        seenEpoch = epoch;
+    }
+
+    /**
+     * A compute-bound goal's turn is over: waits for the next one. A cancel or a timeout interrupts
+     * the wait (the thread is registered like a blocking step); a signal that came before the thread
+     * was registered skips it, and the next checkpoint asks again.
+     */
+    private void awaitTurn(GoalThreads threads, int epoch) {
+        Thread t = Thread.currentThread();
+        interp.blocked.put(t, this);
+        try {
+            if (interp.epoch == epoch) {
+                threads.awaitTurn();
+            }
+        } catch (InterruptedException e) {
+            if (interp.env.isClosed()) {
+                throw new CancelSignal();
+            }
+            // the checkpoint goes on and raises the signal that interrupted the wait
+        } finally {
+            interp.blocked.remove(t);
+        }
     }
 
     /** A blocking wait that cancels, timeouts and violated overall conditions can cut short. */
@@ -161,13 +207,23 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
      * interrupt without a signal (spurious) runs the operation again.
      */
     <T> T block(Blocking<T> op) {
+        return block(op, false);
+    }
+
+    /**
+     * {@link #block(Blocking)}; {@code started}: the operation is already under way (a primitive on
+     * its thread), so a suspension waits for the next step instead of stopping before the wait.
+     */
+    <T> T block(Blocking<T> op, boolean started) {
         Thread t = Thread.currentThread();
         interp.env.executor.beginBlocking();
         interp.blocked.put(t, this);
         try {
             while (true) {
                 try {
-                    if (shield == 0) {
+                    if (started) {
+                        checkpointWhileRunning();
+                    } else if (shield == 0) {
                         checkpoint();
                     }
                     return op.run();
