@@ -13,9 +13,10 @@ import java.util.Arrays;
  * candidates that the caller's match rejects. So a lookup reads one word and never the value, and
  * most values (object names) name one fact and need no bucket at all.
  *
- * <p>A bucket lists its facts' positions in the functor's assertion order ({@link IdList}), in
- * that order. Removing a fact from a bucket only counts it out: its entry goes stale (the fact's
- * record no longer holds that position), which saves a write to a cold line per change. Stale
+ * <p>A bucket lists its facts, each as its position in the functor's assertion order and its id
+ * ({@link Bucket}), in that order. Removing a fact from a bucket only counts it out: its entry goes
+ * stale (the fact's record no longer holds that position), which saves a write to a cold line per
+ * change. Stale
  * entries go when the functor compacts its order (every bucket is rewritten then), or, for a
  * bucket where they outnumber the live ones two to one, at once.
  */
@@ -26,24 +27,24 @@ final class ArgIndex {
 
     private LongPages words;
     private int count;
-    private IdList[] buckets;
+    private Bucket[] buckets;
     private int[] freeBuckets;
     private int freeBucketCount;
     private int bucketCount;
 
     ArgIndex() {
         this.words = new LongPages(8);
-        this.buckets = new IdList[4];
+        this.buckets = new Bucket[4];
         this.freeBuckets = new int[4];
     }
 
     ArgIndex(ArgIndex from) {
         this.words = new LongPages(from.words);
         this.count = from.count;
-        this.buckets = new IdList[Math.max(4, from.bucketCount)];
+        this.buckets = new Bucket[Math.max(4, from.bucketCount)];
         for (int i = 0; i < from.bucketCount; i++) {
-            IdList b = from.buckets[i];
-            buckets[i] = b == null ? null : new IdList(b);
+            Bucket b = from.buckets[i];
+            buckets[i] = b == null ? null : new Bucket(b);
         }
         this.freeBuckets = from.freeBuckets.clone();
         this.freeBucketCount = from.freeBucketCount;
@@ -64,11 +65,11 @@ final class ArgIndex {
         if (entry > 0) {
             // a second fact under this key: the two go to a bucket, the older first
             int b = newBucket();
-            buckets[b].add(table.orderPos(entry - 1));
-            buckets[b].add(pos);
+            buckets[b].add(table.orderPos(entry - 1), entry - 1);
+            buckets[b].add(pos, id);
             words.set(slot, ((long) key << 32) | ((-(b + 1)) & LOW));
         } else {
-            buckets[-entry - 1].add(pos);
+            buckets[-entry - 1].add(pos, id);
         }
     }
 
@@ -76,7 +77,7 @@ final class ArgIndex {
      * Counts fact {@code id} (at position {@code pos}) out from under {@code key}; with
      * {@code newest}, {@code pos} was the last position of the order and its entry is dropped.
      */
-    void remove(int key, int id, int pos, boolean newest, FunctorIndex owner) {
+    void remove(int key, int id, int pos, boolean newest, FactTable table) {
         int slot = find(key);
         if (slot < 0) {
             return;
@@ -89,8 +90,8 @@ final class ArgIndex {
             return;
         }
         int b = -entry - 1;
-        IdList list = buckets[b];
-        list.removed(newest && list.span() > 0 && list.at(list.span() - 1) == pos);
+        Bucket list = buckets[b];
+        list.removed(newest && list.span() > 0 && list.pos(list.span() - 1) == pos);
         if (list.live() == 0) {
             buckets[b] = null;
             if (freeBucketCount == freeBuckets.length) {
@@ -99,7 +100,7 @@ final class ArgIndex {
             freeBuckets[freeBucketCount++] = b;
             delete(slot);
         } else if (list.stale(BUCKET_STALE)) {
-            list.retain(owner::liveAt, null);
+            list.compact(table);
         }
     }
 
@@ -113,17 +114,17 @@ final class ArgIndex {
         return (int) words.get(slot) - 1;
     }
 
-    /** The bucket that {@link #lookup} named by {@code -(bucket + 2)}: assertion-order positions. */
-    IdList bucket(int looked) {
+    /** The bucket that {@link #lookup} named by {@code -(bucket + 2)}. */
+    Bucket bucket(int looked) {
         return buckets[-looked - 2];
     }
 
     /** The order was compacted: every bucket's position {@code p} becomes {@code newPos[p]} (stale ones are -1 and go). */
     void remap(int[] newPos) {
         for (int i = 0; i < bucketCount; i++) {
-            IdList b = buckets[i];
+            Bucket b = buckets[i];
             if (b != null) {
-                b.retain(p -> newPos[p] >= 0, newPos);
+                b.remap(newPos);
             }
         }
     }
@@ -196,7 +197,7 @@ final class ArgIndex {
             }
             b = bucketCount++;
         }
-        buckets[b] = new IdList(4);
+        buckets[b] = new Bucket();
         return b;
     }
 }

@@ -129,22 +129,13 @@ final class FunctorIndex {
         order.removed(newest);
         if (byArg != null) {
             for (int i = 0; i < arity; i++) {
-                byArg[i].remove(FactKey.argHash(args.get(i)), id, pos, newest, this);
+                byArg[i].remove(FactKey.argHash(args.get(i)), id, pos, newest, table);
             }
         }
         if (order.stale(1)) {
             compact();
         }
         return true;
-    }
-
-    /** True when the order entry at {@code pos} is a held fact's. */
-    boolean liveAt(int pos) {
-        if (pos >= order.span()) {
-            return false;
-        }
-        int id = order.at(pos);
-        return table.orderPos(id) == pos;
     }
 
     /**
@@ -210,9 +201,9 @@ final class FunctorIndex {
     /** The ids of {@link #candidates}, in assertion order. A view valid until the index changes. */
     Cursor cursor(Term pattern) {
         if (byArg == null || pattern == null) {
-            return new Cursor(this, order, false, -1);
+            return new Cursor(this, order, null, -1);
         }
-        IdList best = null;
+        Bucket best = null;
         List<Symbol> args = pattern.getArgs();
         for (int i = 0; i < arity; i++) {
             Symbol a = args.get(i);
@@ -221,37 +212,38 @@ final class FunctorIndex {
             }
             int found = byArg[i].lookup(FactKey.argHash(a));
             if (found == -1) {
-                return new Cursor(this, null, false, -1);
+                return new Cursor(this, null, null, -1);
             }
             if (found >= 0) {
-                return new Cursor(this, null, false, found);
+                return new Cursor(this, null, null, found);
             }
-            IdList bucket = byArg[i].bucket(found);
+            Bucket bucket = byArg[i].bucket(found);
             if (best == null || bucket.live() < best.live()) {
                 best = bucket;
             }
         }
-        return best == null ? new Cursor(this, order, false, -1) : new Cursor(this, best, true, -1);
+        return best == null ? new Cursor(this, order, null, -1) : new Cursor(this, null, best, -1);
     }
 
     /** Walks candidate ids: one id, or the live entries of the order or of a bucket. */
     static final class Cursor {
         private final FunctorIndex idx;
+        /** The order (ids), or null. */
         private final IdList list;
-        /** True when {@link #list} holds order positions (a bucket), false for ids (the order). */
-        private final boolean positions;
+        /** A bucket, or null. */
+        private final Bucket bucket;
         private final int span;
         private final int live;
         private int single;
         private int at;
 
-        Cursor(FunctorIndex idx, IdList list, boolean positions, int single) {
+        Cursor(FunctorIndex idx, IdList list, Bucket bucket, int single) {
             this.idx = idx;
             this.list = list;
-            this.positions = positions;
+            this.bucket = bucket;
             this.single = single;
-            this.span = list == null ? 0 : list.span();
-            this.live = list == null ? (single >= 0 ? 1 : 0) : list.live();
+            this.span = list != null ? list.span() : bucket != null ? bucket.span() : 0;
+            this.live = list != null ? list.live() : bucket != null ? bucket.live() : single >= 0 ? 1 : 0;
         }
 
         /** How many ids {@link #next} gives in all. */
@@ -261,6 +253,16 @@ final class FunctorIndex {
 
         /** The next candidate's id, or -1 at the end. */
         int next() {
+            if (bucket != null) {
+                while (at < span) {
+                    int i = at++;
+                    int id = bucket.id(i);
+                    if (idx.table.orderPos(id) == bucket.pos(i)) {
+                        return id;
+                    }
+                }
+                return -1;
+            }
             if (list == null) {
                 int s = single;
                 single = -1;
@@ -268,13 +270,7 @@ final class FunctorIndex {
             }
             while (at < span) {
                 int p = at++;
-                int id;
-                if (positions) {
-                    id = idx.order.at(list.at(p));
-                    p = list.at(p);
-                } else {
-                    id = list.at(p);
-                }
+                int id = list.at(p);
                 if (idx.table.orderPos(id) == p) {
                     return id;
                 }
@@ -298,7 +294,7 @@ final class FunctorIndex {
 
         @Override
         public Iterator<Term> iterator() {
-            Cursor c = new Cursor(proto.idx, proto.list, proto.positions, proto.single);
+            Cursor c = new Cursor(proto.idx, proto.list, proto.bucket, proto.single);
             return new Iterator<>() {
                 private int next = c.next();
 

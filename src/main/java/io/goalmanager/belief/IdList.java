@@ -1,11 +1,10 @@
 package io.goalmanager.belief;
 
 import java.util.Arrays;
-import java.util.function.IntPredicate;
 
 /**
- * An append-only list of ints (fact ids in assertion order, or a bucket's assertion-order
- * positions) with a count of the entries still live. Removing a fact writes nothing here: its
+ * An append-only list of ints (a functor's fact ids in assertion order) with a count of the
+ * entries still live. Removing a fact writes nothing here: its
  * entry goes stale, and {@link FunctorIndex} tells live entries from stale ones by the position
  * kept in the fact's record. The owner compacts a list when stale entries pile up.
  *
@@ -78,24 +77,6 @@ final class IdList {
     /** True when stale entries outnumber live ones {@code factor} to one in a list worth compacting. */
     boolean stale(int factor) {
         return size >= 8 && size - live > (long) factor * live;
-    }
-
-    /**
-     * Keeps the entries {@code keep} accepts, in order, each replaced by {@code map} of it
-     * (unchanged when {@code map} is null); all of them are live afterwards.
-     */
-    void retain(IntPredicate keep, int[] map) {
-        int to = 0;
-        for (int from = 0; from < size; from++) {
-            int v = at(from);
-            if (keep.test(v)) {
-                pages[to >>> SHIFT][to & MASK] = map == null ? v : map[v];
-                to++;
-            }
-        }
-        size = to;
-        live = to;
-        shrink();
     }
 
     /** Keeps the entry at each position {@code p} with {@code newPos[p] >= 0}, in order (the order list's compaction). */

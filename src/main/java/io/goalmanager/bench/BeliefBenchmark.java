@@ -48,6 +48,9 @@ final class BeliefBenchmark implements Bench.Benchmark {
     private static final int TARGET_SIZE = 1_000_000;
     private static final double TARGET_US = 1.0;
     private static final double TARGET_BYTES = 100;
+    /** Changes per batch while the heap settles, and the page faults per change that count as settled. */
+    private static final int SETTLE_BATCH = 100_000;
+    private static final double SETTLE_FAULTS = 0.002;
     private static final int ROOMS = 100;
     private static final String RULES = "reachable(X) :- connected(hallway,X).\n"
             + "reachable(X) :- connected(hallway,Y), connected(Y,X).\n";
@@ -92,6 +95,7 @@ final class BeliefBenchmark implements Bench.Benchmark {
         Report silent = new Report(new java.io.PrintStream(java.io.OutputStream.nullOutputStream()));
         warmUp.benchBelief(sizes[0], silent, new LinkedHashMap<>());
         warmUp.benchRaw(sizes[0], silent, new LinkedHashMap<>());
+        settle(java.util.Arrays.stream(sizes).max().getAsInt(), report);
         // rounds interleave the sizes, and each figure is the median of its rounds' medians: a
         // shared 2-core machine has slow stretches that would otherwise land on one size only
         Map<String, List<Double>> byRound = new LinkedHashMap<>();
@@ -227,6 +231,54 @@ final class BeliefBenchmark implements Bench.Benchmark {
             used = u;
         }
         return used;
+    }
+
+    /**
+     * Runs retract+assert on a belief of {@code n} facts until the heap is steady: at least two
+     * young collections, and a batch of {@value #SETTLE_BATCH} changes with fewer than
+     * {@value #SETTLE_FAULTS} page faults per change (at most {@code bench.settle} seconds, default 60;
+     * 0 skips this). Why: under the default flags G1 sizes the young generation from the heap it
+     * has grown to (here about 2 GiB once a million facts are built), and the first pass through it
+     * pays a page fault per 4 KiB allocated; a service reaches that steady state once, at start, and
+     * so does this benchmark before anything is timed.
+     */
+    private void settle(int n, Report report) {
+        double limit = Double.parseDouble(System.getProperty("bench.settle", "60"));
+        if (limit <= 0) {
+            return;
+        }
+        PrologBelief b = new PrologBelief();
+        for (Term f : data(n)) {
+            b.assertFact(f);
+        }
+        int objs = objects(n);
+        Random rnd = new Random(7);
+        long start = System.nanoTime();
+        long gc0 = collections();
+        double perOp;
+        long young;
+        do {
+            long f0 = minorFaults();
+            for (int k = 0; k < SETTLE_BATCH; k++) {
+                int i = rnd.nextInt(objs);
+                b.retractFact(at(i));
+                b.assertFact(at(i));
+            }
+            perOp = (minorFaults() - f0) / (double) SETTLE_BATCH;
+            young = collections() - gc0;
+        } while ((young < 2 || perOp >= SETTLE_FAULTS) && System.nanoTime() - start < limit * 1e9);
+        b.close();
+        report.note(label + "belief: settled at " + n + " facts in " + String.format(java.util.Locale.ROOT, "%.1f s", (System.nanoTime() - start) / 1e9)
+                + " (" + young + " collections, last batch " + String.format(java.util.Locale.ROOT, "%.4f", perOp) + " page faults per change)");
+    }
+
+    /** Collections so far, of every collector. */
+    private static long collections() {
+        long n = 0;
+        for (java.lang.management.GarbageCollectorMXBean g : ManagementFactory.getGarbageCollectorMXBeans()) {
+            n += Math.max(0, g.getCollectionCount());
+        }
+        return n;
     }
 
     /** {@code -Dbench.sizes=1000,100000} picks other sizes (at least 400 facts each). */

@@ -149,6 +149,67 @@ class FunctorIndexTest {
         assertThat(idx.size()).isEqualTo(model.size());
     }
 
+    private static Term atFact(int obj, int rooms) {
+        return new Predicate("at", new Symbol("obj" + obj), new Symbol("room" + (obj % rooms)));
+    }
+
+    private static void checkLarge(FunctorIndex idx, LinkedHashSet<Term> model, int rooms) {
+        assertThat(idx.size()).isEqualTo(model.size());
+        assertThat(new ArrayList<>(idx.all())).isEqualTo(new ArrayList<>(model));
+        for (int r = 0; r < rooms; r++) {
+            Term inRoom = new Predicate("at", new Variable("?o"), new Symbol("room" + r));
+            assertThat(actual(idx, inRoom)).as("facts in room%d", r).isEqualTo(expected(model, inRoom));
+        }
+        for (int o = 0; o < 200; o += 37) {
+            Term where = new Predicate("at", new Symbol("obj" + o), new Variable("?r"));
+            assertThat(actual(idx, where)).isEqualTo(expected(model, where));
+        }
+    }
+
+    @Test
+    void aFunctorSpanningManyPagesKeepsOrderAndIndexesThroughCompactions() {
+        // 120,000 facts in 3 rooms: the table's slots and records, the order list and each room's
+        // bucket span several pages; re-asserting moves a fact to the end of the order, and the
+        // stale entries this leaves are compacted away, by the order and by a bucket on its own
+        int n = 120_000;
+        int rooms = 3;
+        FunctorIndex idx = new FunctorIndex("at", 2);
+        LinkedHashSet<Term> model = new LinkedHashSet<>();
+        for (int i = 0; i < n; i++) {
+            assertThat(idx.add(atFact(i, rooms))).isTrue();
+            model.add(atFact(i, rooms));
+        }
+        checkLarge(idx, model, rooms);
+        Random rnd = new Random(16);
+        FunctorIndex clone = null;
+        List<Term> cloneModel = null;
+        for (int step = 0; step < 300_000; step++) {
+            Term f = atFact(rnd.nextInt(n), rooms);
+            assertThat(idx.remove(f)).isEqualTo(model.remove(f));
+            if (step % 10 != 0) {
+                assertThat(idx.add(f)).isTrue();
+                model.add(f);
+            }
+            if (step == 150_000) {
+                clone = idx.cloneIndex();
+                cloneModel = new ArrayList<>(model);
+            }
+        }
+        checkLarge(idx, model, rooms);
+        // only room0's facts move: its bucket's stale entries pass twice its live ones before the
+        // order compacts
+        for (int step = 0; step < 100_000; step++) {
+            Term f = atFact(rooms * rnd.nextInt(n / rooms), rooms);
+            if (idx.remove(f)) {
+                model.remove(f);
+            }
+            assertThat(idx.add(f)).isTrue();
+            model.add(f);
+        }
+        checkLarge(idx, model, rooms);
+        assertThat(new ArrayList<>(clone.all())).isEqualTo(cloneModel);
+    }
+
     @Test
     void longKeysSurviveTheTableGrowingAndShifting() {
         // short and long keys mixed: the long ones move with their slots when the table grows
