@@ -78,7 +78,15 @@ final class ArgIndex {
      * {@code newest}, {@code pos} was the last position of the order and its entry is dropped.
      */
     void remove(int key, int id, int pos, boolean newest, FactTable table) {
-        int slot = find(key);
+        remove(key, homeWord(key), id, pos, newest, table);
+    }
+
+    /**
+     * {@link #remove} with the word at the key's home slot read before ({@link #homeWord}), and no
+     * change to this index since.
+     */
+    void remove(int key, long home, int id, int pos, boolean newest, FactTable table) {
+        int slot = find(key, home);
         if (slot < 0) {
             return;
         }
@@ -131,16 +139,32 @@ final class ArgIndex {
 
     // ------------------------------------------------------------------ table
 
+    /**
+     * The word at the home slot of {@code key}. Read ahead of a {@link #remove} by a caller that
+     * has other lookups to make first: at a million facts this word is a cache miss, and read
+     * early the CPU waits for it and for the other lookups' misses at the same time.
+     */
+    long homeWord(int key) {
+        return words.get(FactKey.home(key, words.capacity()));
+    }
+
     private int find(int key) {
+        return find(key, homeWord(key));
+    }
+
+    /** The slot of {@code key}, or -1; {@code first} is the word at its home slot. */
+    private int find(int key, long first) {
         int cap = words.capacity();
-        for (int i = FactKey.home(key, cap); ; i = i + 1 == cap ? 0 : i + 1) {
-            long w = words.get(i);
+        long w = first;
+        for (int i = FactKey.home(key, cap); ; ) {
             if (w == 0) {
                 return -1;
             }
             if ((int) (w >>> 32) == key) {
                 return i;
             }
+            i = i + 1 == cap ? 0 : i + 1;
+            w = words.get(i);
         }
     }
 

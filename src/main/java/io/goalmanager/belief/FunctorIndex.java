@@ -117,7 +117,21 @@ final class FunctorIndex {
     /** Removes a canonical ground fact; false when it was not there. */
     boolean remove(Term fact) {
         List<Symbol> args = fact.getArgs();
-        int id = table.remove(new FactKey.Probe(args));
+        FactKey.Probe probe = new FactKey.Probe(args);
+        // the first two argument indexes' home words are read before the table is searched, and
+        // tested at once, so that the loads are issued now: at a million facts each of the three
+        // is a cache miss, and the CPU then waits for them side by side instead of one after
+        // another. (An empty home slot means no held fact has that argument: nothing to remove.)
+        long home0 = 0;
+        long home1 = 0;
+        if (byArg != null) {
+            home0 = byArg[0].homeWord(FactKey.argHash(args.get(0)));
+            home1 = byArg[1].homeWord(FactKey.argHash(args.get(1)));
+            if (home0 == 0 || home1 == 0) {
+                return false;
+            }
+        }
+        int id = table.remove(probe);
         if (id < 0) {
             return false;
         }
@@ -128,7 +142,9 @@ final class FunctorIndex {
         boolean newest = pos == order.span() - 1;
         order.removed(newest);
         if (byArg != null) {
-            for (int i = 0; i < arity; i++) {
+            byArg[0].remove(FactKey.argHash(args.get(0)), home0, id, pos, newest, table);
+            byArg[1].remove(FactKey.argHash(args.get(1)), home1, id, pos, newest, table);
+            for (int i = 2; i < arity; i++) {
                 byArg[i].remove(FactKey.argHash(args.get(i)), id, pos, newest, table);
             }
         }

@@ -51,6 +51,12 @@ final class BeliefBenchmark implements Bench.Benchmark {
     /** Changes per batch while the heap settles, and the page faults per change that count as settled. */
     private static final int SETTLE_BATCH = 100_000;
     private static final double SETTLE_FAULTS = 0.002;
+    /**
+     * Operations faster than this (ns) get more warm-up while the heap faults: there a page fault
+     * (several us) would be most of the figure. Slower ones (copies, rules) allocate enough that
+     * they fault in any heap.
+     */
+    private static final long FAULT_BOUND_NS = 20_000;
     private static final int ROOMS = 100;
     private static final String RULES = "reachable(X) :- connected(hallway,X).\n"
             + "reachable(X) :- connected(hallway,Y), connected(Y,X).\n";
@@ -189,6 +195,7 @@ final class BeliefBenchmark implements Bench.Benchmark {
      */
     private void memory(int n, Report report, Map<String, Double> figures) {
         int copies = Math.max(1, 1_000_000 / n);
+        long none = usedAfterGc();
         List<Term> terms = data(n);
         long base = usedAfterGc();
         List<PrologBelief> beliefs = new ArrayList<>(copies);
@@ -209,13 +216,9 @@ final class BeliefBenchmark implements Bench.Benchmark {
         double facts = (double) n * copies;
         put(report, figures, "belief.memory." + n, (withBeliefs - base) / facts, "bytes/fact");
         put(report, figures, "baseline.hashset.memory." + n, (withSets - withBeliefs) / facts, "bytes/fact");
-        sets = null;
+        put(report, figures, "baseline.terms.memory." + n, (base - none) / (double) n, "bytes/fact");
+        check(terms.size() == n, "terms held while measured");
         beliefs.forEach(PrologBelief::close);
-        beliefs = null;
-        long termsOnly = usedAfterGc();
-        terms = null;
-        long none = usedAfterGc();
-        put(report, figures, "baseline.terms.memory." + n, (termsOnly - none) / (double) n, "bytes/fact");
     }
 
     private static long usedAfterGc() {
@@ -484,9 +487,10 @@ final class BeliefBenchmark implements Bench.Benchmark {
     }
 
     /**
-     * Median microseconds per call of {@code op}: warm-up for a third of the budget, then timed
-     * batches (sized to take about 20 us each, so the clock's cost does not count) for the rest.
-     * Sets {@link #lastFaults}.
+     * Median microseconds per call of {@code op}: warm-up for a third of the budget (longer for a
+     * fast operation while the heap still faults its pages in), then timed batches (sized to take
+     * about 20 us each, so the clock's cost does not count) for the rest. Sets
+     * {@link #lastFaults}, the page faults per operation while timed.
      *
      * <p>Under the parallel collector a full collection first, so that the garbage of the last
      * measurement is not collected during this one. Not under G1 ({@code -Dbench.gc} overrides):
@@ -499,8 +503,6 @@ final class BeliefBenchmark implements Bench.Benchmark {
         if (Boolean.parseBoolean(System.getProperty("bench.gc", String.valueOf(!g1)))) {
             System.gc();
         }
-        long faults0 = minorFaults();
-        long ops = 0;
         long budgetNs = (long) (budget * 1e9);
         long warmEnd = System.nanoTime() + budgetNs / 3;
         int warm = 0;
@@ -508,10 +510,29 @@ final class BeliefBenchmark implements Bench.Benchmark {
             op.run();
             warm++;
         }
-        ops += warm;
         long t0 = System.nanoTime();
         op.run();
         long one = Math.max(1, System.nanoTime() - t0);
+        if (one < FAULT_BOUND_NS) {
+            // more warm-up while the heap still faults (see settle): slices of a sixth of the
+            // budget until one pays fewer than SETTLE_FAULTS faults per operation, 3 s at most
+            long cap = System.nanoTime() + 3_000_000_000L;
+            while (System.nanoTime() < cap) {
+                long f0 = minorFaults();
+                long sliceEnd = System.nanoTime() + budgetNs / 6;
+                long n = 0;
+                while (System.nanoTime() < sliceEnd) {
+                    op.run();
+                    n++;
+                }
+                long f1 = minorFaults();
+                if (f0 < 0 || f1 < 0 || (f1 - f0) < SETTLE_FAULTS * n) {
+                    break;
+                }
+            }
+        }
+        long faults0 = minorFaults();
+        long ops = 0;
         int batch = (int) Math.max(1, Math.min(10_000, 20_000 / one));
         List<Double> samples = new ArrayList<>();
         long end = System.nanoTime() + budgetNs * 2 / 3;
@@ -524,7 +545,7 @@ final class BeliefBenchmark implements Bench.Benchmark {
             ops += batch;
         }
         long faults1 = minorFaults();
-        lastFaults = faults0 < 0 || faults1 < 0 ? Double.NaN : (faults1 - faults0) / (double) (ops + 1);
+        lastFaults = faults0 < 0 || faults1 < 0 ? Double.NaN : (faults1 - faults0) / (double) Math.max(1, ops);
         double[] a = new double[samples.size()];
         for (int i = 0; i < a.length; i++) {
             a[i] = samples.get(i);
