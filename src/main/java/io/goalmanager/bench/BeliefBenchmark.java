@@ -9,6 +9,7 @@ import alice.tuprolog.Struct;
 import alice.tuprolog.Theory;
 import alice.tuprolog.Var;
 import io.goalmanager.belief.PrologBelief;
+import io.goalmanager.belief.PrologLimits;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
@@ -327,6 +328,9 @@ final class BeliefBenchmark implements Bench.Benchmark {
 
     private void benchBelief(int n, Report report, Map<String, Double> figures) {
         PrologBelief b = new PrologBelief();
+        // the first rule query of a JVM runs interpreted, and on a loaded machine took more than
+        // the default 2 s bound once: this measures time, not the bounds
+        b.setLimits(PrologLimits.DEFAULT.withTimeoutMillis(60_000));
         for (Term f : data(n)) {
             b.assertFact(f);
         }
