@@ -1,6 +1,6 @@
 // ASL, the action script language of the Goal Manager.
 //
-// Accepts the constructs of the seed documentation (template, specs, control elements, imports and
+// Accepts the constructs of DIARC's Goal Manager documentation (template, specs, control elements, imports and
 // aliases) and the newer public dialect (pre obs/infer, obligation, ~p, typed ?x:type, declarations
 // initialised by calls, actor prefixes, tsc:, onInterrupt, recovery, number suffixes, block
 // comments). Semantic checks (unknown types, statuses, settings, misplaced items) are made by
@@ -81,6 +81,9 @@ recoveryField : ident ':' '{' (value (',' value)*)? '}' ';'? ;
 
 block : '{' item* '}' ;
 
+// Each labelled alternative is built by its visit in StatementBuilder (the same for value in
+// ExpressionBuilder): a new alternative needs one there, or loading it fails with an
+// IllegalStateException naming it.
 statement
     : declaration                                                         # declStmt
     | IF '(' cond ')' block (ELSEIF '(' cond ')' block)* (ELSE block)?    # ifStmt

@@ -23,7 +23,7 @@ import java.util.concurrent.RejectedExecutionException;
 import java.util.concurrent.atomic.AtomicLong;
 
 /**
- * Goal submission and tracking (seed section 3.1.2): each goal gets an {@link ActionInterpreter}
+ * Goal submission and tracking ({@code docs/semantics.md#statuses}, {@code #goal-control}): each goal gets an {@link ActionInterpreter}
  * running on the environment's goal threads, concurrently with the others. A SIMULATE goal runs
  * on a copy of the state machine. Cancel, suspend and resume work on pending and active goals.
  */
@@ -213,9 +213,13 @@ public final class BasicGoalManager implements AutoCloseable {
     private void finish(Goal g, GoalStatus s, ActionStatus a, Term condition) {
         boolean ended;
         synchronized (g.events) {
-            ended = g.finish(s, a, condition);
+            // the context tree's root ends first: whoever the goal's end wakes sees it ended too
+            ended = !g.getStatus().isTerminated();
             if (ended) {
                 g.interpreter().endRoot(a, condition);
+                ended = g.finish(s, a, condition);
+            }
+            if (ended) {
                 publish(g);
             }
         }
