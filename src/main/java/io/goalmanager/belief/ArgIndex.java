@@ -4,77 +4,93 @@ import java.util.Arrays;
 
 /**
  * The facts of one functor by the value of one argument position, keyed by the value's hash: an
- * open-addressing table (linear probing) of {@code long} words, {@code hash << 32 | entry}, where
- * the entry is one fact id ({@code id + 1}) or a bucket of several ({@code -(bucket + 1)}).
+ * open-addressing table (linear probing, at most three quarters full, in {@link LongPages}) of
+ * {@code long} words,
+ * {@code hash << 32 | entry}, where the entry is one fact id ({@code id + 1}) or a bucket of
+ * several ({@code -(bucket + 1)}).
  *
  * <p>Keys are hashes, not values: two values with the same hash share a bucket, which only adds
  * candidates that the caller's match rejects. So a lookup reads one word and never the value, and
  * most values (object names) name one fact and need no bucket at all.
  *
- * <p>A fact's position inside its bucket is kept by the caller ({@link FunctorIndex}'s per-fact
- * record), so removing it is one write.
+ * <p>A bucket lists its facts, each as its position in the functor's assertion order and its id
+ * ({@link Bucket}), in that order. Removing a fact from a bucket only counts it out: its entry goes
+ * stale (the fact's record no longer holds that position), which saves a write to a cold line per
+ * change. Stale
+ * entries go when the functor compacts its order (every bucket is rewritten then), or, for a
+ * bucket where they outnumber the live ones two to one, at once.
  */
 final class ArgIndex {
     private static final long LOW = 0xFFFFFFFFL;
-    private long[] words;
-    private int bits;
+    /** Stale entries per live one that make a bucket compact itself. */
+    private static final int BUCKET_STALE = 2;
+
+    private LongPages words;
     private int count;
-    private IdList[] buckets;
+    private Bucket[] buckets;
     private int[] freeBuckets;
     private int freeBucketCount;
     private int bucketCount;
 
     ArgIndex() {
-        this.bits = 4;
-        this.words = new long[1 << bits];
-        this.buckets = new IdList[4];
+        this.words = new LongPages(8);
+        this.buckets = new Bucket[4];
         this.freeBuckets = new int[4];
     }
 
     ArgIndex(ArgIndex from) {
-        this.bits = from.bits;
-        this.words = from.words.clone();
+        this.words = new LongPages(from.words);
         this.count = from.count;
-        this.buckets = new IdList[from.buckets.length];
+        this.buckets = new Bucket[Math.max(4, from.bucketCount)];
         for (int i = 0; i < from.bucketCount; i++) {
-            IdList b = from.buckets[i];
-            buckets[i] = b == null ? null : new IdList(b);
+            Bucket b = from.buckets[i];
+            buckets[i] = b == null ? null : new Bucket(b);
         }
         this.freeBuckets = from.freeBuckets.clone();
         this.freeBucketCount = from.freeBucketCount;
         this.bucketCount = from.bucketCount;
     }
 
-    /** Files fact {@code id} under {@code key}, recording its bucket position in {@code rec[id * stride + offset]}. */
-    void add(int key, int id, int[] rec, int stride, int offset) {
+    /** Files fact {@code id}, at assertion-order position {@code pos}, under {@code key}. */
+    void add(int key, int id, int pos, FactTable table) {
         int slot = find(key);
         if (slot < 0) {
-            if ((count + 1) * 2 > words.length) {
+            if ((count + 1) * 4L > words.capacity() * 3L) {
                 grow();
             }
             insert(key, id + 1);
             return;
         }
-        int entry = (int) words[slot];
+        int entry = (int) words.get(slot);
         if (entry > 0) {
-            int first = entry - 1;
+            // a second fact under this key: the two go to a bucket, the older first
             int b = newBucket();
-            IdList list = buckets[b];
-            rec[first * stride + offset] = list.add(first);
-            rec[id * stride + offset] = list.add(id);
-            words[slot] = ((long) key << 32) | ((-(b + 1)) & LOW);
+            buckets[b].add(table.orderPos(entry - 1), entry - 1);
+            buckets[b].add(pos, id);
+            words.set(slot, ((long) key << 32) | ((-(b + 1)) & LOW));
         } else {
-            rec[id * stride + offset] = buckets[-entry - 1].add(id);
+            buckets[-entry - 1].add(pos, id);
         }
     }
 
-    /** Removes fact {@code id} from under {@code key}. */
-    void remove(int key, int id, int[] rec, int stride, int offset) {
-        int slot = find(key);
+    /**
+     * Counts fact {@code id} (at position {@code pos}) out from under {@code key}; with
+     * {@code newest}, {@code pos} was the last position of the order and its entry is dropped.
+     */
+    void remove(int key, int id, int pos, boolean newest, FactTable table) {
+        remove(key, homeWord(key), id, pos, newest, table);
+    }
+
+    /**
+     * {@link #remove} with the word at the key's home slot read before ({@link #homeWord}), and no
+     * change to this index since.
+     */
+    void remove(int key, long home, int id, int pos, boolean newest, FactTable table) {
+        int slot = find(key, home);
         if (slot < 0) {
             return;
         }
-        int entry = (int) words[slot];
+        int entry = (int) words.get(slot);
         if (entry > 0) {
             if (entry - 1 == id) {
                 delete(slot);
@@ -82,8 +98,8 @@ final class ArgIndex {
             return;
         }
         int b = -entry - 1;
-        IdList list = buckets[b];
-        list.remove(rec[id * stride + offset]);
+        Bucket list = buckets[b];
+        list.removed(newest && list.span() > 0 && list.pos(list.span() - 1) == pos);
         if (list.live() == 0) {
             buckets[b] = null;
             if (freeBucketCount == freeBuckets.length) {
@@ -91,8 +107,8 @@ final class ArgIndex {
             }
             freeBuckets[freeBucketCount++] = b;
             delete(slot);
-        } else if (list.sparse()) {
-            list.compact(rec, stride, offset);
+        } else if (list.stale(BUCKET_STALE)) {
+            list.compact(table);
         }
     }
 
@@ -103,65 +119,92 @@ final class ArgIndex {
             return -1;
         }
         // one id as id + 1 becomes id; bucket b as -(b + 1) becomes -(b + 2)
-        return (int) words[slot] - 1;
+        return (int) words.get(slot) - 1;
     }
 
     /** The bucket that {@link #lookup} named by {@code -(bucket + 2)}. */
-    IdList bucket(int looked) {
+    Bucket bucket(int looked) {
         return buckets[-looked - 2];
+    }
+
+    /** The order was compacted: every bucket's position {@code p} becomes {@code newPos[p]} (stale ones are -1 and go). */
+    void remap(int[] newPos) {
+        for (int i = 0; i < bucketCount; i++) {
+            Bucket b = buckets[i];
+            if (b != null) {
+                b.remap(newPos);
+            }
+        }
     }
 
     // ------------------------------------------------------------------ table
 
+    /**
+     * The word at the home slot of {@code key}. Read ahead of a {@link #remove} by a caller that
+     * has other lookups to make first: at a million facts this word is a cache miss, and read
+     * early the CPU waits for it and for the other lookups' misses at the same time.
+     */
+    long homeWord(int key) {
+        return words.get(FactKey.home(key, words.capacity()));
+    }
+
     private int find(int key) {
-        int mask = words.length - 1;
-        for (int i = FactKey.home(key, bits); ; i = (i + 1) & mask) {
-            long w = words[i];
+        return find(key, homeWord(key));
+    }
+
+    /** The slot of {@code key}, or -1; {@code first} is the word at its home slot. */
+    private int find(int key, long first) {
+        int cap = words.capacity();
+        long w = first;
+        for (int i = FactKey.home(key, cap); ; ) {
             if (w == 0) {
                 return -1;
             }
             if ((int) (w >>> 32) == key) {
                 return i;
             }
+            i = i + 1 == cap ? 0 : i + 1;
+            w = words.get(i);
         }
     }
 
     private void insert(int key, int entry) {
-        int mask = words.length - 1;
-        int i = FactKey.home(key, bits);
-        while (words[i] != 0) {
-            i = (i + 1) & mask;
+        int cap = words.capacity();
+        int i = FactKey.home(key, cap);
+        while (words.get(i) != 0) {
+            i = i + 1 == cap ? 0 : i + 1;
         }
-        words[i] = ((long) key << 32) | (entry & LOW);
+        words.set(i, ((long) key << 32) | (entry & LOW));
         count++;
     }
 
     /** Backward-shift deletion: no tombstones, so probe runs stay short however many changes. */
     private void delete(int hole) {
-        int mask = words.length - 1;
+        int cap = words.capacity();
         int j = hole;
         while (true) {
-            j = (j + 1) & mask;
-            long w = words[j];
+            j = j + 1 == cap ? 0 : j + 1;
+            long w = words.get(j);
             if (w == 0) {
                 break;
             }
-            int home = FactKey.home((int) (w >>> 32), bits);
+            int home = FactKey.home((int) (w >>> 32), cap);
             if (!FactKey.staysPast(hole, home, j)) {
-                words[hole] = w;
+                words.set(hole, w);
                 hole = j;
             }
         }
-        words[hole] = 0;
+        words.set(hole, 0);
         count--;
     }
 
     private void grow() {
-        long[] old = words;
-        bits++;
-        words = new long[1 << bits];
+        LongPages old = words;
+        int oldCap = old.capacity();
+        words = new LongPages(oldCap + (oldCap >> 1));
         count = 0;
-        for (long w : old) {
+        for (int s = 0; s < oldCap; s++) {
+            long w = old.get(s);
             if (w != 0) {
                 insert((int) (w >>> 32), (int) w);
             }
@@ -178,7 +221,7 @@ final class ArgIndex {
             }
             b = bucketCount++;
         }
-        buckets[b] = new IdList(4);
+        buckets[b] = new Bucket();
         return b;
     }
 }

@@ -3,86 +3,119 @@ package io.goalmanager.belief;
 import java.util.Arrays;
 
 /**
- * Fact ids in the order they were added, where a removal leaves a hole ({@code -1}) instead of
- * shifting the rest: removing is one write at a position the caller remembers, and the order
- * (Prolog's clause order) survives. When holes outnumber ids the list is compacted and the
- * callers' remembered positions are rewritten.
+ * An append-only list of ints (a functor's fact ids in assertion order) with a count of the
+ * entries still live. Removing a fact writes nothing here: its
+ * entry goes stale, and {@link FunctorIndex} tells live entries from stale ones by the position
+ * kept in the fact's record. The owner compacts a list when stale entries pile up.
+ *
+ * <p>Paged like {@link LongPages} (256 KiB pages once past one), so that a list of a million
+ * entries is no humongous array for G1 and grows without copying itself.
  */
 final class IdList {
-    private static final int HOLE = -1;
-    private int[] ids;
+    private static final int SHIFT = 16;
+    private static final int PAGE = 1 << SHIFT;
+    private static final int MASK = PAGE - 1;
+
+    private int[][] pages;
+    private int capacity;
     private int size;
     private int live;
 
     IdList(int capacity) {
-        this.ids = new int[Math.max(2, capacity)];
+        this.capacity = Math.max(2, capacity);
+        this.pages = new int[][] {new int[this.capacity]};
     }
 
     IdList(IdList from) {
-        this.ids = Arrays.copyOf(from.ids, Math.max(2, from.size));
         this.size = from.size;
         this.live = from.live;
+        int n = Math.max(1, (int) ((from.size + (long) MASK) >>> SHIFT));
+        this.pages = new int[n][];
+        if (n == 1) {
+            pages[0] = Arrays.copyOf(from.pages[0], Math.max(2, Math.min(from.size, PAGE)));
+            this.capacity = pages[0].length;
+        } else {
+            for (int i = 0; i < n; i++) {
+                pages[i] = from.pages[i].clone();
+            }
+            this.capacity = n * PAGE;
+        }
     }
 
-    /** Ids held (not counting holes). */
+    /** Entries whose fact is still held. */
     int live() {
         return live;
     }
 
-    /** Positions in use, holes included (the bound of {@link #at}). */
+    /** Entries in use, stale ones included (the bound of {@link #at}). */
     int span() {
         return size;
     }
 
-    /** The id at a position, or -1 for a hole. */
     int at(int pos) {
-        return ids[pos];
+        return pages[pos >>> SHIFT][pos & MASK];
     }
 
-    /** Appends an id; returns its position. */
-    int add(int id) {
-        if (size == ids.length) {
-            ids = Arrays.copyOf(ids, size * 2);
+    /** Appends a live entry; returns its position. */
+    int add(int v) {
+        if (size == capacity) {
+            grow();
         }
-        ids[size] = id;
+        pages[size >>> SHIFT][size & MASK] = v;
         live++;
         return size++;
     }
 
-    /** Removes the id at a position (one the list gave out and that still holds it). */
-    void remove(int pos) {
-        ids[pos] = HOLE;
+    /** An entry's fact went; with {@code last}, that entry was the last one and is dropped. */
+    void removed(boolean last) {
         live--;
-        if (pos == size - 1) {
-            // the newest went: trim trailing holes so a retract-then-assert of it does not grow the list
-            while (size > 0 && ids[size - 1] == HOLE) {
-                size--;
-            }
+        if (last) {
+            size--;
         }
     }
 
-    /** True when holes are at least half of a list worth compacting. */
-    boolean sparse() {
-        return size >= 8 && live * 2 <= size;
+    /** True when stale entries outnumber live ones {@code factor} to one in a list worth compacting. */
+    boolean stale(int factor) {
+        return size >= 8 && size - live > (long) factor * live;
     }
 
-    /**
-     * Closes the holes, keeping the order, and records each id's new position in
-     * {@code positions[id * stride + offset]}. Shrinks the backing array when it is mostly empty.
-     */
-    void compact(int[] positions, int stride, int offset) {
+    /** Keeps the entry at each position {@code p} with {@code newPos[p] >= 0}, in order (the order list's compaction). */
+    void compactTo(int[] newPos) {
         int to = 0;
         for (int from = 0; from < size; from++) {
-            int id = ids[from];
-            if (id != HOLE) {
-                ids[to] = id;
-                positions[id * stride + offset] = to;
+            if (newPos[from] >= 0) {
+                pages[to >>> SHIFT][to & MASK] = at(from);
                 to++;
             }
         }
         size = to;
-        if (ids.length > 64 && size * 4 < ids.length) {
-            ids = Arrays.copyOf(ids, Math.max(2, size * 2));
+        live = to;
+        shrink();
+    }
+
+    private void grow() {
+        if (capacity < PAGE) {
+            int next = (int) Math.min(PAGE, capacity + Math.max(2L, capacity >> 1));
+            pages[0] = Arrays.copyOf(pages[0], next);
+            capacity = next;
+            return;
+        }
+        pages = Arrays.copyOf(pages, pages.length + 1);
+        pages[pages.length - 1] = new int[PAGE];
+        capacity += PAGE;
+    }
+
+    /** Lets go of pages (or of most of a lone page) that the entries no longer need. */
+    private void shrink() {
+        if (capacity > PAGE) {
+            int n = Math.max(1, (int) ((size + (long) MASK) >>> SHIFT));
+            if (n < pages.length) {
+                pages = Arrays.copyOf(pages, n);
+                capacity = n * PAGE;
+            }
+        } else if (capacity > 16 && size * 3 < capacity) {
+            pages[0] = Arrays.copyOf(pages[0], Math.max(2, size + (size >> 1)));
+            capacity = pages[0].length;
         }
     }
 }
