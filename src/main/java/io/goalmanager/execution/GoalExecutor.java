@@ -4,8 +4,6 @@ import org.apache.logging.log4j.LogManager;
 
 import java.lang.invoke.MethodHandles;
 import java.lang.invoke.VarHandle;
-import java.lang.management.GarbageCollectorMXBean;
-import java.lang.management.ManagementFactory;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.List;
@@ -46,12 +44,11 @@ import java.util.concurrent.locks.LockSupport;
 public final class GoalExecutor implements GoalThreads {
     /** How long a task may compute without blocking while others wait for a thread; also the length of a turn. */
     public static final long SLICE_MILLIS = 10;
-    private static final long SLICE_NANOS = TimeUnit.MILLISECONDS.toNanos(SLICE_MILLIS);
+    static final long SLICE_NANOS = TimeUnit.MILLISECONDS.toNanos(SLICE_MILLIS);
     static final long TICK_NANOS = SLICE_NANOS / 2;
-    private static final long TICKER_IDLE_NANOS = TimeUnit.MILLISECONDS.toNanos(50);
     private static final long SPARE_IDLE_NANOS = TimeUnit.SECONDS.toNanos(2);
     private static final int SPINS = 200;
-    private static final VarHandle STATE;
+    static final VarHandle STATE;
 
     static {
         try {
@@ -61,35 +58,30 @@ public final class GoalExecutor implements GoalThreads {
         }
     }
 
-    private final String name;
+    final String name;
     private final int coreWorkers;
     private final int maxWorkers;
-    private final int turns;
+    final int turns;
     final long stackSize;
     private final ConcurrentLinkedQueue<Runnable> queue = new ConcurrentLinkedQueue<>();
-    private final AtomicInteger queued = new AtomicInteger();
+    final AtomicInteger queued = new AtomicInteger();
     private final AtomicInteger spinning = new AtomicInteger();
     private final ConcurrentLinkedDeque<Worker> parked = new ConcurrentLinkedDeque<>();
-    private final List<Worker> threads = new ArrayList<>();
+    final List<Worker> threads = new ArrayList<>();
     // guarded by this
     private int workers;
     private int blocked;
     private int starting;
     private int serial;
     /** Workers marked compute-bound (running or waiting for a turn). */
-    private int sliced;
+    int sliced;
     /** Compute-bound workers running (not waiting for a turn). */
-    private int turnHolders;
-    private final ArrayDeque<Worker> turnQueue = new ArrayDeque<>();
-    private Thread ticker;
-    /** Tasks ended, all workers together, at the ticker's last look (the ticker's own). */
-    private long doneSeen;
-    private int stalledLooks;
-    private long gcSeen;
-    private final List<GarbageCollectorMXBean> collectors = ManagementFactory.getGarbageCollectorMXBeans();
+    int turnHolders;
+    final ArrayDeque<Worker> turnQueue = new ArrayDeque<>();
+    /** The scheduler thread: slices compute-bound workers, passes turns on, starts spares. */
+    private final Ticker ticker = new Ticker(this);
     private boolean threadLimitLogged;
-    private volatile boolean tickerParked;
-    private volatile boolean closed;
+    volatile boolean closed;
 
     /**
      * @param name        thread name prefix
@@ -117,8 +109,8 @@ public final class GoalExecutor implements GoalThreads {
         }
         queue.offer(task);
         queued.incrementAndGet();
-        if (tickerParked) {
-            wakeTicker(); // it watches how long the running tasks take while this one waits
+        if (ticker.parked) {
+            ticker.wake(); // it watches how long the running tasks take while this one waits
         }
         if (spinning.get() > 0) {
             return; // a spinning worker takes it
@@ -184,7 +176,7 @@ public final class GoalExecutor implements GoalThreads {
     }
 
     /** Tasks queued that no starting, parked or spinning worker is about to take (guarded by this). */
-    private int waiting() {
+    int waiting() {
         return queued.get() - starting - parked.size() - spinning.get();
     }
 
@@ -195,7 +187,7 @@ public final class GoalExecutor implements GoalThreads {
     }
 
     /** A worker counted as starting, not started yet (guarded by this); null without memory for it. */
-    private Worker reserveWorker() {
+    Worker reserveWorker() {
         Worker w;
         try {
             w = new Worker(this, name + "-" + (serial + 1));
@@ -206,14 +198,14 @@ public final class GoalExecutor implements GoalThreads {
         serial++;
         workers++;
         starting++;
-        if (ticker == null) {
-            startTicker();
+        if (ticker.thread == null) {
+            ticker.start();
         }
         return w;
     }
 
     /** Starts a reserved worker (with or without the lock); false, and uncounted, when the system refuses. */
-    private boolean launch(Worker w) {
+    boolean launch(Worker w) {
         try {
             w.start();
             return true;
@@ -331,7 +323,7 @@ public final class GoalExecutor implements GoalThreads {
         grantTurns(now);
     }
 
-    private void grantTurns(long now) {
+    void grantTurns(long now) {
         while (turnHolders < turns && !turnQueue.isEmpty()) {
             Worker next = turnQueue.pollFirst();
             next.waitingTurn = false;
@@ -396,189 +388,6 @@ public final class GoalExecutor implements GoalThreads {
         }
     }
 
-    // ------------------------------------------------------------------ the scheduler
-
-    private void startTicker() {
-        Thread t = new Thread(this::tickLoop, name + "-ticker");
-        t.setDaemon(true);
-        try {
-            t.start();
-            ticker = t;
-        } catch (OutOfMemoryError | InternalError e) {
-            // without the ticker compute-bound goals are not sliced; tried again with the next worker
-        }
-    }
-
-    private void wakeTicker() {
-        tickerParked = false;
-        Thread t = ticker;
-        if (t != null) {
-            LockSupport.unpark(t);
-        }
-    }
-
-    private void tickLoop() {
-        long idleSince = 0;
-        while (!closed) {
-            try {
-                long now = System.nanoTime();
-                boolean busy;
-                List<Worker> spares;
-                synchronized (this) {
-                    spares = tick(now);
-                    busy = queued.get() > 0 || !turnQueue.isEmpty() || turnHolders > turns;
-                }
-                // started without the lock: under load a thread start takes a while
-                for (Worker w : spares) {
-                    launch(w);
-                }
-                if (busy) {
-                    idleSince = 0;
-                } else if (idleSince == 0) {
-                    idleSince = now;
-                } else if (now - idleSince >= TICKER_IDLE_NANOS) {
-                    tickerParked = true;
-                    if (queued.get() == 0 && !closed) { // re-check after announcing: execute() wakes us
-                        LockSupport.park(this);
-                    }
-                    tickerParked = false;
-                    idleSince = 0;
-                    continue;
-                }
-                LockSupport.parkNanos(this, TICK_NANOS);
-            } catch (Throwable e) {
-                // an OutOfMemoryError here must not end the slicing for good
-                LockSupport.parkNanos(this, TICK_NANOS);
-            }
-        }
-    }
-
-    /**
-     * One look at the workers (guarded by this): marks those that have computed for a slice while
-     * tasks wait, passes turns on, and reserves spares for the waiting tasks (returned, to be
-     * started).
-     */
-    private List<Worker> tick(long now) {
-        if (closed) {
-            return List.of();
-        }
-        int waiting = waiting();
-        // the waiting tasks that spares could not take without marking more workers compute-bound
-        int toSlice = waiting - spareRoom();
-        boolean waitingTurns = !turnQueue.isEmpty() || turnHolders > turns;
-        // A worker seems to have run for a slice, but was it computing? Not if the JVM paused for a
-        // garbage collection meanwhile (then nothing ran: this look marks no one and counts for
-        // nothing). Likely not if tasks ended elsewhere in the meantime (descheduled on a loaded
-        // machine): only a pool where no task ended for two looks in a row is stalled; otherwise
-        // a worker must run four slices to count as compute-bound.
-        long gcMillis = collectionMillis();
-        boolean collected = gcMillis != gcSeen;
-        gcSeen = gcMillis;
-        long done = 0;
-        for (int i = 0, n = threads.size(); i < n; i++) {
-            done += threads.get(i).done;
-        }
-        stalledLooks = collected ? 0 : done == doneSeen ? stalledLooks + 1 : 0;
-        doneSeen = done;
-        boolean stalled = stalledLooks >= 2;
-        for (int i = 0, n = threads.size(); i < n; i++) {
-            Worker w = threads.get(i);
-            long s = w.state;
-            if (s == 0 || w.blocking) {
-                continue;
-            }
-            if ((s & Worker.SLICED) == 0) {
-                // compute-bound while tasks wait for a thread, or while compute-bound ones wait for a
-                // turn (so that every compute-bound task takes turns, not just the first ones). The
-                // start read after the state is that run's or a later one's: never too early.
-                long ran = now - w.started;
-                // A worker waiting inside Java (for the belief's lock, say, or a sleep not announced as
-                // blocking) is not computing, and a spare would often wait for the same: it counts
-                // only after twenty slices, so that such a wait cannot hold the others up for ever.
-                boolean computes = !collected && ran >= SLICE_NANOS
-                        && ran >= (w.getState() != Thread.State.RUNNABLE ? 20 * SLICE_NANOS
-                                : stalled ? SLICE_NANOS : 4 * SLICE_NANOS);
-                if ((toSlice > 0 || waitingTurns) && computes && STATE.compareAndSet(w, s, s | Worker.SLICED)) {
-                    toSlice--;
-                    sliced++;
-                    turnHolders++;
-                    w.turnStart = now;
-                    waitingTurns |= turnHolders > turns;
-                }
-            }
-        }
-        if (waitingTurns) {
-            // A holder that cannot be asked (a task that is not Preemptible), or that was asked two
-            // slices ago and has not come to a safe point (one long step inside Java, a sleep not
-            // announced as blocking), stops counting: its turn goes on to a waiting one, and it
-            // waits for a turn of its own once it reaches a safe point.
-            for (int i = 0, n = threads.size(); i < n; i++) {
-                Worker w = threads.get(i);
-                if ((w.state & Worker.SLICED) == 0 || w.waitingTurn || w.overdue) {
-                    continue;
-                }
-                boolean stuck = w.current instanceof Preemptible
-                        ? w.turnRequested && now - w.requestedAt >= 2 * SLICE_NANOS
-                        : now - w.turnStart >= SLICE_NANOS;
-                if (stuck) {
-                    w.overdue = true;
-                    turnHolders--;
-                }
-            }
-            // the compute-bound workers whose turn is over wait for the next one at their next safe point
-            int excess = turnHolders - turns;
-            int others = turnQueue.size();
-            for (int i = 0, n = threads.size(); i < n && (excess > 0 || others > 0); i++) {
-                Worker w = threads.get(i);
-                if ((w.state & Worker.SLICED) == 0 || w.waitingTurn || w.turnRequested || w.overdue
-                        || !(w.current instanceof Preemptible)) {
-                    continue;
-                }
-                // more running than turns: any of them waits (the just marked ones too), so that the
-                // compute-bound threads do not crowd the processors; else those whose turn is over
-                if (excess <= 0 && now - w.turnStart < SLICE_NANOS) {
-                    continue;
-                }
-                w.turnRequested = true;
-                w.requestedAt = now;
-                try {
-                    ((Preemptible) w.current).requestSafePoint();
-                } catch (RuntimeException e) {
-                    w.turnRequested = false;
-                    continue;
-                }
-                if (excess > 0) {
-                    excess--;
-                } else {
-                    others--;
-                }
-            }
-            grantTurns(now);
-        }
-        List<Worker> spares = List.of();
-        int start = waiting > 0 ? Math.min(waiting, spareRoom()) : 0;
-        for (int i = 0; i < start; i++) {
-            Worker w = reserveWorker();
-            if (w == null) {
-                break;
-            }
-            if (spares.isEmpty()) {
-                spares = new ArrayList<>(start);
-            }
-            spares.add(w);
-        }
-        return spares;
-    }
-
-    /** Milliseconds the JVM spent collecting garbage so far (all collectors). */
-    private long collectionMillis() {
-        long sum = 0;
-        for (int i = 0, n = collectors.size(); i < n; i++) {
-            sum += Math.max(0, collectors.get(i).getCollectionTime());
-        }
-        return sum;
-    }
-
     /**
      * How many spares may start for waiting tasks now (guarded by this): as many as make the
      * runnable workers as many as cores. Not more: a waiting task shows that it computes only by
@@ -586,7 +395,7 @@ public final class GoalExecutor implements GoalThreads {
      * included) and get through a queue of busy goals later, not sooner (measured: 40 busy goals
      * ahead of a quick one, 1.0 s against 1.4 s with four per core and 2.1 s when doubling).
      */
-    private int spareRoom() {
+    int spareRoom() {
         return Math.max(0, Math.min(coreWorkers - runnable(), maxWorkers - workers));
     }
 
@@ -611,8 +420,8 @@ public final class GoalExecutor implements GoalThreads {
         synchronized (this) {
             closed = true;
             copy = new ArrayList<>(threads);
-            if (ticker != null) {
-                copy.add(ticker);
+            if (ticker.thread != null) {
+                copy.add(ticker.thread);
             }
         }
         queue.clear();
