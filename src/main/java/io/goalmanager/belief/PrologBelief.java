@@ -60,11 +60,12 @@ public class PrologBelief implements Belief {
     /** Default maximum number of solutions of one Prolog query (guards against endless streams). */
     public static final int DEFAULT_SOLUTION_LIMIT = PrologLimits.DEFAULT.maxSolutions();
 
-    private final ReentrantReadWriteLock lock = new ReentrantReadWriteLock();
-    private final FactStore store;
-    private final RuleBase rules;
+    // lock, store, rules, ops and the members loading uses: package-private for TheoryLoading
+    final ReentrantReadWriteLock lock = new ReentrantReadWriteLock();
+    final FactStore store;
+    final RuleBase rules;
     /** The operator table Prolog text is read with, once op/3 directives extended it (null: the standard one). */
-    private OperatorManager ops;
+    OperatorManager ops;
     private volatile PrologLimits limits;
     private final EnginePool engines = new EnginePool();
     /** Bumped when clauses are removed: engines then reload their program. Guarded by lock. */
@@ -146,7 +147,7 @@ public class PrologBelief implements Belief {
     }
 
     /** Caller holds the write lock. */
-    private boolean addFact(Term f) {
+    boolean addFact(Term f) {
         retireSnapshot();
         Functor functor = Functor.of(f);
         boolean newFunctor = !store.hasFunctor(functor);
@@ -158,7 +159,7 @@ public class PrologBelief implements Belief {
     }
 
     /** Caller holds the write lock. */
-    private boolean addClause(Term clause) {
+    boolean addClause(Term clause) {
         if (!rules.add(clause)) {
             return false;
         }
@@ -223,76 +224,7 @@ public class PrologBelief implements Belief {
      */
     @Override
     public void loadTheory(String prologText, String sourceName) {
-        OperatorManager readWith;
-        lock.readLock().lock();
-        try {
-            ensureOpen();
-            readWith = ops == null ? Builtins.defaultOperators() : (OperatorManager) ops.clone();
-        } finally {
-            lock.readLock().unlock();
-        }
-        // parsing is the slow part: done outside the lock
-        TheoryParser.Parsed parsed = TheoryParser.parse(prologText, sourceName, readWith);
-        if (!parsed.directives.isEmpty()) {
-            // directives cannot change anything: they are checks, made on a copy with the text loaded
-            PrologBelief trial = copy();
-            try {
-                trial.install(parsed);
-                for (TheoryParser.Directive d : parsed.directives) {
-                    trial.check(d, sourceName, parsed);
-                }
-            } finally {
-                trial.close();
-            }
-        }
-        install(parsed);
-    }
-
-    private void install(TheoryParser.Parsed parsed) {
-        lock.writeLock().lock();
-        try {
-            ensureOpen();
-            if (!parsed.ops.isEmpty()) {
-                OperatorManager next = ops == null ? Builtins.defaultOperators() : (OperatorManager) ops.clone();
-                for (TheoryParser.OpDecl d : parsed.ops) {
-                    next.opNew(d.name(), d.type(), d.priority());
-                }
-                ops = next;
-            }
-            for (Term f : parsed.facts) {
-                addFact(f);
-            }
-            for (Term c : parsed.clauses) {
-                addClause(c);
-            }
-        } finally {
-            lock.writeLock().unlock();
-        }
-    }
-
-    /** Runs one directive of a theory being loaded (on the trial copy). */
-    private void check(TheoryParser.Directive d, String source, TheoryParser.Parsed parsed) {
-        String where = source + ":" + d.line() + ":" + d.column() + ": directive " + d.text();
-        boolean ok;
-        try {
-            ok = holds(d.goal());
-        } catch (BeliefException e) {
-            String m = e.getMessage();
-            String prefix = "query " + d.goal();
-            throw new BeliefException(where + (m.startsWith(prefix) ? m.substring(prefix.length()) : ": " + m), e);
-        }
-        if (!ok) {
-            Functor f = Functor.of(d.goal());
-            boolean known = Builtins.isBuiltin(f) || parsed.defines(f);
-            lock.readLock().lock();
-            try {
-                known |= rules.defines(f) || store.hasFunctor(f);
-            } finally {
-                lock.readLock().unlock();
-            }
-            throw new BeliefException(where + " failed" + (known ? "" : ": " + f
-                    + " is no predicate of the belief (it has no Java, I/O or other tuProlog libraries)"));
-        }
+        TheoryLoading.load(this, prologText, sourceName);
     }
 
     // ------------------------------------------------------------------ queries
@@ -550,7 +482,7 @@ public class PrologBelief implements Belief {
         }
     }
 
-    private void ensureOpen() {
+    void ensureOpen() {
         if (closed) {
             throw new IllegalStateException("belief is closed");
         }
