@@ -2,9 +2,7 @@ package io.goalmanager.bench;
 
 import alice.tuprolog.InvalidLibraryException;
 import alice.tuprolog.InvalidTheoryException;
-import alice.tuprolog.NoMoreSolutionException;
 import alice.tuprolog.Prolog;
-import alice.tuprolog.SolveInfo;
 import alice.tuprolog.Struct;
 import alice.tuprolog.Theory;
 import alice.tuprolog.Var;
@@ -16,13 +14,14 @@ import io.goalmanager.fol.Term;
 import io.goalmanager.fol.Variable;
 
 import java.lang.management.ManagementFactory;
-import java.lang.management.MemoryMXBean;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Random;
 import java.util.function.IntSupplier;
+
+import static io.goalmanager.bench.BeliefBenchData.*;
 
 /**
  * The belief against raw tuProlog doing the same work, at 1k, 10k, 100k and 1M facts, with a
@@ -42,7 +41,7 @@ import java.util.function.IntSupplier;
  * benchmark under the default JVM flags, then again as {@code tuned.} under its own).
  */
 final class BeliefBenchmark implements Bench.Benchmark {
-    private static final int[] DEFAULT_SIZES = {1_000, 10_000, 100_000, 1_000_000};
+    static final int[] DEFAULT_SIZES = {1_000, 10_000, 100_000, 1_000_000};
     private static final int RAW_RETRACT_MAX = 10_000;
     private static final int RAW_MAX = 100_000;
     /** The sizes whose figures have targets (1 us for a change or a bound query at 1M, 100 bytes per fact). */
@@ -58,7 +57,6 @@ final class BeliefBenchmark implements Bench.Benchmark {
      * they fault in any heap.
      */
     private static final long FAULT_BOUND_NS = 20_000;
-    private static final int ROOMS = 100;
     private static final String RULES = "reachable(X) :- connected(hallway,X).\n"
             + "reachable(X) :- connected(hallway,Y), connected(Y,X).\n";
     private static final String[] LIBRARIES = {"alice.tuprolog.lib.BasicLibrary", "alice.tuprolog.lib.ISOLibrary"};
@@ -222,20 +220,6 @@ final class BeliefBenchmark implements Bench.Benchmark {
         beliefs.forEach(PrologBelief::close);
     }
 
-    private static long usedAfterGc() {
-        MemoryMXBean m = ManagementFactory.getMemoryMXBean();
-        long used = Long.MAX_VALUE;
-        // until it stops falling: a collection may finish what the last one left (finalizers, references)
-        for (int i = 0; i < 6; i++) {
-            System.gc();
-            long u = m.getHeapMemoryUsage().getUsed();
-            if (u >= used) {
-                break;
-            }
-            used = u;
-        }
-        return used;
-    }
 
     /**
      * Runs retract+assert on a belief of {@code n} facts until the heap is steady: at least two
@@ -276,53 +260,11 @@ final class BeliefBenchmark implements Bench.Benchmark {
                 + " (" + young + " collections, last batch " + String.format(java.util.Locale.ROOT, "%.4f", perOp) + " page faults per change)");
     }
 
-    /** Collections so far, of every collector. */
-    private static long collections() {
-        long n = 0;
-        for (java.lang.management.GarbageCollectorMXBean g : ManagementFactory.getGarbageCollectorMXBeans()) {
-            n += Math.max(0, g.getCollectionCount());
-        }
-        return n;
-    }
 
-    /** {@code -Dbench.sizes=1000,100000} picks other sizes (at least 400 facts each). */
-    private static int[] sizes() {
-        String p = System.getProperty("bench.sizes");
-        if (p == null || p.isBlank()) {
-            return DEFAULT_SIZES;
-        }
-        return java.util.Arrays.stream(p.split(",")).mapToInt(x -> Math.max(400, Integer.parseInt(x.trim()))).toArray();
-    }
 
-    // ------------------------------------------------------------------ data
 
-    private static Term at(int i) {
-        return new Predicate("at", new Symbol("obj" + i), new Symbol("room" + (i % ROOMS)));
-    }
 
-    private static Term owner(int i) {
-        return new Predicate("owner", new Symbol("obj" + i), new Symbol("person" + i));
-    }
 
-    private static List<Term> data(int n) {
-        List<Term> facts = new ArrayList<>(n);
-        for (int j = 0; j < ROOMS; j++) {
-            facts.add(new Predicate("connected", new Symbol("hallway"), new Symbol("room" + j)));
-            facts.add(new Predicate("connected", new Symbol("room" + j), new Symbol("room" + ((j + 1) % ROOMS))));
-        }
-        int half = (n - facts.size()) / 2;
-        for (int i = 0; i < half; i++) {
-            facts.add(at(i));
-        }
-        for (int i = 0; facts.size() < n; i++) {
-            facts.add(owner(i));
-        }
-        return facts;
-    }
-
-    private static int objects(int n) {
-        return (n - 2 * ROOMS) / 2;
-    }
 
     // ------------------------------------------------------------------ our belief
 
@@ -398,17 +340,6 @@ final class BeliefBenchmark implements Bench.Benchmark {
 
     // ------------------------------------------------------------------ raw tuProlog
 
-    private static Struct rawAt(int i) {
-        return new Struct("at", new Struct("obj" + i), new Struct("room" + (i % ROOMS)));
-    }
-
-    private static Struct toStruct(Term t) {
-        alice.tuprolog.Term[] args = new alice.tuprolog.Term[t.size()];
-        for (int i = 0; i < args.length; i++) {
-            args[i] = new Struct(t.get(i).getName());
-        }
-        return new Struct(t.getName(), args);
-    }
 
     private void benchRaw(int n, Report report, Map<String, Double> figures)
             throws InvalidLibraryException, InvalidTheoryException {
@@ -442,25 +373,6 @@ final class BeliefBenchmark implements Bench.Benchmark {
                 solutions(p, new Struct("reachable", new Struct("room" + rnd.nextInt(ROOMS))))));
     }
 
-    /** Solves and counts every solution, as the belief's query does. */
-    private static int solutions(Prolog p, Struct goal) {
-        int count = 0;
-        SolveInfo info = p.solve(goal);
-        try {
-            while (info.isSuccess()) {
-                count++;
-                if (!p.hasOpenAlternatives()) {
-                    break;
-                }
-                info = p.solveNext();
-            }
-        } catch (NoMoreSolutionException e) {
-            // done
-        } finally {
-            p.solveEnd();
-        }
-        return count;
-    }
 
     // ------------------------------------------------------------------ timing
 
