@@ -35,7 +35,7 @@ public final class ActCallNode extends CallNode {
         ActionDatabase db = database(ctx);
         long v = db.getVersion();
         CachedLookup c = cached;
-        if (c != null && c.version == v && c.arity == arity && who.equals(c.actor)) {
+        if (c != null && c.holdsFor(v, who, arity)) {
             return c.entry;
         }
         ActionEntry e = db.lookup(name, arity, who.getName());

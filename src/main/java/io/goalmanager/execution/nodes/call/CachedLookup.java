@@ -19,4 +19,9 @@ final class CachedLookup {
         this.arity = arity;
         this.entry = entry;
     }
+
+    /** True when this lookup was made for this database version, actor and number of arguments. */
+    boolean holdsFor(long version, Symbol actor, int arity) {
+        return this.version == version && this.arity == arity && actor.equals(this.actor);
+    }
 }

@@ -41,7 +41,7 @@ public final class TscCallNode extends CallNode {
         ActionDatabase db = database(ctx);
         long v = db.getVersion();
         CachedLookup c = cached;
-        if (c != null && c.version == v && c.arity == arity && who.equals(c.actor)) {
+        if (c != null && c.holdsFor(v, who, arity)) {
             return (PrimitiveEntry) c.entry;
         }
         PrimitiveEntry best = null;
