@@ -113,7 +113,7 @@ final class ActionCall {
     void approve() {
         rec.setStatus(ActionStatus.APPROVED);
         if (code.cancelHooks.length + code.suspendHooks.length + code.resumeHooks.length > 0) {
-            interp.hooks.add(ctx);
+            interp.hooks().add(ctx);
             hooksRegistered = true;
         }
     }
@@ -163,7 +163,7 @@ final class ActionCall {
 
     /** The action's async blocks end first; then a signal that came meanwhile ends the action. */
     void awaitAsyncBlocks() {
-        interp.async.awaitChildren(ctx);
+        interp.awaitAsyncChildren(ctx, false);
         ctx.checkpoint();
     }
 
@@ -211,7 +211,7 @@ final class ActionCall {
     CancelSignal cancelled(CancelSignal c) {
         status = ActionStatus.CANCEL;
         for (ExprNode hook : code.cancelHooks) {
-            interp.hooks.run(ctx, hook);
+            interp.hooks().run(ctx, hook);
         }
         Effects.applyQuietly(interp, ctx, code.nonperf);
         return c;
@@ -238,10 +238,10 @@ final class ActionCall {
             interp.state.removeListener(ctx.watcher);
         }
         if (hooksRegistered) {
-            interp.hooks.remove(ctx);
+            interp.hooks().remove(ctx);
         }
         if (status != ActionStatus.SUCCESS) {
-            interp.async.awaitChildrenQuietly(ctx);
+            interp.awaitAsyncChildren(ctx, true);
         }
         if (held != null) {
             for (int i = held.size() - 1; i >= 0; i--) {

@@ -34,7 +34,8 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
     volatile boolean timedOut;
     volatile Term violatedOverall;
     OverallWatcher watcher;
-    final List<AsyncHandle> children = new ArrayList<>(0);
+    /** The async blocks this context started, oldest first; null until it starts one (under this context's monitor). */
+    private volatile List<AsyncHandle> children;
 
     ActionContext(ActionInterpreter interp, ActionContext parent, ActionEntry entry, CompiledAction code,
                   Object[] slots, Symbol actor, ContextRecord record, boolean async) {
@@ -84,6 +85,24 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
 
     public ContextRecord getRecord() {
         return record;
+    }
+
+    /** Records an async block this context started. */
+    synchronized void addAsyncChild(AsyncHandle h) {
+        if (children == null) {
+            children = new ArrayList<>(2);
+        }
+        children.add(h);
+    }
+
+    /** The async blocks this context started so far (a copy: they may still be adding). */
+    synchronized List<AsyncHandle> asyncChildren() {
+        return children == null || children.isEmpty() ? List.of() : new ArrayList<>(children);
+    }
+
+    /** Whether it ever started one (read without the lock: only this context's own thread adds). */
+    boolean hasAsyncChildren() {
+        return children != null;
     }
 
     /** True when {@code other} is this context or one of its callers (async parents included). */
@@ -181,7 +200,7 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
      */
     private void awaitTurn(GoalThreads threads, int epoch) {
         Thread t = Thread.currentThread();
-        interp.blocked.put(t, this);
+        interp.blocked().put(t, this);
         try {
             if (interp.epoch == epoch) {
                 threads.awaitTurn();
@@ -192,7 +211,7 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
             }
             // the checkpoint goes on and raises the signal that interrupted the wait
         } finally {
-            interp.blocked.remove(t);
+            interp.blocked().remove(t);
         }
     }
 
@@ -217,7 +236,7 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
     <T> T block(Blocking<T> op, boolean started) {
         Thread t = Thread.currentThread();
         interp.env.executor.beginBlocking();
-        interp.blocked.put(t, this);
+        interp.blocked().put(t, this);
         try {
             while (true) {
                 try {
@@ -239,7 +258,7 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
                 }
             }
         } finally {
-            interp.blocked.remove(t);
+            interp.blocked().remove(t);
             Thread.interrupted();
             interp.env.executor.endBlocking();
         }

@@ -37,10 +37,12 @@ public final class ActionInterpreter {
     volatile int epoch;
     /** The VirtualMachineError that failed this goal, once one did. */
     private volatile VirtualMachineError fatal;
-    final Map<Thread, ActionContext> blocked = new ConcurrentHashMap<>();
-    final AsyncBlocks async = new AsyncBlocks(this);
-    final InterruptHooks hooks = new InterruptHooks(this);
-    private final PrimitiveCalls primitives = new PrimitiveCalls(this);
+    // Made on first use (see parts()): a small goal never blocks, starts an async block, registers
+    // interrupt hooks or calls a primitive, and four maps and lists per goal were most of its bytes.
+    private volatile Map<Thread, ActionContext> blocked;
+    private volatile AsyncBlocks async;
+    private volatile InterruptHooks hooks;
+    private volatile PrimitiveCalls primitives;
     private volatile SuspendListener suspendListener;
     private boolean suspended;
 
@@ -109,8 +111,11 @@ public final class ActionInterpreter {
             notifyAll();
         }
         epoch++;
-        for (Thread t : blocked.keySet()) {
-            t.interrupt();
+        Map<Thread, ActionContext> b = blocked;
+        if (b != null) {
+            for (Thread t : b.keySet()) {
+                t.interrupt();
+            }
         }
     }
 
@@ -119,7 +124,10 @@ public final class ActionInterpreter {
         suspendRequested = true;
         epoch++;
         // a call that can pause is paused, and its waiting thread woken to stop at its checkpoint
-        primitives.suspend();
+        PrimitiveCalls p = primitives;
+        if (p != null) {
+            p.suspend();
+        }
     }
 
     /** Lets a suspended goal go on. */
@@ -129,7 +137,10 @@ public final class ActionInterpreter {
             notifyAll();
         }
         epoch++;
-        primitives.resume();
+        PrimitiveCalls p = primitives;
+        if (p != null) {
+            p.resume();
+        }
     }
 
     public boolean isCancelRequested() {
@@ -182,15 +193,25 @@ public final class ActionInterpreter {
      */
     public void releaseAfterError() {
         root.dropChildren();
-        async.clear();
-        hooks.clear();
+        AsyncBlocks a = async;
+        if (a != null) {
+            a.clear();
+        }
+        InterruptHooks h = hooks;
+        if (h != null) {
+            h.clear();
+        }
         env.locks.releaseAll(this);
     }
 
     /** Interrupts what the contexts under {@code target} are blocked in (timeouts, overall conditions). */
     void signal(ActionContext target) {
         epoch++;
-        for (Map.Entry<Thread, ActionContext> e : blocked.entrySet()) {
+        Map<Thread, ActionContext> b = blocked;
+        if (b == null) {
+            return;
+        }
+        for (Map.Entry<Thread, ActionContext> e : b.entrySet()) {
             if (e.getValue().hasAncestorOrSelf(target)) {
                 e.getKey().interrupt();
             }
@@ -208,7 +229,7 @@ public final class ActionInterpreter {
             suspended = true;
         }
         if (first) {
-            hooks.runAll(h -> h.code.suspendHooks);
+            runHooks(true);
             SuspendListener l = suspendListener;
             if (l != null) {
                 l.suspended();
@@ -236,11 +257,77 @@ public final class ActionInterpreter {
             env.executor.endBlocking();
         }
         if (last && !cancelRequested) {
-            hooks.runAll(h -> h.code.resumeHooks);
+            runHooks(false);
             SuspendListener l = suspendListener;
             if (l != null) {
                 l.resumed();
             }
+        }
+    }
+
+    /** Runs the suspend (or resume) hooks of every registered action. */
+    private void runHooks(boolean suspend) {
+        InterruptHooks h = hooks;
+        if (h != null) {
+            h.runAll(suspend ? c -> c.code.suspendHooks : c -> c.code.resumeHooks);
+        }
+    }
+
+    // ------------------------------------------------------------------ parts made on first use
+    // Set by compare-and-set (no lock, no extra object per goal): the goal's own threads make them,
+    // signals from outside read the volatile fields and skip a null one.
+
+    private static final java.lang.invoke.VarHandle BLOCKED = field("blocked", Map.class);
+    private static final java.lang.invoke.VarHandle ASYNC = field("async", AsyncBlocks.class);
+    private static final java.lang.invoke.VarHandle HOOKS = field("hooks", InterruptHooks.class);
+    private static final java.lang.invoke.VarHandle PRIMITIVES = field("primitives", PrimitiveCalls.class);
+
+    private static java.lang.invoke.VarHandle field(String name, Class<?> type) {
+        try {
+            return java.lang.invoke.MethodHandles.lookup().findVarHandle(ActionInterpreter.class, name, type);
+        } catch (ReflectiveOperationException e) {
+            throw new ExceptionInInitializerError(e);
+        }
+    }
+
+    /** {@code made} unless another thread set the field first (then the one it set). */
+    private <T> T install(java.lang.invoke.VarHandle field, T made) {
+        Object witness = field.compareAndExchange(this, null, made);
+        @SuppressWarnings("unchecked")
+        T t = witness == null ? made : (T) witness;
+        return t;
+    }
+
+    /** The threads of this goal blocked in a wait that signals must interrupt. */
+    Map<Thread, ActionContext> blocked() {
+        Map<Thread, ActionContext> b = blocked;
+        return b != null ? b : install(BLOCKED, new ConcurrentHashMap<Thread, ActionContext>());
+    }
+
+    AsyncBlocks async() {
+        AsyncBlocks a = async;
+        return a != null ? a : install(ASYNC, new AsyncBlocks(this));
+    }
+
+    InterruptHooks hooks() {
+        InterruptHooks h = hooks;
+        return h != null ? h : install(HOOKS, new InterruptHooks(this));
+    }
+
+    private PrimitiveCalls primitives() {
+        PrimitiveCalls p = primitives;
+        return p != null ? p : install(PRIMITIVES, new PrimitiveCalls(this));
+    }
+
+    /** An action completes only after its async blocks (see {@link AsyncBlocks#awaitChildren}). */
+    void awaitAsyncChildren(ActionContext ctx, boolean quietly) {
+        if (!ctx.hasAsyncChildren()) {
+            return; // none started: nothing to wait for (and no AsyncBlocks to make)
+        }
+        if (quietly) {
+            async().awaitChildrenQuietly(ctx);
+        } else {
+            async().awaitChildren(ctx);
         }
     }
 
@@ -333,22 +420,22 @@ public final class ActionInterpreter {
 
     /** Calls a primitive (the actor passed as its method asks); see {@link PrimitiveCalls}. */
     Object callPrimitive(ActionContext ctx, PrimitiveEntry p, Object[] args, Symbol actor) {
-        return primitives.call(ctx, p, args, actor, p.passesActor());
+        return primitives().call(ctx, p, args, actor, p.passesActor());
     }
 
     /** As {@link #callPrimitive(ActionContext, PrimitiveEntry, Object[], Symbol)}; {@code passActor} false for {@code tsc:}. */
     Object callPrimitive(ActionContext ctx, PrimitiveEntry p, Object[] args, Symbol actor, boolean passActor) {
-        return primitives.call(ctx, p, args, actor, passActor);
+        return primitives().call(ctx, p, args, actor, passActor);
     }
 
     /** Starts an async block on a copy of the variables; returns its id. */
     long startAsync(ActionContext ctx, StmtNode body) {
-        return async.start(ctx, body);
+        return async().start(ctx, body);
     }
 
     /** Waits for an async block: its final status, or PROGRESS when {@code millis} passed first. */
     ActionStatus join(ActionContext ctx, long id, long millis) {
-        return async.join(ctx, id, millis);
+        return async().join(ctx, id, millis);
     }
 
     // ------------------------------------------------------------------ entry points for the goal layer

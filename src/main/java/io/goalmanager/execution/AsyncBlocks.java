@@ -35,9 +35,7 @@ final class AsyncBlocks {
         ContextRecord rec = ctx.record.child(ContextRecord.Kind.ASYNC, "async#" + id);
         ActionContext child = new ActionContext(interp, ctx, ctx.entry, ctx.code, ctx.slots.clone(), ctx.actor, rec, true);
         AsyncHandle h = new AsyncHandle(id, child);
-        synchronized (ctx.children) {
-            ctx.children.add(h);
-        }
+        ctx.addAsyncChild(h);
         asyncs.put(id, h);
         String goal = String.valueOf(interp.goalId);
         rec.setStatus(ActionStatus.PROGRESS);
@@ -114,9 +112,7 @@ final class AsyncBlocks {
 
     /** The async blocks {@code ctx} started so far (a copy: they may still be adding). */
     private static List<AsyncHandle> children(ActionContext ctx) {
-        synchronized (ctx.children) {
-            return ctx.children.isEmpty() ? List.of() : new ArrayList<>(ctx.children);
-        }
+        return ctx.asyncChildren();
     }
 
     /** Waits for the async blocks of an action that failed or was cancelled, whatever they end with. */

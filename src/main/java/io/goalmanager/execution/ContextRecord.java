@@ -28,7 +28,8 @@ public final class ContextRecord {
     private volatile ActionStatus status = ActionStatus.INITIALIZED;
     private volatile Term failCondition;
     private volatile Map<String, String> bindings = Map.of();
-    private final List<ContextRecord> children = new ArrayList<>(0);
+    /** Null until the first child (most action nodes of small goals have none); guarded by this node. */
+    private List<ContextRecord> children;
     private int dropped;
 
     public ContextRecord(Kind kind, String text) {
@@ -44,8 +45,10 @@ public final class ContextRecord {
 
     ContextRecord child(Kind kind, Object text) {
         ContextRecord c = new ContextRecord(kind, text);
-        synchronized (children) {
-            if (children.size() >= MAX_CHILDREN) {
+        synchronized (this) {
+            if (children == null) {
+                children = new ArrayList<>(2);
+            } else if (children.size() >= MAX_CHILDREN) {
                 children.remove(0);
                 dropped++;
             }
@@ -56,9 +59,11 @@ public final class ContextRecord {
 
     /** Forgets every child (counted as dropped): what they refer to (call arguments) can be collected. */
     void dropChildren() {
-        synchronized (children) {
-            dropped += children.size();
-            children.clear();
+        synchronized (this) {
+            if (children != null) {
+                dropped += children.size();
+                children.clear();
+            }
         }
     }
 
@@ -119,14 +124,14 @@ public final class ContextRecord {
 
     /** A snapshot of the children, oldest first. */
     public List<ContextRecord> getChildren() {
-        synchronized (children) {
-            return new ArrayList<>(children);
+        synchronized (this) {
+            return children == null ? new ArrayList<>(0) : new ArrayList<>(children);
         }
     }
 
     /** Children dropped because the node had too many. */
     public int getDroppedChildren() {
-        synchronized (children) {
+        synchronized (this) {
             return dropped;
         }
     }

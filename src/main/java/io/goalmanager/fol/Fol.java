@@ -138,15 +138,33 @@ public final class Fol {
 
     private Predicate arguments(String name) {
         pos++;
-        List<Symbol> args = new ArrayList<>();
         skipSpace();
         if (pos < text.length() && text.charAt(pos) == ')') {
             pos++;
-            return new Predicate(name, args);
+            return new Predicate(name, List.of());
         }
+        // up to two arguments (nearly every goal and fact) in locals, handed over as one List.of
+        // that the predicate keeps as it is (no list grown and copied per parse)
+        Symbol first = null;
+        Symbol second = null;
+        List<Symbol> more = null;
+        int n = 0;
         while (true) {
             skipSpace();
-            args.add(symbol(false));
+            Symbol a = symbol(false);
+            if (n == 0) {
+                first = a;
+            } else if (n == 1) {
+                second = a;
+            } else {
+                if (more == null) {
+                    more = new ArrayList<>();
+                    more.add(first);
+                    more.add(second);
+                }
+                more.add(a);
+            }
+            n++;
             skipSpace();
             if (pos >= text.length()) {
                 throw error("expected ',' or ')' but the text ended");
@@ -156,7 +174,7 @@ public final class Fol {
                 pos++;
             } else if (d == ')') {
                 pos++;
-                return new Predicate(name, args);
+                return new Predicate(name, n == 1 ? List.of(first) : n == 2 ? List.of(first, second) : more);
             } else {
                 throw error("expected ',' or ')', found '" + d + "'");
             }

@@ -24,6 +24,14 @@ public class Term extends Symbol {
 
     public Term(String name, List<? extends Symbol> args) {
         super(name, null);
+        if (args.getClass() == IMMUTABLE_SMALL && !args.isEmpty()) {
+            // already a compact immutable list (which holds no nulls): shared, not copied again
+            @SuppressWarnings("unchecked")
+            List<Symbol> shared = (List<Symbol>) args;
+            this.args = shared;
+            this.ground = shared.get(0).isGround() && (shared.size() == 1 || shared.get(1).isGround());
+            return;
+        }
         List<? extends Symbol> in = args instanceof RandomAccess ? args : new ArrayList<>(args);
         int n = in.size();
         // List.of: one compact object (fields inline up to two elements) instead of wrapper + list +
@@ -52,6 +60,9 @@ public class Term extends Symbol {
             this.ground = g;
         }
     }
+
+    /** The class of {@code List.of(a)} and {@code List.of(a, b)}: what substitute hands withArgs. */
+    private static final Class<?> IMMUTABLE_SMALL = List.of(1).getClass();
 
     /** A term with the name and arguments of {@code source}, sharing its (immutable) argument list. */
     Term(Term source) {
@@ -121,8 +132,20 @@ public class Term extends Symbol {
         if (ground || bindings.isEmpty()) {
             return this;
         }
-        Symbol[] out = null;
         int n = args.size();
+        if (n == 1) {
+            Symbol a = args.get(0);
+            Symbol b = a.substitute(bindings);
+            return b == a ? this : withArgs(List.of(b));
+        }
+        if (n == 2) {
+            Symbol a0 = args.get(0);
+            Symbol a1 = args.get(1);
+            Symbol b0 = a0.substitute(bindings);
+            Symbol b1 = a1.substitute(bindings);
+            return b0 == a0 && b1 == a1 ? this : withArgs(List.of(b0, b1));
+        }
+        Symbol[] out = null;
         for (int i = 0; i < n; i++) {
             Symbol a = args.get(i);
             Symbol b = a.substitute(bindings);

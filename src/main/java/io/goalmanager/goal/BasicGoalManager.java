@@ -16,9 +16,7 @@ import org.apache.logging.log4j.Logger;
 import org.apache.logging.log4j.ThreadContext;
 
 import java.util.ArrayList;
-import java.util.Comparator;
 import java.util.List;
-import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.CopyOnWriteArrayList;
 import java.util.concurrent.RejectedExecutionException;
 import java.util.concurrent.atomic.AtomicLong;
@@ -36,12 +34,10 @@ public final class BasicGoalManager implements AutoCloseable {
     /** The agent's name as a symbol: the actor of goals that name none. */
     private final Symbol agent;
     private final AtomicLong ids = new AtomicLong();
-    private final ConcurrentHashMap<Long, Goal> goals = new ConcurrentHashMap<>();
+    private final GoalTable goals = new GoalTable();
     private final List<GoalListener> listeners = new CopyOnWriteArrayList<>();
     /** Ended goals kept by default; older ones are forgotten (their ids then answer UNKNOWN). */
     public static final int DEFAULT_RETENTION = 100_000;
-    private final java.util.concurrent.ConcurrentLinkedQueue<Long> ended = new java.util.concurrent.ConcurrentLinkedQueue<>();
-    private final java.util.concurrent.atomic.AtomicInteger endedCount = new java.util.concurrent.atomic.AtomicInteger();
     private volatile int retention = DEFAULT_RETENTION;
     private volatile boolean closed;
 
@@ -73,7 +69,7 @@ public final class BasicGoalManager implements AutoCloseable {
         Goal g = new Goal(id, goal, actor, type, interp);
         GoalTask task = new GoalTask(g, sig);
         interp.setSuspendListener(task);
-        goals.put(id, g);
+        goals.put(g);
         transition(g, () -> true); // PENDING
         try {
             env.getExecutor().execute(task);
@@ -241,14 +237,7 @@ public final class BasicGoalManager implements AutoCloseable {
      * running for weeks does not grow without bound; goals that have not ended are always kept.
      */
     private void retain(long id) {
-        ended.add(id);
-        if (endedCount.incrementAndGet() > retention) {
-            Long oldest = ended.poll();
-            if (oldest != null) {
-                endedCount.decrementAndGet();
-                goals.remove(oldest);
-            }
-        }
+        goals.ended(id, retention);
     }
 
     /** The number of ended goals kept (default {@link #DEFAULT_RETENTION}). */
@@ -356,8 +345,7 @@ public final class BasicGoalManager implements AutoCloseable {
 
     /** Every goal, in submission order. */
     public List<GoalInfo> getGoals() {
-        List<Goal> list = new ArrayList<>(goals.values());
-        list.sort(Comparator.comparingLong(Goal::getId));
+        List<Goal> list = goals.all(); // in id order
         List<GoalInfo> out = new ArrayList<>(list.size());
         for (Goal g : list) {
             out.add(g.info());
@@ -375,13 +363,13 @@ public final class BasicGoalManager implements AutoCloseable {
 
     /** Cancels every goal that has not ended and waits (up to {@code millis}) for them to end. */
     public void cancelAll(long millis) {
-        for (Goal g : goals.values()) {
+        for (Goal g : goals.all()) {
             if (!g.getStatus().isTerminated()) {
                 cancel(g.getId());
             }
         }
         long deadline = System.currentTimeMillis() + millis;
-        for (Goal g : goals.values()) {
+        for (Goal g : goals.all()) {
             long left = deadline - System.currentTimeMillis();
             if (left <= 0) {
                 break;
@@ -400,7 +388,7 @@ public final class BasicGoalManager implements AutoCloseable {
     public void close() {
         closed = true;
         cancelAll(5_000);
-        for (Goal g : goals.values()) {
+        for (Goal g : goals.all()) {
             finish(g, GoalStatus.CANCELED, ActionStatus.CANCEL, null);
         }
     }

@@ -84,29 +84,27 @@ public final class GoalsBench implements Bench.Benchmark {
         double[] cpuText = new double[runs];
         double[] cpuJason = new double[runs];
         for (int r = -5; r < runs; r++) {
-            long a0 = Allocation.total();
+            // bytes: allocated from the first submit to the last goal's end (what the goals cost,
+            // not the Goal Manager's set-up or the checks afterwards); CPU: the whole round
             long c0 = Allocation.processCpuNanos();
-            double t = smallGoals(goals, true);
+            double[] t = smallGoals(goals, true);
             long c1 = Allocation.processCpuNanos();
-            long a1 = Allocation.total();
-            double b = smallGoals(goals, false);
-            long a2 = Allocation.total();
+            double[] b = smallGoals(goals, false);
             long c2 = Allocation.processCpuNanos();
-            double j = withJason ? JasonBaseline.goalsPerSecond(goals, 100) : Double.NaN;
+            double[] j = withJason ? JasonBaseline.measure(goals, 100) : new double[] {Double.NaN, Double.NaN};
             long c3 = Allocation.processCpuNanos();
-            long a3 = Allocation.total();
             // Jason with every goal at once, as ours: quadratic there (see JasonBaseline), so one round only
-            double jAll = withJason && r == 0 ? JasonBaseline.goalsPerSecond(goals, goals) : Double.NaN;
+            double jAll = withJason && r == 0 ? JasonBaseline.measure(goals, goals)[0] : Double.NaN;
             if (r >= 0) {
-                text[r] = t;
-                built[r] = b;
-                jason[r] = j;
+                text[r] = t[0];
+                built[r] = b[0];
+                jason[r] = j[0];
                 jasonAll[r] = jAll;
                 cpuText[r] = (c1 - c0) / 1e3 / goals;
                 cpuJason[r] = (c3 - c2) / 1e3 / goals;
-                bytesText[r] = (a1 - a0) / (double) goals;
-                bytesBuilt[r] = (a2 - a1) / (double) goals;
-                bytesJason[r] = (a3 - a2) / (double) goals;
+                bytesText[r] = t[1] / goals;
+                bytesBuilt[r] = b[1] / goals;
+                bytesJason[r] = j[1] / goals;
             }
         }
         double t = Report.median(text);
@@ -143,9 +141,10 @@ public final class GoalsBench implements Bench.Benchmark {
     /**
      * Goals per second for {@code n} goals submitted at once from one thread, checked afterwards:
      * as text ({@code tick(self,gI)}, parsed by {@code submitGoal(String)}) or as predicates built
-     * beforehand (as a component would give them).
+     * beforehand (as a component would give them). Returns goals/s and the bytes allocated from
+     * the first submit to the last goal's end.
      */
-    private static double smallGoals(int n, boolean asText) {
+    private static double[] smallGoals(int n, boolean asText) {
         try (GoalManagerImpl gm = newManager()) {
             long[] ids = new long[n];
             Predicate[] goals = new Predicate[n];
@@ -157,6 +156,7 @@ public final class GoalsBench implements Bench.Benchmark {
                     goals[i] = new Predicate("tick", SELF, new Symbol("g" + i));
                 }
             }
+            long a0 = Allocation.total();
             long t0 = System.nanoTime();
             if (asText) {
                 for (int i = 0; i < n; i++) {
@@ -173,6 +173,7 @@ public final class GoalsBench implements Bench.Benchmark {
                 }
             }
             long t = System.nanoTime() - t0;
+            long bytes = Allocation.total() - a0;
             for (int i = 0; i < n; i++) {
                 if (!gm.getStateMachine().holds("ticked(g" + i + ")")) {
                     throw new IllegalStateException("effect of goal " + i + " missing");
@@ -182,7 +183,7 @@ public final class GoalsBench implements Bench.Benchmark {
             if (infos.size() != n || infos.stream().anyMatch(g -> g.status() != GoalStatus.SUCCEEDED)) {
                 throw new IllegalStateException("goal statuses not recorded");
             }
-            return n / (t / 1e9);
+            return new double[] {n / (t / 1e9), bytes};
         }
     }
 

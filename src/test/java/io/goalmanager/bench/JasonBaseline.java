@@ -52,15 +52,17 @@ final class JasonBaseline extends AgArch {
      * ({@code window} = n), or at most {@code window} at a time (more as earlier ones end). Jason
      * drops an ended intention by a linear search of the running ones, so with 10,000 at once most
      * of its time goes there (measured: 80% of its samples in {@code Intention.equals}); the
-     * windowed run is its best case.
+     * windowed run is its best case. Returns goals/s and the bytes allocated from the first goal
+     * given to the last intention's end.
      */
-    static double goalsPerSecond(int n, int window) throws Exception {
+    static double[] measure(int n, int window) throws Exception {
         JasonBaseline a = new JasonBaseline();
         Literal[] goals = new Literal[n];
         for (int i = 0; i < n; i++) {
             goals[i] = Literal.parseLiteral("tick(g" + i + ")");
         }
         Circumstance c = a.ts.getC();
+        long a0 = Allocation.total();
         long t0 = System.nanoTime();
         int given = 0;
         while (given < n || c.hasEvent() || c.hasRunningIntention()) {
@@ -71,10 +73,11 @@ final class JasonBaseline extends AgArch {
             a.ts.reasoningCycle();
         }
         long t = System.nanoTime() - t0;
+        long bytes = Allocation.total() - a0;
         int ticked = a.ts.getAg().getBB().size() - 1;
         if (ticked != n) {
             throw new IllegalStateException("Jason baseline: " + ticked + " of " + n + " goals ticked");
         }
-        return n / (t / 1e9);
+        return new double[] {n / (t / 1e9), bytes};
     }
 }
