@@ -83,16 +83,15 @@ public final class GoalsBench implements Bench.Benchmark {
         double[] bytesJason = new double[runs];
         double[] cpuText = new double[runs];
         double[] cpuJason = new double[runs];
+        double[] jasonParsed = new double[runs];
+        double[] bytesJasonParse = new double[runs];
         for (int r = -5; r < runs; r++) {
-            // bytes: allocated from the first submit to the last goal's end (what the goals cost,
-            // not the Goal Manager's set-up or the checks afterwards); CPU: the whole round
-            long c0 = Allocation.processCpuNanos();
+            // bytes and the process's CPU time: from the first submit to the last goal's end (what
+            // the goals cost, not the Goal Manager's set-up, Jason's parsing or the checks afterwards)
             double[] t = smallGoals(goals, true);
-            long c1 = Allocation.processCpuNanos();
             double[] b = smallGoals(goals, false);
-            long c2 = Allocation.processCpuNanos();
-            double[] j = withJason ? JasonBaseline.measure(goals, 100) : new double[] {Double.NaN, Double.NaN};
-            long c3 = Allocation.processCpuNanos();
+            double[] j = withJason ? JasonBaseline.measure(goals, 100)
+                    : new double[] {Double.NaN, Double.NaN, Double.NaN, Double.NaN, Double.NaN};
             // Jason with every goal at once, as ours: quadratic there (see JasonBaseline), so one round only
             double jAll = withJason && r == 0 ? JasonBaseline.measure(goals, goals)[0] : Double.NaN;
             if (r >= 0) {
@@ -100,11 +99,14 @@ public final class GoalsBench implements Bench.Benchmark {
                 built[r] = b[0];
                 jason[r] = j[0];
                 jasonAll[r] = jAll;
-                cpuText[r] = (c1 - c0) / 1e3 / goals;
-                cpuJason[r] = (c3 - c2) / 1e3 / goals;
+                cpuText[r] = t[2] / 1e3 / goals;
+                cpuJason[r] = j[4] / 1e3 / goals;
                 bytesText[r] = t[1] / goals;
                 bytesBuilt[r] = b[1] / goals;
                 bytesJason[r] = j[1] / goals;
+                // Jason with its goals parsed from text inside the window, as ours from text are
+                jasonParsed[r] = goals / (goals / j[0] + j[2]);
+                bytesJasonParse[r] = j[3] / goals;
             }
         }
         double t = Report.median(text);
@@ -114,7 +116,10 @@ public final class GoalsBench implements Bench.Benchmark {
         report.line("goals.small_goals." + goals + ".jason.goals_per_second", j, "goals/s");
         report.line("goals.small_goals." + goals + ".jason_all_at_once.goals_per_second",
                 java.util.Arrays.stream(jasonAll).filter(x -> !Double.isNaN(x)).max().orElse(Double.NaN), "goals/s");
+        double jp = Report.median(jasonParsed);
+        report.line("goals.small_goals." + goals + ".jason_parsing_text.goals_per_second", jp, "goals/s");
         report.line("goals.small_goals.text.ratio_vs_jason", t / j, "x");
+        report.line("goals.small_goals.text.ratio_vs_jason_parsing_text", t / jp, "x");
         report.line("goals.small_goals.text.ratio_vs_target_300000", t / 300_000.0, "x");
         // the figure the issue quotes for Jason's many-goals scenario on this machine (a quieter moment)
         report.line("goals.small_goals.text.ratio_vs_jason_quoted_92000", t / 92_000.0, "x");
@@ -127,6 +132,7 @@ public final class GoalsBench implements Bench.Benchmark {
         report.line("goals.small_goals.text.bytes_per_goal", Report.median(bytesText), "B");
         report.line("goals.small_goals.predicates.bytes_per_goal", Report.median(bytesBuilt), "B");
         report.line("goals.small_goals.jason.bytes_per_goal", Report.median(bytesJason), "B");
+        report.line("goals.small_goals.jason.parse_bytes_per_goal", Report.median(bytesJasonParse), "B");
     }
 
     private static GoalManagerImpl newManager() {
@@ -141,8 +147,8 @@ public final class GoalsBench implements Bench.Benchmark {
     /**
      * Goals per second for {@code n} goals submitted at once from one thread, checked afterwards:
      * as text ({@code tick(self,gI)}, parsed by {@code submitGoal(String)}) or as predicates built
-     * beforehand (as a component would give them). Returns goals/s and the bytes allocated from
-     * the first submit to the last goal's end.
+     * beforehand (as a component would give them). Returns goals/s, and the bytes allocated and
+     * the process's CPU nanoseconds from the first submit to the last goal's end.
      */
     private static double[] smallGoals(int n, boolean asText) {
         try (GoalManagerImpl gm = newManager()) {
@@ -157,6 +163,7 @@ public final class GoalsBench implements Bench.Benchmark {
                 }
             }
             long a0 = Allocation.total();
+            long c0 = Allocation.processCpuNanos();
             long t0 = System.nanoTime();
             if (asText) {
                 for (int i = 0; i < n; i++) {
@@ -173,6 +180,7 @@ public final class GoalsBench implements Bench.Benchmark {
                 }
             }
             long t = System.nanoTime() - t0;
+            long cpu = Allocation.processCpuNanos() - c0;
             long bytes = Allocation.total() - a0;
             for (int i = 0; i < n; i++) {
                 if (!gm.getStateMachine().holds("ticked(g" + i + ")")) {
@@ -183,7 +191,7 @@ public final class GoalsBench implements Bench.Benchmark {
             if (infos.size() != n || infos.stream().anyMatch(g -> g.status() != GoalStatus.SUCCEEDED)) {
                 throw new IllegalStateException("goal statuses not recorded");
             }
-            return new double[] {n / (t / 1e9), bytes};
+            return new double[] {n / (t / 1e9), bytes, cpu};
         }
     }
 

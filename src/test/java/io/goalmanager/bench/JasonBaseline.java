@@ -53,16 +53,29 @@ final class JasonBaseline extends AgArch {
      * drops an ended intention by a linear search of the running ones, so with 10,000 at once most
      * of its time goes there (measured: 80% of its samples in {@code Intention.equals}); the
      * windowed run is its best case. Returns goals/s and the bytes allocated from the first goal
-     * given to the last intention's end.
+     * given to the last intention's end, then the seconds and bytes that parsing the n goals from
+     * text took beforehand ({@code Literal.parseLiteral}, outside the timed window), and the
+     * process's CPU nanoseconds in the timed window.
      */
     static double[] measure(int n, int window) throws Exception {
         JasonBaseline a = new JasonBaseline();
-        Literal[] goals = new Literal[n];
+        // the goals are parsed before the clock starts (Jason's best case); what parsing them costs
+        // is measured apart, for the comparison with ours from text, which parses in its window
+        String[] texts = new String[n];
         for (int i = 0; i < n; i++) {
-            goals[i] = Literal.parseLiteral("tick(g" + i + ")");
+            texts[i] = "tick(g" + i + ")";
         }
+        Literal[] goals = new Literal[n];
+        long p0 = Allocation.total();
+        long pt0 = System.nanoTime();
+        for (int i = 0; i < n; i++) {
+            goals[i] = Literal.parseLiteral(texts[i]);
+        }
+        double parseSeconds = (System.nanoTime() - pt0) / 1e9;
+        long parseBytes = Allocation.total() - p0;
         Circumstance c = a.ts.getC();
         long a0 = Allocation.total();
+        long c0 = Allocation.processCpuNanos();
         long t0 = System.nanoTime();
         int given = 0;
         while (given < n || c.hasEvent() || c.hasRunningIntention()) {
@@ -73,11 +86,12 @@ final class JasonBaseline extends AgArch {
             a.ts.reasoningCycle();
         }
         long t = System.nanoTime() - t0;
+        long cpu = Allocation.processCpuNanos() - c0;
         long bytes = Allocation.total() - a0;
         int ticked = a.ts.getAg().getBB().size() - 1;
         if (ticked != n) {
             throw new IllegalStateException("Jason baseline: " + ticked + " of " + n + " goals ticked");
         }
-        return new double[] {n / (t / 1e9), bytes};
+        return new double[] {n / (t / 1e9), bytes, parseSeconds, parseBytes, cpu};
     }
 }
