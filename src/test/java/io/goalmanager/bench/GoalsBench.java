@@ -37,6 +37,12 @@ public final class GoalsBench implements Bench.Benchmark {
             "}");
 
     private static final Symbol SELF = new Symbol("self");
+    /**
+     * Jason's goals in flight at a time in its baseline: its fastest of the windows 1, 4, 10 and 100
+     * tried here (it drops each ended intention by a linear search of the running ones, so a small
+     * window is its best case; 100 cost it about half again as much CPU per goal).
+     */
+    static final int JASON_WINDOW = Integer.getInteger("bench.jasonWindow", 4);
 
     GoalsBench() {
     }
@@ -90,7 +96,7 @@ public final class GoalsBench implements Bench.Benchmark {
             // the goals cost, not the Goal Manager's set-up, Jason's parsing or the checks afterwards)
             double[] t = smallGoals(goals, true);
             double[] b = smallGoals(goals, false);
-            double[] j = withJason ? JasonBaseline.measure(goals, 100)
+            double[] j = withJason ? JasonBaseline.measure(goals, JASON_WINDOW)
                     : new double[] {Double.NaN, Double.NaN, Double.NaN, Double.NaN, Double.NaN};
             // Jason with every goal at once, as ours: quadratic there (see JasonBaseline), so one round only
             double jAll = withJason && r == 0 ? JasonBaseline.measure(goals, goals)[0] : Double.NaN;

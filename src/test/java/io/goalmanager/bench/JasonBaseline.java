@@ -78,8 +78,13 @@ final class JasonBaseline extends AgArch {
         long c0 = Allocation.processCpuNanos();
         long t0 = System.nanoTime();
         int given = 0;
+        jason.bb.BeliefBase bb = a.ts.getAg().getBB();
+        int initial = bb.size();
         while (given < n || c.hasEvent() || c.hasRunningIntention()) {
-            int room = window - c.getNbRunningIntentions() - c.getEvents().size();
+            // goals in flight: given minus ticked (the belief base counts its beliefs in a field);
+            // Circumstance.getNbRunningIntentions walks a queue, which took a quarter of Jason's
+            // samples here when asked every cycle: the harness's cost, not Jason's
+            int room = window - (given - (bb.size() - initial));
             for (; room > 0 && given < n; room--) {
                 c.addAchvGoal(goals[given++], Intention.EmptyInt);
             }
