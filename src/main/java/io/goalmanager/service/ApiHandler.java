@@ -131,22 +131,22 @@ final class ApiHandler extends Handler.Abstract {
             if (draining) {
                 throw new ApiError(503, "the service is stopping", Map.of("Connection", "close"));
             }
-            String refused = origins.checkHost(r.header("Host"));
+            String refused = origins.checkHost(r.host());
             if (refused == null) {
-                refused = origins.checkOrigin(r.header("Origin"));
+                refused = origins.checkOrigin(r.origin());
             }
             if (refused != null) {
                 throw new ApiError(403, refused);
             }
-            String origin = r.header("Origin");
+            String origin = r.origin();
             boolean cors = origins.corsAllowed(origin);
             if (cors) {
                 r.responseHeader("Access-Control-Allow-Origin", origin);
                 r.responseHeader("Vary", "Origin");
             }
-            List<String> args = new ArrayList<>();
+            List<String> args = new ArrayList<>(1);
             Route route = match(r.path(), args);
-            if (cors && route != null && r.method().equals("OPTIONS") && r.header("Access-Control-Request-Method") != null) {
+            if (cors && route != null && r.method().equals("OPTIONS") && r.preflightMethod() != null) {
                 preflight(r, route); // a browser asks before it sends: no token in the question
                 return true;
             }
@@ -246,7 +246,7 @@ final class ApiHandler extends Handler.Abstract {
         if (token == null) {
             return;
         }
-        String h = r.header("Authorization");
+        String h = r.authorization();
         Map<String, String> challenge = Map.of("WWW-Authenticate", "Bearer realm=\"goal-manager\"");
         if (h == null) {
             throw new ApiError(401, "missing Authorization: Bearer token", challenge);
@@ -257,28 +257,43 @@ final class ApiHandler extends Handler.Abstract {
         }
     }
 
+    /** The route of {@code path}, its {@code *} segments added to {@code args}; walks the path without splitting it. */
     private Route match(String path, List<String> args) {
-        String[] segs = split(path);
-        for (Route route : routes) {
-            if (route.segments().length != segs.length) {
-                continue;
-            }
-            List<String> found = new ArrayList<>();
-            boolean ok = true;
-            for (int i = 0; i < segs.length && ok; i++) {
-                String p = route.segments()[i];
-                if (p.equals("*")) {
-                    found.add(segs[i]);
-                } else {
-                    ok = p.equals(segs[i]);
+        int n = 0;
+        if (path.length() > 1) {
+            for (int i = 0; i < path.length(); i++) {
+                if (path.charAt(i) == '/') {
+                    n++;
                 }
             }
-            if (ok) {
-                args.addAll(found);
+        }
+        for (Route route : routes) {
+            if (route.segments().length == n && matches(path, route.segments(), null)) {
+                matches(path, route.segments(), args);
                 return route;
             }
         }
         return null;
+    }
+
+    /** True when {@code path}'s segments are {@code pattern}'s ({@code *}: any); adds the {@code *} ones to {@code args}. */
+    private static boolean matches(String path, String[] pattern, List<String> args) {
+        int from = 1;
+        for (String p : pattern) {
+            int end = path.indexOf('/', from);
+            if (end < 0) {
+                end = path.length();
+            }
+            if (p.equals("*")) {
+                if (args != null) {
+                    args.add(path.substring(from, end));
+                }
+            } else if (end - from != p.length() || !path.startsWith(p, from)) {
+                return false;
+            }
+            from = end + 1;
+        }
+        return true;
     }
 
     /** {@code GET /}: what this service is and what it offers. */

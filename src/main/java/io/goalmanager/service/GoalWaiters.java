@@ -16,15 +16,19 @@ import java.util.concurrent.atomic.AtomicBoolean;
  * when its goal ends (told by the goal listener) or its time is up (told by the timer), whichever
  * comes first.
  *
- * <p>The answer is written on the server's threads, never on the goal thread that ended the goal.
- * That costs a hand-off, and answering on the goal thread (a non-blocking write) was tried: it cost
- * more CPU per goal in the two-request flow (docs/benchmarks.md, "Service"). An answer told by the
- * goal's end gets the snapshot the listener got, so it need not read the goal again.
+ * <p>A request told by its goal's end is answered on the thread that ended the goal, from the snapshot
+ * its listener got: Jetty's write never blocks (a client that does not read gets the write time, then
+ * its connection is closed), so the goal thread only encodes a few hundred bytes and hands them to the
+ * socket, and no server thread has to be woken for it (on two cores, a wake-up costs about as much as
+ * the answer). Timeouts and the service's stop answer on the server's threads, reading the goal then.
  */
 final class GoalWaiters {
     /** The answer of a parked request. */
     interface Answer {
-        /** Answers (on a server thread): {@code ended} is the goal as it ended when told by its end, else null (read the goal now). */
+        /**
+         * Answers without blocking: {@code ended} is the goal as it ended when told by its end (on the goal's
+         * thread), else null (on a server thread: read the goal now).
+         */
         void send(GoalInfo ended);
     }
 
@@ -123,7 +127,12 @@ final class GoalWaiters {
                 System.arraycopy(ws, i + 1, fewer, i, ws.length - i - 1);
                 return fewer;
             });
-            if (!ctx.dispatch(() -> answer.send(ended))) {
+            if (ended != null) {
+                // told by the goal's end: answer from its snapshot right here (a write that never blocks)
+                answer.send(ended);
+                return;
+            }
+            if (!ctx.dispatch(() -> answer.send(null))) {
                 answer.send(null); // the pool is gone (stopping): answer here, the connection is closing anyway
             }
         }

@@ -5,6 +5,7 @@ import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import org.apache.logging.log4j.ThreadContext;
+import org.eclipse.jetty.http.HttpField;
 import org.eclipse.jetty.http.HttpFields;
 import org.eclipse.jetty.http.HttpHeader;
 import org.eclipse.jetty.io.EndPoint;
@@ -40,6 +41,14 @@ final class Request {
     private final ApiError queryError;
     private volatile String goalId;
     private byte[] body = new byte[0];
+    // the headers the handler reads, found in one pass over the fields (each lookup by name would walk them again)
+    private String host;
+    private String origin;
+    private String authorization;
+    private String contentType;
+    private String contentLength;
+    private String preflightMethod;
+    private boolean chunked;
 
     Request(org.eclipse.jetty.server.Request req, Response resp, Callback done, ServiceContext ctx) {
         this.req = req;
@@ -65,7 +74,54 @@ final class Request {
         }
         this.query = q;
         this.queryError = bad;
+        readHeaders(req.getHeaders());
         ctx.inFlight().begin();
+    }
+
+    /** The first of each header the handler reads (as a lookup by name would give it). */
+    private void readHeaders(HttpFields fields) {
+        for (HttpField f : fields) {
+            HttpHeader h = f.getHeader();
+            if (h == null) {
+                if (preflightMethod == null && f.is("Access-Control-Request-Method")) {
+                    preflightMethod = f.getValue();
+                }
+                continue;
+            }
+            switch (h) {
+                case HOST -> host = host == null ? f.getValue() : host;
+                case ORIGIN -> origin = origin == null ? f.getValue() : origin;
+                case AUTHORIZATION -> authorization = authorization == null ? f.getValue() : authorization;
+                case CONTENT_TYPE -> contentType = contentType == null ? f.getValue() : contentType;
+                case CONTENT_LENGTH -> contentLength = contentLength == null ? f.getValue() : contentLength;
+                case TRANSFER_ENCODING -> chunked = true;
+                default -> {
+                    if (preflightMethod == null && f.is("Access-Control-Request-Method")) {
+                        preflightMethod = f.getValue();
+                    }
+                }
+            }
+        }
+    }
+
+    /** The {@code Host} header, or null. */
+    String host() {
+        return host;
+    }
+
+    /** The {@code Origin} header, or null. */
+    String origin() {
+        return origin;
+    }
+
+    /** The {@code Authorization} header, or null. */
+    String authorization() {
+        return authorization;
+    }
+
+    /** The {@code Access-Control-Request-Method} header of a CORS preflight, or null. */
+    String preflightMethod() {
+        return preflightMethod;
     }
 
     /** 400 when the query string could not be decoded. */
@@ -82,11 +138,6 @@ final class Request {
     /** The decoded path without a trailing slash ({@code /goals/7}). */
     String path() {
         return path;
-    }
-
-    /** A request header, or null. */
-    String header(String name) {
-        return req.getHeaders().get(name);
     }
 
     /** Sets a header of the answer (before it is sent). */
@@ -124,22 +175,23 @@ final class Request {
 
     /** True when the request carries a body (a Content-Length above 0, or chunked). */
     boolean hasBody() {
-        HttpFields h = req.getHeaders();
-        if (h.contains(HttpHeader.TRANSFER_ENCODING)) {
+        if (chunked) {
             return true;
         }
-        String cl = h.get(HttpHeader.CONTENT_LENGTH);
+        String cl = contentLength;
         return cl != null && !cl.trim().equals("0");
     }
 
     /** True when the body is declared ({@code Content-Length}) to be at most {@code max} bytes (chunked: false). */
     boolean bodyAtMost(int max) {
-        HttpFields h = req.getHeaders();
-        if (h.contains(HttpHeader.TRANSFER_ENCODING)) {
+        if (chunked) {
             return false;
         }
+        if (contentLength == null) {
+            return true;
+        }
         try {
-            return h.getLongField(HttpHeader.CONTENT_LENGTH) <= max; // -1 when there is none
+            return Long.parseLong(contentLength.trim()) <= max;
         } catch (NumberFormatException e) {
             return false; // readBody answers it
         }
@@ -147,7 +199,7 @@ final class Request {
 
     /** The media type of the body, lower case without parameters ({@code application/json}), or null. */
     String mediaType() {
-        String ct = req.getHeaders().get(HttpHeader.CONTENT_TYPE);
+        String ct = contentType;
         if (ct == null) {
             return null;
         }
@@ -166,7 +218,7 @@ final class Request {
      */
     void readBody(Runnable then) {
         int max = ctx.config().maxBodyBytes();
-        String cl = req.getHeaders().get(HttpHeader.CONTENT_LENGTH);
+        String cl = contentLength;
         long declared = -1;
         if (cl != null) {
             try {

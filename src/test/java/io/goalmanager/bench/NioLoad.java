@@ -1,6 +1,7 @@
 package io.goalmanager.bench;
 
 import java.io.IOException;
+import java.io.UncheckedIOException;
 import java.net.InetSocketAddress;
 import java.net.StandardSocketOptions;
 import java.nio.ByteBuffer;
@@ -18,6 +19,8 @@ import java.util.List;
  * of the goal API. One thread for all clients keeps the generator's share of the two cores small: no
  * thread per client to wake for every answer. Answers are read as they come ({@code Content-Length}
  * bodies only) and only the two fields a client needs ({@code "id"}, {@code "status"}) are scanned.
+ * Requests are encoded once (a poll has its goal's digits written into a buffer of its connection), so
+ * the generator allocates nothing per request: its cost is the system calls, as a fair client's is.
  *
  * <p>A goal is counted when its client has seen it {@code SUCCEEDED}: with {@link Flow#TWO_REQUESTS}
  * after {@code POST /goals} and {@code GET /goals/{id}?wait=} (again while the answer says PENDING or
@@ -29,6 +32,8 @@ final class NioLoad {
     enum Flow { TWO_REQUESTS, ONE_REQUEST }
 
     private static final byte[] BODY = "{\"goal\": \"step()\"}".getBytes(StandardCharsets.US_ASCII);
+    private static final int MAX_LATENCIES = 1 << 20;
+    private static final byte[] POLL_PREFIX = "GET /goals/".getBytes(StandardCharsets.US_ASCII);
     private static final byte[] HEADER_END = {'\r', '\n', '\r', '\n'};
     private static final byte[] CONTENT_LENGTH = "content-length:".getBytes(StandardCharsets.US_ASCII);
     private static final byte[] ID = "\"id\":".getBytes(StandardCharsets.US_ASCII);
@@ -44,7 +49,7 @@ final class NioLoad {
      */
     static ServiceBench.Result run(int port, int connections, double seconds, Flow flow) throws IOException {
         String host = "127.0.0.1:" + port; // the service answers only to its own names
-        byte[] post = request("POST", flow == Flow.ONE_REQUEST ? "/goals?wait=10000" : "/goals", host, BODY);
+        byte[] post = post(flow == Flow.ONE_REQUEST ? "/goals?wait=10000" : "/goals", host, BODY);
         try (Selector selector = Selector.open()) {
             List<Conn> conns = new ArrayList<>();
             try {
@@ -63,19 +68,14 @@ final class NioLoad {
                     c.startGoal(System.nanoTime());
                 }
                 long now = start;
-                while (now < end) {
-                    selector.select(Math.max(1, (end - now) / 1_000_000));
-                    now = System.nanoTime();
-                    for (SelectionKey k : selector.selectedKeys()) {
-                        Conn c = (Conn) k.attachment();
-                        if (k.isWritable()) {
-                            c.flush();
-                        }
-                        if (k.isReadable()) {
-                            c.readable(now);
-                        }
+                try {
+                    while (now < end) {
+                        // the ready keys handed over one by one: no selected-key set, no iterator per wake-up
+                        selector.select(NioLoad::ready, Math.max(1, (end - now) / 1_000_000));
+                        now = System.nanoTime();
                     }
-                    selector.selectedKeys().clear();
+                } catch (UncheckedIOException e) {
+                    throw e.getCause();
                 }
                 double elapsed = (System.nanoTime() - start) / 1e9;
                 long goals = 0;
@@ -103,14 +103,25 @@ final class NioLoad {
         }
     }
 
-    private static byte[] request(String method, String path, String host, byte[] body) {
-        String head = method + " " + path + " HTTP/1.1\r\nHost: " + host
-                + (body == null ? "" : "\r\nContent-Type: application/json")
-                + "\r\nContent-Length: " + (body == null ? 0 : body.length) + "\r\n\r\n";
-        byte[] h = head.getBytes(StandardCharsets.US_ASCII);
-        if (body == null) {
-            return h;
+    private static void ready(SelectionKey k) {
+        Conn c = (Conn) k.attachment();
+        try {
+            if (k.isWritable()) {
+                c.flush();
+            }
+            if (k.isReadable()) {
+                c.readable(System.nanoTime());
+            }
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
         }
+    }
+
+    /** A POST with a JSON body, encoded once per run. */
+    private static byte[] post(String path, String host, byte[] body) {
+        String head = "POST " + path + " HTTP/1.1\r\nHost: " + host
+                + "\r\nContent-Type: application/json\r\nContent-Length: " + body.length + "\r\n\r\n";
+        byte[] h = head.getBytes(StandardCharsets.US_ASCII);
         byte[] all = Arrays.copyOf(h, h.length + body.length);
         System.arraycopy(body, 0, all, h.length, body.length);
         return all;
@@ -119,11 +130,15 @@ final class NioLoad {
     /** One client: one connection, one request at a time. */
     private static final class Conn {
         final SocketChannel ch;
-        final String host;
         final byte[] post;
         final Flow flow;
         final ByteBuffer in = ByteBuffer.allocate(64 * 1024);
-        final long[] latencies = new long[1 << 20];
+        final ByteBuffer postOut;
+        final byte[] pollSuffix;
+        final byte[] poll;
+        final ByteBuffer pollOut;
+        // grown as needed: a fixed 8 MB per client would be most of what the generator allocates
+        long[] latencies = new long[4096];
         SelectionKey key;
         ByteBuffer out;
         long goalStart;
@@ -133,19 +148,42 @@ final class NioLoad {
 
         Conn(SocketChannel ch, String host, byte[] post, Flow flow) {
             this.ch = ch;
-            this.host = host;
             this.post = post;
             this.flow = flow;
+            this.postOut = ByteBuffer.wrap(post);
+            this.pollSuffix = ("?wait=10000 HTTP/1.1\r\nHost: " + host + "\r\n\r\n").getBytes(StandardCharsets.US_ASCII);
+            this.poll = new byte[POLL_PREFIX.length + 20 + pollSuffix.length];
+            System.arraycopy(POLL_PREFIX, 0, poll, 0, POLL_PREFIX.length);
+            this.pollOut = ByteBuffer.wrap(poll);
         }
 
         void startGoal(long now) throws IOException {
             goalStart = now;
             posted = false;
-            send(post);
+            postOut.clear();
+            out = postOut;
+            flush();
         }
 
-        void send(byte[] request) throws IOException {
-            out = ByteBuffer.wrap(request);
+        /** {@code GET /goals/{id}?wait=}: the pre-encoded head with the id's digits written in; no allocation. */
+        void sendPoll(long id) throws IOException {
+            if (id < 0) {
+                throw new IOException("an answer without a goal id");
+            }
+            byte[] b = poll;
+            int i = POLL_PREFIX.length;
+            int digits = 1;
+            for (long v = id / 10; v > 0; v /= 10) {
+                digits++;
+            }
+            for (int k = i + digits - 1; k >= i; k--) {
+                b[k] = (byte) ('0' + id % 10);
+                id /= 10;
+            }
+            i += digits;
+            System.arraycopy(pollSuffix, 0, b, i, pollSuffix.length);
+            pollOut.clear().limit(i + pollSuffix.length);
+            out = pollOut;
             flush();
         }
 
@@ -187,8 +225,7 @@ final class NioLoad {
             }
             if (flow == Flow.TWO_REQUESTS && !posted) {
                 posted = true;
-                long id = number(b, from, to, ID);
-                send(request("GET", "/goals/" + id + "?wait=10000", host, null));
+                sendPoll(number(b, from, to, ID));
                 return;
             }
             int s = indexOf(b, from, to, STATUS);
@@ -199,6 +236,9 @@ final class NioLoad {
             }
             s += STATUS.length;
             if (startsWith(b, s, to, SUCCEEDED)) {
+                if (done == latencies.length && done < MAX_LATENCIES) {
+                    latencies = Arrays.copyOf(latencies, latencies.length * 2);
+                }
                 if (done < latencies.length) {
                     latencies[(int) done] = now - goalStart;
                 }
@@ -206,7 +246,7 @@ final class NioLoad {
                 startGoal(now);
             } else if (b[s] == 'P' || b[s] == 'A') {
                 // PENDING or ACTIVE when the wait ran out: ask again
-                send(request("GET", "/goals/" + number(b, from, to, ID) + "?wait=10000", host, null));
+                sendPoll(number(b, from, to, ID));
             } else {
                 errors++;
                 startGoal(now);

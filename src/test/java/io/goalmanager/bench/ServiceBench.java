@@ -16,7 +16,9 @@ import java.nio.charset.StandardCharsets;
 import java.time.Duration;
 import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.Locale;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.atomic.AtomicBoolean;
@@ -30,8 +32,8 @@ import java.util.concurrent.atomic.AtomicLong;
  * trip per goal, target 30,000 goals/s) as {@code service.submit_wait.*}.
  *
  * <pre>
- * bin/bench service [--clients 16] [--rounds 3] [--seconds 4] [--warmup 5] [--client nio|socket|jdk]
- *                   [--server all|jetty] [--no-reference]
+ * ServiceBench [--clients 16] [--rounds 3] [--seconds 4] [--warmup 5] [--client nio|socket|jdk]
+ *              [--server all|jetty|service] [--no-reference]
  * </pre>
  *
  * <p>The baseline is {@link BareJetty}: Jetty configured like the service with a handler that answers
@@ -73,17 +75,18 @@ public final class ServiceBench {
     }
 
     /** Figures of one flow: goals done, time, latencies (sorted), failures. */
-    record Result(long goals, double seconds, long[] latencyNanos, long errors, double cpuMicrosPerGoal) {
+    record Result(long goals, double seconds, long[] latencyNanos, long errors, double cpuMicrosPerGoal,
+                  Map<String, double[]> split) {
         Result(long goals, double seconds, long[] latencyNanos, long errors) {
-            this(goals, seconds, latencyNanos, errors, Double.NaN);
+            this(goals, seconds, latencyNanos, errors, Double.NaN, Map.of());
         }
 
         double perSecond() {
             return goals / seconds;
         }
 
-        Result withCpu(double micros) {
-            return new Result(goals, seconds, latencyNanos, errors, micros);
+        Result withCpu(double micros, Map<String, double[]> split) {
+            return new Result(goals, seconds, latencyNanos, errors, micros, split);
         }
     }
 
@@ -124,11 +127,12 @@ public final class ServiceBench {
             System.err.println("bin/bench service: --client is nio, socket or jdk");
             System.exit(2);
         }
-        if (!List.of("all", "jetty").contains(servers)) {
-            System.err.println("bin/bench service: --server is all (with the JDK server) or jetty");
+        if (!List.of("all", "jetty", "service").contains(servers)) {
+            System.err.println("bin/bench service: --server is all (with the JDK server), jetty (the service and bare"
+                    + " Jetty) or service (alone: for a profile)");
             System.exit(2);
         }
-        boolean withJdk = !servers.equals("jetty");
+        boolean withJdk = servers.equals("all");
         try (GoalManagerImpl jettyGm = goalManager(); GoalManagerImpl jdkGm = goalManager();
              AgentService service = AgentService.start(jettyGm, ServiceConfig.builder().port(0).accessLog(false).build());
              BareJetty bare = new BareJetty();
@@ -137,8 +141,13 @@ public final class ServiceBench {
                             + " Jetty %s, bare Jetty http://127.0.0.1:%d, JDK server (bench/JdkGoalApi) %s%n", clients, kind, warmup,
                     rounds, seconds, Runtime.getRuntime().availableProcessors(), jvmFlags(), service.getUrl(), bare.port(),
                     jdk == null ? "-" : "http://127.0.0.1:" + jdk.port());
-            List<String> names = new ArrayList<>(List.of("service", "service.bare_jetty"));
-            List<Integer> ports = new ArrayList<>(List.of(service.getPort(), bare.port()));
+            List<String> names = new ArrayList<>(List.of("service"));
+            List<Integer> ports = new ArrayList<>(List.of(service.getPort()));
+            boolean alone = servers.equals("service");
+            if (!alone) {
+                names.add("service.bare_jetty");
+                ports.add(bare.port());
+            }
             if (jdk != null) {
                 names.add("service.jdk");
                 ports.add(jdk.port());
@@ -178,6 +187,9 @@ public final class ServiceBench {
             }
             targets("service", flowRate[0], flowMedian[0], TARGET_GOALS_PER_SECOND);
             targets("service.submit_wait", oneRate[0], oneMedian[0], TARGET_ONE_REQUEST_GOALS_PER_SECOND);
+            if (alone) {
+                return;
+            }
             System.out.printf(Locale.ROOT, "service.ratio_vs_bare_jetty: %.2f (goals/s of the service over the empty handler's, POST"
                     + " then long poll, same clients; 1 would be the server's whole capacity)%n", flowRate[0] / flowRate[1]);
             System.out.printf(Locale.ROOT, "service.submit_wait.ratio_vs_bare_jetty: %.2f (the same for POST /goals?wait=)%n",
@@ -301,9 +313,10 @@ public final class ServiceBench {
     /** One timed run, with the process's CPU time per goal (less moved by the neighbours' load than goals/s). */
     private static Result run(int port, String kind, int clients, double seconds, boolean oneRequest) throws Exception {
         long cpu0 = processCpuNanos();
+        CpuSplit split = CpuSplit.start();
         Result r = runClients(port, kind, clients, seconds, oneRequest);
         long cpu1 = processCpuNanos();
-        return cpu0 < 0 || r.goals() == 0 ? r : r.withCpu((cpu1 - cpu0) / 1e3 / r.goals());
+        return cpu0 < 0 || r.goals() == 0 ? r : r.withCpu((cpu1 - cpu0) / 1e3 / r.goals(), split.perGoal(r.goals()));
     }
 
     private static Result runClients(int port, String kind, int clients, double seconds, boolean oneRequest) throws Exception {
@@ -414,6 +427,21 @@ public final class ServiceBench {
         System.out.printf(Locale.ROOT, "%s.latency_p99: %.2f ms%n", name, p99);
         System.out.printf(Locale.ROOT, "%s.cpu_per_goal: %.1f us (CPU time of the whole process, clients included, per goal)%n",
                 name, Report.median(cpuR));
+        if (!rounds.get(0).split().isEmpty()) {
+            Map<String, double[]> med = new LinkedHashMap<>();
+            for (String k : CpuSplit.KINDS) {
+                double[] cpu = new double[n];
+                double[] bytes = new double[n];
+                for (int i = 0; i < n; i++) {
+                    double[] v = rounds.get(i).split().getOrDefault(k, new double[2]);
+                    cpu[i] = v[0];
+                    bytes[i] = v[1];
+                }
+                med.put(k, new double[] {Report.median(cpu), Report.median(bytes)});
+            }
+            System.out.printf(Locale.ROOT, "%s.cpu_split: %s (CPU time and bytes allocated per goal by the load generator's"
+                    + " thread, the HTTP server's threads, the goal threads, the rest: collector, JIT)%n", name, CpuSplit.format(med));
+        }
         return new double[] {gps, median};
     }
 
