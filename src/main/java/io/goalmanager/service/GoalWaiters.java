@@ -1,6 +1,8 @@
 package io.goalmanager.service;
 
 import io.goalmanager.goal.GoalInfo;
+import org.apache.logging.log4j.LogManager;
+import org.apache.logging.log4j.Logger;
 import org.eclipse.jetty.util.thread.Scheduler;
 
 import java.util.ArrayList;
@@ -32,6 +34,7 @@ final class GoalWaiters {
         void send(GoalInfo ended);
     }
 
+    private static final Logger LOG = LogManager.getLogger(GoalWaiters.class);
     private final ServiceContext ctx;
     // most goals have one waiter: a small array per goal, changed only inside the map's atomic compute
     private final Map<Long, Waiter[]> byGoal = new ConcurrentHashMap<>();
@@ -128,8 +131,13 @@ final class GoalWaiters {
                 return fewer;
             });
             if (ended != null) {
-                // told by the goal's end: answer from its snapshot right here (a write that never blocks)
-                answer.send(ended);
+                // told by the goal's end: answer from its snapshot right here (a write that never blocks);
+                // a failure must not reach the goal's listener loop (the event stream and other waiters come next)
+                try {
+                    answer.send(ended);
+                } catch (RuntimeException e) {
+                    LOG.error("answering the long poll of goal {} failed", id, e);
+                }
                 return;
             }
             if (!ctx.dispatch(() -> answer.send(null))) {

@@ -174,6 +174,18 @@ class GoalApiTest {
     }
 
     @Test
+    void aSimulatedGoalSubmittedWithWaitIsAnsweredWithItsFinalFacts() {
+        // the long poll of a SIMULATE goal is answered on a handler thread (its facts are read and sorted there)
+        HttpResponse<String> r = f.post("/goals?wait=5000", "{\"goal\": \"at(self,garden)\", \"type\": \"SIMULATE\"}");
+        assertThat(r.statusCode()).isEqualTo(201);
+        JsonNode g = json(r);
+        assertThat(g.get("status").asText()).isEqualTo("SUCCEEDED");
+        List<String> facts = new ArrayList<>();
+        g.get("simulatedFacts").forEach(n -> facts.add(n.asText()));
+        assertThat(facts).contains("at(self,garden)");
+    }
+
+    @Test
     void cancelStopsARunningGoal() {
         long id = f.submit("sleepy(20000)");
         HttpResponse<String> r = f.post("/goals/" + id + "/cancel?wait=5000", "");
