@@ -48,6 +48,11 @@ final class SlotTable {
         return index;
     }
 
+    /** The declared type of a slot ({@code Object} when undeclared); final once every variable is collected. */
+    Class<?> type(int slot) {
+        return types.get(slot);
+    }
+
     Class<?>[] types() {
         return types.toArray(new Class<?>[0]);
     }

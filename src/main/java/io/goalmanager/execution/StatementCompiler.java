@@ -1,6 +1,7 @@
 package io.goalmanager.execution;
 
 import io.goalmanager.action.ActionStatus;
+import io.goalmanager.action.Values;
 import io.goalmanager.asl.ast.Block;
 import io.goalmanager.asl.ast.Expr;
 import io.goalmanager.asl.ast.Pos;
@@ -61,7 +62,7 @@ final class StatementCompiler implements Stmt.Visitor<StmtNode> {
     @Override
     public StmtNode visitAssign(Stmt.Assign a) {
         if (a.targets().size() == 1) {
-            return new AssignNode(slots.get(a.targets().get(0)), expr(a.value()), a.pos());
+            return assign(slots.get(a.targets().get(0)), a.value(), a.pos());
         }
         int[] ts = new int[a.targets().size()];
         for (int i = 0; i < ts.length; i++) {
@@ -72,7 +73,12 @@ final class StatementCompiler implements Stmt.Visitor<StmtNode> {
 
     @Override
     public StmtNode visitDeclare(Stmt.Declare d) {
-        return d.init() == null ? new NopNode(d.pos()) : new AssignNode(slots.get(d.name()), expr(d.init()), d.pos());
+        return d.init() == null ? new NopNode(d.pos()) : assign(slots.get(d.name()), d.init(), d.pos());
+    }
+
+    /** {@code !x = value}: the slot's declared type is known here, so the node checks it without a lookup. */
+    private StmtNode assign(int slot, Expr value, Pos pos) {
+        return new AssignNode(slot, Values.boxed(slots.type(slot)), expr(value), pos);
     }
 
     @Override

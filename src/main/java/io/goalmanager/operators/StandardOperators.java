@@ -56,6 +56,11 @@ public final class StandardOperators {
         db.register(new Operator(name, params, false, true, f));
     }
 
+    /** A two-argument operator the interpreter calls without an argument array. */
+    private static void fn2(OperatorDatabase db, String name, BinaryFunction f, Class<?> first, Class<?> second) {
+        db.register(new Operator(name, new Class<?>[] {first, second}, false, true, f));
+    }
+
     private static void proc(OperatorDatabase db, String name, Operator.Function f, Class<?>... params) {
         db.register(new Operator(name, params, false, false, f));
     }
@@ -72,11 +77,11 @@ public final class StandardOperators {
 
     private static void arithmetic(OperatorDatabase db) {
         Class<?> n = Number.class;
-        fn(db, "+", (c, a) -> d(a[0]) + d(a[1]), n, n);
-        fn(db, "-", (c, a) -> d(a[0]) - d(a[1]), n, n);
-        fn(db, "*", (c, a) -> d(a[0]) * d(a[1]), n, n);
-        fn(db, "/", (c, a) -> d(a[0]) / d(a[1]), n, n);
-        fn(db, "%", (c, a) -> d(a[0]) % d(a[1]), n, n);
+        fn2(db, "+", (c, a, b) -> d(a) + d(b), n, n);
+        fn2(db, "-", (c, a, b) -> d(a) - d(b), n, n);
+        fn2(db, "*", (c, a, b) -> d(a) * d(b), n, n);
+        fn2(db, "/", (c, a, b) -> d(a) / d(b), n, n);
+        fn2(db, "%", (c, a, b) -> d(a) % d(b), n, n);
         fn(db, "++", (c, a) -> ((Number) a[0]).intValue() + 1, n);
         fn(db, "--", (c, a) -> ((Number) a[0]).intValue() - 1, n);
         fn(db, "round", (c, a) -> (int) Math.round(d(a[0])), n);
@@ -86,22 +91,22 @@ public final class StandardOperators {
 
     private static void comparison(OperatorDatabase db) {
         Class<?> o = Object.class;
-        fn(db, "==", (c, a) -> Comparisons.same(a[0], a[1]), o, o);
-        fn(db, "!=", (c, a) -> !Comparisons.same(a[0], a[1]), o, o);
+        fn2(db, "==", (c, a, b) -> Comparisons.same(a, b), o, o);
+        fn2(db, "!=", (c, a, b) -> !Comparisons.same(a, b), o, o);
         for (String name : List.of("gt", ">")) {
-            fn(db, name, (c, a) -> Comparisons.compare(a[0], a[1]) > 0, o, o);
+            fn2(db, name, (c, a, b) -> Comparisons.compare(a, b) > 0, o, o);
         }
         for (String name : List.of("ge", "geq", ">=")) {
-            fn(db, name, (c, a) -> Comparisons.compare(a[0], a[1]) >= 0, o, o);
+            fn2(db, name, (c, a, b) -> Comparisons.compare(a, b) >= 0, o, o);
         }
         for (String name : List.of("lt", "<")) {
-            fn(db, name, (c, a) -> Comparisons.compare(a[0], a[1]) < 0, o, o);
+            fn2(db, name, (c, a, b) -> Comparisons.compare(a, b) < 0, o, o);
         }
         for (String name : List.of("le", "leq", "<=")) {
-            fn(db, name, (c, a) -> Comparisons.compare(a[0], a[1]) <= 0, o, o);
+            fn2(db, name, (c, a, b) -> Comparisons.compare(a, b) <= 0, o, o);
         }
-        fn(db, "equals", (c, a) -> Objects.equals(a[0], a[1]), o, o);
-        fn(db, "notEquals", (c, a) -> !Objects.equals(a[0], a[1]), o, o);
+        fn2(db, "equals", (c, a, b) -> Objects.equals(a, b), o, o);
+        fn2(db, "notEquals", (c, a, b) -> !Objects.equals(a, b), o, o);
         // DIARC's equalsValue(Symbol, Symbol): the same name and arguments, whatever the semantic
         // types; other values are read as symbols, as DIARC converts any value to a Symbol parameter
         fn(db, "equalsValue", (c, a) -> a[0] != null && a[1] != null

@@ -10,17 +10,21 @@ import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
 import io.goalmanager.fol.Variable;
+import io.goalmanager.operators.BinaryFunction;
 import io.goalmanager.operators.Overloads;
 
 import java.util.List;
 
-/** {@code op:name(args)}: overload chosen by the runtime classes of the arguments, cached here. */
+/**
+ * {@code op:name(args)}: overload chosen by the runtime classes of the arguments, cached here. A
+ * call with two arguments whose operator takes them one by one ({@link BinaryFunction}, as the
+ * arithmetic and comparisons do) builds no argument array.
+ */
 public final class OpCallNode extends CallNode {
     private final String name;
     private final ExprNode[] args;
     private final List<Operator> overloads;
-    private Class<?>[] cachedClasses;
-    private Operator cached;
+    private ResolvedOp resolved;
 
     public OpCallNode(String name, ExprNode[] args, List<Operator> overloads) {
         this.name = name;
@@ -30,63 +34,83 @@ public final class OpCallNode extends CallNode {
 
     @Override
     public Object eval(ActionContext ctx) {
-        Object[] a = evalArgs(args, ctx);
-        Operator op = resolve(a);
-        if (op == null) {
-            Object[] plain = plainValues(a);
-            op = plain == null ? null
-                    : Overloads.select(overloads, Operator::getParameterTypes, Operator::isVarargs, plain);
-            if (op == null) {
-                if (overloads.isEmpty()) {
-                    throw notFound("op:" + name);
-                }
-                throw new ActionFailure(ActionStatus.FAIL, new Predicate("noOverload",
-                        new Symbol("op:" + name), new Symbol(describe(a))));
+        if (args.length == 2) {
+            Object a = single(args[0].eval(ctx));
+            Object b = single(args[1].eval(ctx));
+            ResolvedOp r = resolved;
+            if (r != null && r.binary != null && r.holdsFor(a, b)) {
+                return callBinary(r, ctx, a, b);
             }
-            a = plain;
+            return call(ctx, new Object[] {a, b});
         }
+        return call(ctx, evalArgs(args, ctx));
+    }
+
+    private static Object callBinary(ResolvedOp r, ActionContext ctx, Object a, Object b) {
         try {
-            Object r = op.getFunction().apply(ctx, Overloads.arrange(op.getParameterTypes(), op.isVarargs(), a));
-            return op.returnsValue() ? r : null;
+            Object v = r.binary.apply(ctx, a, b);
+            return r.returnsValue ? v : null;
         } catch (Exception e) {
-            if (isSignal(e)) {
-                throw (RuntimeException) e;
-            }
-            throw failure(e);
+            throw rethrown(e);
         }
     }
 
-    private Operator resolve(Object[] a) {
-        Class<?>[] k = cachedClasses;
-        if (k != null && k.length == a.length) {
-            boolean same = true;
-            for (int i = 0; i < a.length; i++) {
-                if (a[i] == null || a[i].getClass() != k[i]) {
-                    same = false;
-                    break;
-                }
+    private Object call(ActionContext ctx, Object[] a) {
+        ResolvedOp r = resolve(a);
+        if (r != null) {
+            return apply(ctx, r.function, r.returnsValue, Overloads.arrange(r.params, r.varargs, a));
+        }
+        Object[] plain = plainValues(a);
+        Operator op = plain == null ? null
+                : Overloads.select(overloads, Operator::getParameterTypes, Operator::isVarargs, plain);
+        if (op == null) {
+            if (overloads.isEmpty()) {
+                throw notFound("op:" + name);
             }
-            if (same) {
-                return cached;
-            }
+            throw new ActionFailure(ActionStatus.FAIL, new Predicate("noOverload",
+                    new Symbol("op:" + name), new Symbol(describe(a))));
+        }
+        return apply(ctx, op.getFunction(), op.returnsValue(),
+                Overloads.arrange(op.getParameterTypes(), op.isVarargs(), plain));
+    }
+
+    private static Object apply(ActionContext ctx, Operator.Function f, boolean returnsValue, Object[] args) {
+        try {
+            Object v = f.apply(ctx, args);
+            return returnsValue ? v : null;
+        } catch (Exception e) {
+            throw rethrown(e);
+        }
+    }
+
+    private static RuntimeException rethrown(Exception e) {
+        return isSignal(e) ? (RuntimeException) e : failure(e);
+    }
+
+    /** The overload for the arguments' classes, from the cache when they are the last ones seen; null when none applies. */
+    private ResolvedOp resolve(Object[] a) {
+        ResolvedOp r = resolved;
+        if (r != null && r.holdsFor(a)) {
+            return r;
         }
         Operator op = Overloads.select(overloads, Operator::getParameterTypes, Operator::isVarargs, a);
-        if (op != null) {
-            Class<?>[] classes = new Class<?>[a.length];
-            boolean cacheable = true;
-            for (int i = 0; i < a.length; i++) {
-                if (a[i] == null) {
-                    cacheable = false;
-                    break;
-                }
-                classes[i] = a[i].getClass();
-            }
-            if (cacheable) {
-                cached = op;
-                cachedClasses = classes;
-            }
+        if (op == null) {
+            return null;
         }
-        return op;
+        Class<?>[] classes = new Class<?>[a.length];
+        boolean cacheable = true;
+        for (int i = 0; i < a.length; i++) {
+            if (a[i] == null) {
+                cacheable = false; // a null fits many parameter types: resolve it again next time
+                break;
+            }
+            classes[i] = a[i].getClass();
+        }
+        r = new ResolvedOp(classes, op);
+        if (cacheable) {
+            resolved = r;
+        }
+        return r;
     }
 
     /** Symbols as the Java values they name (numbers, strings), to retry overload resolution. */

@@ -47,33 +47,27 @@ public final class ForNode extends StmtNode {
             }
             body.exec(ctx);
             int i = asInt(s[slot]);
-            switch (update) {
-                case INC:
-                    s[slot] = i + 1;
-                    break;
-                case DEC:
-                    s[slot] = i - 1;
-                    break;
-                case ADD:
-                    s[slot] = i + asInt(single(step.eval(ctx)));
-                    break;
-                case SUB:
-                    s[slot] = i - asInt(single(step.eval(ctx)));
-                    break;
-                case MUL:
-                    s[slot] = i * asInt(single(step.eval(ctx)));
-                    break;
-                case DIV: {
-                    int d = asInt(single(step.eval(ctx)));
-                    if (d == 0) {
-                        throw failure("divisionByZero", new Symbol(slotName(ctx, slot)));
-                    }
-                    s[slot] = i / d;
-                    break;
+            s[slot] = update == INC ? i + 1 : update == DEC ? i - 1 : next(ctx, i);
+        }
+    }
+
+    /** The loop variable's next value for the updates with a step ({@code +=}, ..., {@code =}). */
+    private int next(ActionContext ctx, int i) {
+        int v = asInt(single(step.eval(ctx)));
+        switch (update) {
+            case ADD:
+                return i + v;
+            case SUB:
+                return i - v;
+            case MUL:
+                return i * v;
+            case DIV:
+                if (v == 0) {
+                    throw failure("divisionByZero", new Symbol(slotName(ctx, slot)));
                 }
-                default:
-                    s[slot] = asInt(single(step.eval(ctx)));
-            }
+                return i / v;
+            default:
+                return v;
         }
     }
 
@@ -114,23 +108,39 @@ public final class ForNode extends StmtNode {
     }
 
     private boolean compare(Object a, Object b) {
+        if (a instanceof Integer && b instanceof Integer) {
+            // what the general comparison gives for two ints (they compare exactly as doubles), without it
+            int c = Integer.compare((Integer) a, (Integer) b);
+            return test(c);
+        }
+        return compareValues(a, b);
+    }
+
+    private boolean test(int c) {
+        switch (comparison) {
+            case EQ:
+                return c == 0;
+            case NE:
+                return c != 0;
+            case LT:
+                return c < 0;
+            case LE:
+                return c <= 0;
+            case GT:
+                return c > 0;
+            default:
+                return c >= 0;
+        }
+    }
+
+    private boolean compareValues(Object a, Object b) {
         switch (comparison) {
             case EQ:
                 return Comparisons.same(a, b);
             case NE:
                 return !Comparisons.same(a, b);
             default:
-                int c = Comparisons.compare(a, b);
-                switch (comparison) {
-                    case LT:
-                        return c < 0;
-                    case LE:
-                        return c <= 0;
-                    case GT:
-                        return c > 0;
-                    default:
-                        return c >= 0;
-                }
+                return test(Comparisons.compare(a, b));
         }
     }
 

@@ -8,16 +8,26 @@ import io.goalmanager.execution.StmtNode;
 /** {@code !x = value;} converted to the variable's declared type. */
 public final class AssignNode extends StmtNode {
     private final int slot;
+    private final Class<?> type;
     private final ExprNode value;
 
-    public AssignNode(int slot, ExprNode value, Pos pos) {
+    /** {@code type}: the slot's declared type, boxed ({@code Object} when undeclared). */
+    public AssignNode(int slot, Class<?> type, ExprNode value, Pos pos) {
         super(pos);
         this.slot = slot;
+        this.type = type;
         this.value = value;
     }
 
     @Override
     public void exec(ActionContext ctx) {
-        store(ctx, slot, single(value.eval(ctx)));
+        Object v = single(value.eval(ctx));
+        // a value of exactly the declared class (or any value of an untyped variable) is stored as
+        // it is, which is what the conversion would do; everything else goes through it
+        if (type == Object.class || v != null && v.getClass() == type) {
+            slots(ctx)[slot] = v;
+        } else {
+            store(ctx, slot, v);
+        }
     }
 }
