@@ -25,4 +25,9 @@ public final class BlockNode extends StmtNode {
             }
         }
     }
+
+    /** The statements of {@code body} when it is a block, else null (loops run them without the block's call). */
+    static StmtNode[] statementsOf(StmtNode body) {
+        return body instanceof BlockNode ? ((BlockNode) body).stmts : null;
+    }
 }

@@ -20,6 +20,9 @@ public final class ForNode extends StmtNode {
     private final int update;
     private final ExprNode step;
     private final StmtNode body;
+    // the body's statements when it is a block, run here rather than through the block's exec: the
+    // JIT then compiles a whole iteration as one piece (a block's own compiled code is too big to inline)
+    private final StmtNode[] statements;
 
     /** {@code init} and {@code step} may be null; {@code comparison} and {@code update} as in {@code Stmt.For}. */
     public ForNode(int slot, ExprNode init, String comparison, ExprNode bound, String update, ExprNode step,
@@ -32,6 +35,7 @@ public final class ForNode extends StmtNode {
         this.update = updateCode(update);
         this.step = step;
         this.body = body;
+        this.statements = BlockNode.statementsOf(body);
     }
 
     @Override
@@ -45,7 +49,18 @@ public final class ForNode extends StmtNode {
             if (!compare(s[slot], single(bound.eval(ctx)))) {
                 return;
             }
-            body.exec(ctx);
+            if (statements == null) {
+                body.exec(ctx);
+            } else {
+                for (StmtNode st : statements) {
+                    checkpoint(ctx);
+                    try {
+                        st.exec(ctx);
+                    } catch (RuntimeException e) {
+                        throw isSignal(e) ? e : failure(e); // as the block does
+                    }
+                }
+            }
             int i = asInt(s[slot]);
             s[slot] = update == INC ? i + 1 : update == DEC ? i - 1 : next(ctx, i);
         }

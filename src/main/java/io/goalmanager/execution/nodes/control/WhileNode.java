@@ -10,12 +10,15 @@ public final class WhileNode extends StmtNode {
     private final ExprNode condition;
     private final StmtNode body;
     private final boolean doWhile;
+    // as in ForNode: the body's statements run here, so that an iteration compiles as one piece
+    private final StmtNode[] statements;
 
     public WhileNode(ExprNode condition, StmtNode body, boolean doWhile, Pos pos) {
         super(pos);
         this.condition = condition;
         this.body = body;
         this.doWhile = doWhile;
+        this.statements = BlockNode.statementsOf(body);
     }
 
     @Override
@@ -28,7 +31,18 @@ public final class WhileNode extends StmtNode {
             return;
         }
         while (condition.test(ctx)) {
-            body.exec(ctx);
+            if (statements == null) {
+                body.exec(ctx);
+            } else {
+                for (StmtNode st : statements) {
+                    checkpoint(ctx);
+                    try {
+                        st.exec(ctx);
+                    } catch (RuntimeException e) {
+                        throw isSignal(e) ? e : failure(e); // as the block does
+                    }
+                }
+            }
             checkpoint(ctx);
         }
     }
