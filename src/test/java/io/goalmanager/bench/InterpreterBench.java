@@ -3,7 +3,11 @@ package io.goalmanager.bench;
 import io.goalmanager.GoalManagerImpl;
 import io.goalmanager.goal.GoalStatus;
 
+import java.lang.management.ManagementFactory;
+import java.lang.management.ThreadMXBean;
 import java.lang.reflect.Method;
+import java.util.HashMap;
+import java.util.Map;
 
 /**
  * {@code bin/bench interpreter}: a 1,000,000-iteration ASL {@code for} loop with one {@code op:+}
@@ -18,6 +22,8 @@ public final class InterpreterBench implements Bench.Benchmark {
             "    !sum = op:+(!sum, !i);",
             "  }",
             "}");
+
+    private static final ThreadMXBean THREADS = ManagementFactory.getThreadMXBean();
 
     InterpreterBench() {
     }
@@ -46,16 +52,27 @@ public final class InterpreterBench implements Bench.Benchmark {
             double[] java = new double[runs];
             double[] aslCpu = new double[runs];
             double[] javaCpu = new double[runs];
+            double[] aslThread = new double[runs];
+            double[] javaThread = new double[runs];
+            double[] aslBytes = new double[runs];
+            double[] javaBytes = new double[runs];
             for (int r = 0; r < runs; r++) {
                 // alternate which goes first, so that a change of load falls on both alike
                 for (int k = 0; k < 2; k++) {
                     long c0 = Allocation.processCpuNanos();
+                    long b0 = Allocation.total();
                     if ((k == 0) == (r % 2 == 0)) {
+                        Map<Long, Long> before = threadCpu();
                         asl[r] = runAsl(gm, n) / n;
+                        aslThread[r] = busiestOther(before, threadCpu()) / (double) n;
                         aslCpu[r] = (Allocation.processCpuNanos() - c0) / (double) n;
+                        aslBytes[r] = (Allocation.total() - b0) / (double) n;
                     } else {
+                        long t0 = THREADS.getCurrentThreadCpuTime();
                         java[r] = runJava(n) / n;
+                        javaThread[r] = (THREADS.getCurrentThreadCpuTime() - t0) / (double) n;
                         javaCpu[r] = (Allocation.processCpuNanos() - c0) / (double) n;
+                        javaBytes[r] = (Allocation.total() - b0) / (double) n;
                     }
                 }
             }
@@ -63,6 +80,8 @@ public final class InterpreterBench implements Bench.Benchmark {
             double j = Report.median(java);
             double ac = Report.median(aslCpu);
             double jc = Report.median(javaCpu);
+            double at = Report.median(aslThread);
+            double jt = Report.median(javaThread);
             report.line("interpreter.for_loop_op_plus.ns_per_iteration", a, "ns");
             report.line("interpreter.for_loop_op_plus.iterations_per_second", 1e9 / a, "it/s");
             report.line("interpreter.java_reflective_loop.ns_per_iteration", j, "ns");
@@ -72,9 +91,40 @@ public final class InterpreterBench implements Bench.Benchmark {
             report.line("interpreter.for_loop_op_plus.cpu_ns_per_iteration", ac, "ns");
             report.line("interpreter.java_reflective_loop.cpu_ns_per_iteration", jc, "ns");
             report.line("interpreter.cpu_ratio_vs_java_reflective", ac / jc, "x");
+            // the CPU time of the thread that ran the loop alone, counted in ns, not in the process's 10 ms steps
+            report.line("interpreter.for_loop_op_plus.thread_cpu_ns_per_iteration", at, "ns");
+            report.line("interpreter.java_reflective_loop.thread_cpu_ns_per_iteration", jt, "ns");
+            report.line("interpreter.thread_cpu_ratio_vs_java_reflective", at / jt, "x");
+            report.line("interpreter.for_loop_op_plus.bytes_per_iteration", Report.median(aslBytes), "B");
+            report.line("interpreter.java_reflective_loop.bytes_per_iteration", Report.median(javaBytes), "B");
             report.line("interpreter.ratio_vs_target_200ns", a / 200.0, "x");
             report.line("interpreter.ratio_vs_jason_530ns", a / 530.0, "x");
         }
+    }
+
+    /** CPU time so far of every live thread, by id. */
+    private static Map<Long, Long> threadCpu() {
+        Map<Long, Long> out = new HashMap<>();
+        for (long id : THREADS.getAllThreadIds()) {
+            out.put(id, THREADS.getThreadCpuTime(id));
+        }
+        return out;
+    }
+
+    /**
+     * The CPU time the busiest thread other than this one used between two readings: the goal's
+     * thread (on virtual threads, its carrier; the goal stays on one when nothing else runs).
+     */
+    private static long busiestOther(Map<Long, Long> before, Map<Long, Long> after) {
+        long me = Thread.currentThread().getId();
+        long best = 0;
+        for (Map.Entry<Long, Long> e : after.entrySet()) {
+            Long b = before.get(e.getKey());
+            if (e.getKey() != me && b != null && b >= 0 && e.getValue() >= 0) {
+                best = Math.max(best, e.getValue() - b);
+            }
+        }
+        return best;
     }
 
     /** Nanoseconds for one goal running the loop n times. */
