@@ -46,7 +46,9 @@ public final class InterpreterBench implements Bench.Benchmark {
                 throw new IllegalStateException("bench script does not load");
             }
             for (int i = 0; i < 3; i++) {
-                runAsl(gm, n); // warm-up
+                // warm-up, both loops: the reflective one compiled too before it is timed
+                runAsl(gm, n);
+                runJava(n);
             }
             double[] asl = new double[runs];
             double[] java = new double[runs];
