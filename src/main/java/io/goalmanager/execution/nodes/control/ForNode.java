@@ -20,6 +20,9 @@ public final class ForNode extends StmtNode {
     private final int update;
     private final ExprNode step;
     private final StmtNode body;
+    // the body's statements when it is a block, run here rather than through the block's exec: the
+    // JIT then compiles a whole iteration as one piece (a block's own compiled code is too big to inline)
+    private final StmtNode[] statements;
 
     /** {@code init} and {@code step} may be null; {@code comparison} and {@code update} as in {@code Stmt.For}. */
     public ForNode(int slot, ExprNode init, String comparison, ExprNode bound, String update, ExprNode step,
@@ -32,6 +35,7 @@ public final class ForNode extends StmtNode {
         this.update = updateCode(update);
         this.step = step;
         this.body = body;
+        this.statements = BlockNode.statementsOf(body);
     }
 
     @Override
@@ -45,35 +49,40 @@ public final class ForNode extends StmtNode {
             if (!compare(s[slot], single(bound.eval(ctx)))) {
                 return;
             }
-            body.exec(ctx);
-            int i = asInt(s[slot]);
-            switch (update) {
-                case INC:
-                    s[slot] = i + 1;
-                    break;
-                case DEC:
-                    s[slot] = i - 1;
-                    break;
-                case ADD:
-                    s[slot] = i + asInt(single(step.eval(ctx)));
-                    break;
-                case SUB:
-                    s[slot] = i - asInt(single(step.eval(ctx)));
-                    break;
-                case MUL:
-                    s[slot] = i * asInt(single(step.eval(ctx)));
-                    break;
-                case DIV: {
-                    int d = asInt(single(step.eval(ctx)));
-                    if (d == 0) {
-                        throw failure("divisionByZero", new Symbol(slotName(ctx, slot)));
+            if (statements == null) {
+                body.exec(ctx);
+            } else {
+                for (StmtNode st : statements) {
+                    checkpoint(ctx);
+                    try {
+                        st.exec(ctx);
+                    } catch (RuntimeException e) {
+                        throw isSignal(e) ? e : failure(e); // as the block does
                     }
-                    s[slot] = i / d;
-                    break;
                 }
-                default:
-                    s[slot] = asInt(single(step.eval(ctx)));
             }
+            int i = asInt(s[slot]);
+            s[slot] = update == INC ? i + 1 : update == DEC ? i - 1 : next(ctx, i);
+        }
+    }
+
+    /** The loop variable's next value for the updates with a step ({@code +=}, ..., {@code =}). */
+    private int next(ActionContext ctx, int i) {
+        int v = asInt(single(step.eval(ctx)));
+        switch (update) {
+            case ADD:
+                return i + v;
+            case SUB:
+                return i - v;
+            case MUL:
+                return i * v;
+            case DIV:
+                if (v == 0) {
+                    throw failure("divisionByZero", new Symbol(slotName(ctx, slot)));
+                }
+                return i / v;
+            default:
+                return v;
         }
     }
 
@@ -114,23 +123,39 @@ public final class ForNode extends StmtNode {
     }
 
     private boolean compare(Object a, Object b) {
+        if (a instanceof Integer && b instanceof Integer) {
+            // what the general comparison gives for two ints (they compare exactly as doubles), without it
+            int c = Integer.compare((Integer) a, (Integer) b);
+            return test(c);
+        }
+        return compareValues(a, b);
+    }
+
+    private boolean test(int c) {
+        switch (comparison) {
+            case EQ:
+                return c == 0;
+            case NE:
+                return c != 0;
+            case LT:
+                return c < 0;
+            case LE:
+                return c <= 0;
+            case GT:
+                return c > 0;
+            default:
+                return c >= 0;
+        }
+    }
+
+    private boolean compareValues(Object a, Object b) {
         switch (comparison) {
             case EQ:
                 return Comparisons.same(a, b);
             case NE:
                 return !Comparisons.same(a, b);
             default:
-                int c = Comparisons.compare(a, b);
-                switch (comparison) {
-                    case LT:
-                        return c < 0;
-                    case LE:
-                        return c <= 0;
-                    case GT:
-                        return c > 0;
-                    default:
-                        return c >= 0;
-                }
+                return test(Comparisons.compare(a, b));
         }
     }
 
