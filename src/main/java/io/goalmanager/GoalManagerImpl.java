@@ -427,8 +427,8 @@ public final class GoalManagerImpl implements GoalManager {
         /**
          * Which threads goals, async blocks and primitives run on: {@code VIRTUAL} (JDK 21 and newer),
          * {@code PLATFORM} (a pool, any JDK) or {@code AUTO} (virtual when the JDK has them). Without
-         * this, the system property {@code goalmanager.goalThreads} decides ({@code platform} by
-         * default). See {@code docs/goals.md}, "Goal threads".
+         * this, the system property {@code goalmanager.goalThreads} decides ({@code auto} by
+         * default: virtual threads on JDK 21 and newer, platform threads on JDK 17). See {@code docs/goals.md}, "Goal threads".
          */
         public Builder goalThreadKind(GoalThreads.Kind kind) {
             this.goalThreadKind = kind;

@@ -12,8 +12,8 @@ import java.util.concurrent.TimeUnit;
  */
 public interface GoalThreads extends Executor, AutoCloseable {
     /**
-     * System property that chooses the kind when the builder does not: {@code platform} (the
-     * default), {@code auto} (virtual threads when the JDK has them), {@code virtual}.
+     * System property that chooses the kind when the builder does not: {@code auto} (the default:
+     * virtual threads when the JDK has them), {@code platform}, {@code virtual}.
      */
     String KIND_PROPERTY = "goalmanager.goalThreads";
 
@@ -26,15 +26,18 @@ public interface GoalThreads extends Executor, AutoCloseable {
         /** A virtual thread per task; fails to start on a JDK without them. */
         VIRTUAL;
 
+        /** The kind when neither the builder nor the system property names one. */
+        public static final Kind DEFAULT = AUTO;
+
         /**
          * {@code requested}, or the system property {@link #KIND_PROPERTY} when null (default
-         * {@code platform}: on virtual threads two remote-component tests do not pass yet, see
-         * docs/goals.md), resolved to PLATFORM or VIRTUAL.
+         * {@link #DEFAULT}), resolved to PLATFORM or VIRTUAL: on JDK 21 and newer the default is
+         * VIRTUAL, on JDK 17 PLATFORM.
          */
         public static Kind resolve(Kind requested) {
             Kind k = requested;
             if (k == null) {
-                String p = System.getProperty(KIND_PROPERTY, "platform").trim();
+                String p = System.getProperty(KIND_PROPERTY, DEFAULT.name()).trim();
                 try {
                     k = Kind.valueOf(p.toUpperCase(java.util.Locale.ROOT));
                 } catch (IllegalArgumentException e) {

@@ -23,6 +23,15 @@ class VirtualGoalThreadsTest {
         assumeTrue(GoalThreads.Kind.virtualAvailable(), "virtual threads need JDK 21+");
     }
 
+    /** {@code Thread.isVirtual()} (JDK 21), reached by reflection as the project compiles for 17; false before 21. */
+    private static boolean isVirtual(Thread t) {
+        try {
+            return (Boolean) Thread.class.getMethod("isVirtual").invoke(t);
+        } catch (ReflectiveOperationException e) {
+            return false;
+        }
+    }
+
     private static boolean waitFor(BooleanSupplier c, long millis) throws InterruptedException {
         long end = System.currentTimeMillis() + millis;
         while (!c.getAsBoolean()) {
@@ -72,6 +81,30 @@ class VirtualGoalThreadsTest {
         } else {
             assertThatThrownBy(() -> GoalThreads.Kind.resolve(GoalThreads.Kind.VIRTUAL))
                     .isInstanceOf(IllegalStateException.class).hasMessageContaining("JDK 21");
+        }
+    }
+
+    @Test
+    void withoutBuilderOrPropertyGoalsRunOnVirtualThreadsOnJdk21AndOnThePoolOnJdk17() throws Exception {
+        String before = System.getProperty(GoalThreads.KIND_PROPERTY);
+        try {
+            System.clearProperty(GoalThreads.KIND_PROPERTY);
+            assertThat(GoalThreads.Kind.DEFAULT).isEqualTo(GoalThreads.Kind.AUTO);
+            boolean jdk21 = Runtime.version().feature() >= 21;
+            assertThat(GoalThreads.Kind.virtualAvailable()).isEqualTo(jdk21);
+            GoalThreads.Kind expected = jdk21 ? GoalThreads.Kind.VIRTUAL : GoalThreads.Kind.PLATFORM;
+            assertThat(GoalThreads.Kind.resolve(null)).isEqualTo(expected);
+            try (GoalManagerImpl gm = GoalManagerImpl.builder().build()) {
+                assertThat(gm.getEnvironment().getExecutor().kind()).isEqualTo(expected);
+                // a task on the goal threads runs on a virtual thread exactly when the JDK has them
+                java.util.concurrent.CompletableFuture<Boolean> virtual = new java.util.concurrent.CompletableFuture<>();
+                gm.getEnvironment().getExecutor().execute(() -> virtual.complete(isVirtual(Thread.currentThread())));
+                assertThat(virtual.get(10, TimeUnit.SECONDS)).isEqualTo(jdk21);
+            }
+        } finally {
+            if (before != null) {
+                System.setProperty(GoalThreads.KIND_PROPERTY, before);
+            }
         }
     }
 
