@@ -15,6 +15,7 @@
 
 () = busyWithFinally() {
   try {
+    op:log("info", "busy in try");
     while (true) {
       !x = op:+(1, 1);
     }

@@ -28,18 +28,35 @@ final class PrimitiveCalls {
         this.interp = interp;
     }
 
-    /** Pauses the calls that can pause, and wakes their waiting threads to stop at their checkpoint. */
-    void suspend() {
+    /**
+     * Pauses the calls that can pause, and wakes their waiting threads to stop at their checkpoint.
+     * Called after the goal's suspension flag is set; under the lock that {@link #resume()} and a
+     * call's registration take, so the component's last message is always the flag's last state.
+     */
+    synchronized void suspend() {
         for (Map.Entry<Thread, PrimitiveInvoker.Call> e : pausable.entrySet()) {
             e.getValue().suspend();
             e.getKey().interrupt();
         }
     }
 
-    /** Lets paused calls go on. */
-    void resume() {
+    /** Lets paused calls go on; called after the goal's suspension flag is cleared. */
+    synchronized void resume() {
         for (PrimitiveInvoker.Call c : pausable.values()) {
             c.resume();
+        }
+    }
+
+    /**
+     * Registers a started call that can pause. A suspension that came after the call was started
+     * but before it was registered found nothing to pause: it is passed on here, else the call
+     * would go on while its goal is SUSPENDED (the goal thread can be descheduled or unmounted
+     * between sending the call and this, long enough for the component to take several steps).
+     */
+    private synchronized void register(Thread waiter, PrimitiveInvoker.Call call) {
+        pausable.put(waiter, call);
+        if (interp.suspendRequested && !interp.isCancelRequested()) {
+            call.suspend();
         }
     }
 
@@ -127,7 +144,7 @@ final class PrimitiveCalls {
         PrimitiveInvoker.Call call = p.getInvoker().start(interp.goalId, actor, args);
         Thread me = Thread.currentThread();
         if (call.isSuspendable()) {
-            pausable.put(me, call);
+            register(me, call);
         }
         try {
             return ctx.block(() -> {

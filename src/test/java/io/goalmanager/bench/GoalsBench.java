@@ -61,10 +61,18 @@ public final class GoalsBench implements Bench.Benchmark {
         report.note("goals: JDK " + Runtime.version() + ", " + kind + " goal threads, collector "
                 + ManagementFactory.getGarbageCollectorMXBeans().get(0).getName()
                 + ", max heap " + Runtime.getRuntime().maxMemory() / 1048576 + " MiB");
-        if (Boolean.parseBoolean(System.getProperty("bench.small", "true"))) {
+        boolean small = Boolean.parseBoolean(System.getProperty("bench.small", "true"));
+        if (small) {
             smallGoals(report, goals, runs);
         }
-        sleepingGoals(report, sleepers);
+        if (Boolean.parseBoolean(System.getProperty("bench.sleeping", "true"))) {
+            if (!small) {
+                // a JVM of the sleepers' own (bin/bench's pass on a JDK 21+): the code they run is
+                // compiled first, as in a service that has run goals before, by a round of 2,000
+                warmUp(Math.min(sleepers, 2_000));
+            }
+            sleepingGoals(report, sleepers);
+        }
     }
 
     /**
@@ -186,6 +194,19 @@ public final class GoalsBench implements Bench.Benchmark {
         }
     }
 
+    /** {@code n} sleeping goals, not measured: for the JIT. */
+    private static void warmUp(int n) {
+        try (GoalManagerImpl gm = newManager()) {
+            long[] ids = new long[n];
+            for (int i = 0; i < n; i++) {
+                ids[i] = gm.submitGoal("nap(self)");
+            }
+            for (long id : ids) {
+                gm.joinOnGoal(id, 60_000);
+            }
+        }
+    }
+
     private static void sleepingGoals(Report report, int n) throws IOException {
         // the peak RSS is the sleepers': give back what the small goals' rounds grew (a full GC shrinks
         // the heap), then reset the kernel's high-water mark (Linux: 5 to clear_refs)
@@ -200,10 +221,13 @@ public final class GoalsBench implements Bench.Benchmark {
         }
         try (GoalManagerImpl gm = newManager()) {
             long[] ids = new long[n];
+            long cpu0 = processCpuNanos();
+            long gc0 = gcMillis();
             long t0 = System.nanoTime();
             for (int i = 0; i < n; i++) {
                 ids[i] = gm.submitGoal("nap(self)");
             }
+            double submitted = (System.nanoTime() - t0) / 1e9;
             int peakThreads = 0;
             int peakGoalThreads = 0;
             for (long id : ids) {
@@ -220,6 +244,11 @@ public final class GoalsBench implements Bench.Benchmark {
             peakThreads = Math.max(peakThreads, ManagementFactory.getThreadMXBean().getPeakThreadCount());
             report.line("goals.sleeping_goals." + n + ".wall_time", seconds, "s");
             report.line("goals.sleeping_goals.ratio_vs_target_3s", seconds / 3.0, "x");
+            // on a loaded machine the wall time says little: the process's processor time and the
+            // collector's share of the wall time (pauses) say where it went
+            report.line("goals.sleeping_goals.submit_time", submitted, "s");
+            report.line("goals.sleeping_goals.cpu_time", (processCpuNanos() - cpu0) / 1e9, "s");
+            report.line("goals.sleeping_goals.gc_time", (gcMillis() - gc0) / 1e3, "s");
             report.line("goals.sleeping_goals.peak_threads", peakThreads, "threads");
             report.line("goals.sleeping_goals.peak_goal_threads", peakGoalThreads, "threads");
             double rss = peakRssMiB();
@@ -229,6 +258,24 @@ public final class GoalsBench implements Bench.Benchmark {
             System.gc(); // what the 2,000 ended goals still hold, not the garbage they left
             report.line("goals.sleeping_goals.heap_live_after_gc", (rt.totalMemory() - rt.freeMemory()) / 1048576.0, "MiB");
         }
+    }
+
+    /** The JVM's processor time (all threads), or -1 where the platform does not say. */
+    private static long processCpuNanos() {
+        java.lang.management.OperatingSystemMXBean os = ManagementFactory.getOperatingSystemMXBean();
+        return os instanceof com.sun.management.OperatingSystemMXBean
+                ? ((com.sun.management.OperatingSystemMXBean) os).getProcessCpuTime() : -1;
+    }
+
+    /** Time the collectors paused the program so far (not G1's concurrent cycles, JDK 21+). */
+    private static long gcMillis() {
+        long t = 0;
+        for (java.lang.management.GarbageCollectorMXBean b : ManagementFactory.getGarbageCollectorMXBeans()) {
+            if (!b.getName().contains("Concurrent")) {
+                t += Math.max(0, b.getCollectionTime());
+            }
+        }
+        return t;
     }
 
     private static double peakRssMiB() throws IOException {

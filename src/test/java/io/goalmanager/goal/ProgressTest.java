@@ -58,6 +58,10 @@ class ProgressTest {
             for (long id : busy) {
                 assertThat(run.awaitStatus(id, GoalStatus.ACTIVE, 5_000)).as("busy goal %d started", id).isTrue();
             }
+            // an ACTIVE goal may still wait for its first turn before its try: a cancel then (correctly)
+            // runs no finally block, so the cancels wait until both goals with one are inside it
+            assertThat(ScriptRun.await(() -> run.messages().stream().filter("busy in try"::equals).count() == 2, 10_000))
+                    .as("both busyWithFinally goals inside their try").isTrue();
             cancelAndAwait(run, busy);
             assertThat(run.messages()).as("finally blocks of the cancelled busy goals")
                     .filteredOn("busy finally ran"::equals).hasSize(2);
