@@ -46,8 +46,12 @@ final class VirtualGoalThreads implements GoalThreads {
     private final AtomicInteger live = new AtomicInteger();
     /** Runners computing (not between tasks, not in a blocking step): the ones the ticker looks at. */
     private final Set<Runner> running = ConcurrentHashMap.newKeySet();
-    private final Set<Thread> threads = ConcurrentHashMap.newKeySet();
-    private final ThreadLocal<Runner> current = new ThreadLocal<>();
+    /**
+     * Every live thread's runner: for close() to interrupt them and for the blocking calls to find
+     * the caller's. Not a ThreadLocal: that would give each of 100,000 sleeping goals a map of
+     * its own (about 150 bytes more per goal, kept while it sleeps).
+     */
+    private final ConcurrentHashMap<Thread, Runner> threads = new ConcurrentHashMap<>();
     private final Thread ticker;
     private volatile boolean tickerParked;
     private volatile boolean closed;
@@ -148,8 +152,9 @@ final class VirtualGoalThreads implements GoalThreads {
     private void start(Runnable task) {
         Thread t = null;
         try {
-            t = factory.newThread(new Runner(task, System.nanoTime()));
-            threads.add(t);
+            Runner r = new Runner(task, System.nanoTime());
+            t = factory.newThread(r);
+            threads.put(t, r);
             t.start();
         } catch (OutOfMemoryError | InternalError | IllegalStateException e) {
             // no memory for one more thread: the task waits (the ticker tries again)
@@ -176,7 +181,6 @@ final class VirtualGoalThreads implements GoalThreads {
         @Override
         public void run() {
             thread = Thread.currentThread();
-            current.set(this);
             try {
                 while (task != null) {
                     // a slice counts from when the thread runs, not from when it was started: a task that
@@ -223,7 +227,7 @@ final class VirtualGoalThreads implements GoalThreads {
 
     @Override
     public void beginBlocking() {
-        Runner r = current.get();
+        Runner r = threads.get(Thread.currentThread());
         if (r != null) {
             running.remove(r); // a blocked virtual thread holds no carrier
             r.turnRequested = false;
@@ -232,7 +236,7 @@ final class VirtualGoalThreads implements GoalThreads {
 
     @Override
     public void endBlocking() {
-        Runner r = current.get();
+        Runner r = threads.get(Thread.currentThread());
         if (r != null) {
             r.started = System.nanoTime();
             running.add(r);
@@ -244,13 +248,13 @@ final class VirtualGoalThreads implements GoalThreads {
 
     @Override
     public boolean turnRequested() {
-        Runner r = current.get();
+        Runner r = threads.get(Thread.currentThread());
         return r != null && r.turnRequested;
     }
 
     @Override
     public void awaitTurn() throws InterruptedException {
-        Runner r = current.get();
+        Runner r = threads.get(Thread.currentThread());
         if (r == null || !r.turnRequested) {
             return;
         }
@@ -323,7 +327,7 @@ final class VirtualGoalThreads implements GoalThreads {
         queue.clear();
         wakeTicker();
         ticker.interrupt();
-        Thread[] copy = threads.toArray(new Thread[0]);
+        Thread[] copy = threads.keySet().toArray(new Thread[0]);
         for (Thread t : copy) {
             t.interrupt();
         }

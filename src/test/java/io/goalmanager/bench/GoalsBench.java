@@ -221,7 +221,8 @@ public final class GoalsBench implements Bench.Benchmark {
         }
         try (GoalManagerImpl gm = newManager()) {
             long[] ids = new long[n];
-            long cpu0 = processCpuNanos();
+            long cpu0 = Allocation.processCpuNanos();
+            long bytes0 = Allocation.total();
             long gc0 = gcMillis();
             long t0 = System.nanoTime();
             for (int i = 0; i < n; i++) {
@@ -247,7 +248,8 @@ public final class GoalsBench implements Bench.Benchmark {
             // on a loaded machine the wall time says little: the process's processor time and the
             // collector's share of the wall time (pauses) say where it went
             report.line("goals.sleeping_goals.submit_time", submitted, "s");
-            report.line("goals.sleeping_goals.cpu_time", (processCpuNanos() - cpu0) / 1e9, "s");
+            report.line("goals.sleeping_goals.cpu_time", (Allocation.processCpuNanos() - cpu0) / 1e9, "s");
+            report.line("goals.sleeping_goals.bytes_allocated_per_goal", (double) (Allocation.total() - bytes0) / n, "B");
             report.line("goals.sleeping_goals.gc_time", (gcMillis() - gc0) / 1e3, "s");
             report.line("goals.sleeping_goals.peak_threads", peakThreads, "threads");
             report.line("goals.sleeping_goals.peak_goal_threads", peakGoalThreads, "threads");
@@ -258,13 +260,6 @@ public final class GoalsBench implements Bench.Benchmark {
             System.gc(); // what the 2,000 ended goals still hold, not the garbage they left
             report.line("goals.sleeping_goals.heap_live_after_gc", (rt.totalMemory() - rt.freeMemory()) / 1048576.0, "MiB");
         }
-    }
-
-    /** The JVM's processor time (all threads), or -1 where the platform does not say. */
-    private static long processCpuNanos() {
-        java.lang.management.OperatingSystemMXBean os = ManagementFactory.getOperatingSystemMXBean();
-        return os instanceof com.sun.management.OperatingSystemMXBean
-                ? ((com.sun.management.OperatingSystemMXBean) os).getProcessCpuTime() : -1;
     }
 
     /** Time the collectors paused the program so far (not G1's concurrent cycles, JDK 21+). */
