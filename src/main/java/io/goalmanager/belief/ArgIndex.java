@@ -127,12 +127,12 @@ final class ArgIndex {
         return buckets[-looked - 2];
     }
 
-    /** The order was compacted: every bucket's position {@code p} becomes {@code newPos[p]} (stale ones are -1 and go). */
-    void remap(int[] newPos) {
+    /** The order was compacted: every bucket's position {@code p} becomes {@code r.newPos(p)} (stale ones go). */
+    void remap(Renumbering r) {
         for (int i = 0; i < bucketCount; i++) {
             Bucket b = buckets[i];
             if (b != null) {
-                b.remap(newPos);
+                b.remap(r);
             }
         }
     }

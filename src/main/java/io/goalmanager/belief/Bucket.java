@@ -81,14 +81,14 @@ final class Bucket {
     }
 
     /**
-     * The order was compacted: position {@code p} becomes {@code newPos[p]}, and entries whose
-     * position went ({@code -1}) are dropped.
+     * The order was compacted: position {@code p} becomes {@code r.newPos(p)}, and entries whose
+     * position went are dropped.
      */
-    void remap(int[] newPos) {
+    void remap(Renumbering r) {
         int to = 0;
         for (int from = 0; from < size; from++) {
             long e = entries.get(from);
-            int p = newPos[(int) (e >>> 32)];
+            int p = r.newPos((int) (e >>> 32));
             if (p >= 0) {
                 entries.set(to++, ((long) p << 32) | (e & LOW));
             }

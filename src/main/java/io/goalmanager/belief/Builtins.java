@@ -26,6 +26,8 @@ final class Builtins {
     private static final class Holder {
         static final Set<Functor> PRIMITIVES;
         static final Set<Functor> LIBRARY;
+        /** The names of {@link #PRIMITIVES}: most facts' names are not among them, and asking costs no {@link Functor}. */
+        static final Set<String> PRIMITIVE_NAMES;
         /** Never changed: handed out as clones. */
         static final OperatorManager OPERATORS;
 
@@ -76,6 +78,11 @@ final class Builtins {
             lib.removeAll(prims);
             PRIMITIVES = Set.copyOf(prims);
             LIBRARY = Set.copyOf(lib);
+            Set<String> names = new HashSet<>();
+            for (Functor f : prims) {
+                names.add(f.name());
+            }
+            PRIMITIVE_NAMES = Set.copyOf(names);
             OPERATORS = ops;
         }
 
@@ -93,6 +100,11 @@ final class Builtins {
     /** A predicate implemented in Java by the engine, or withheld by it (cannot be redefined by clauses). */
     static boolean isPrimitive(Functor f) {
         return Holder.PRIMITIVES.contains(f);
+    }
+
+    /** {@link #isPrimitive(Functor)} of {@code name/arity}, without making the functor when the name is no primitive's. */
+    static boolean isPrimitive(String name, int arity) {
+        return Holder.PRIMITIVE_NAMES.contains(name) && isPrimitive(new Functor(name, arity));
     }
 
     /** A predicate the engine's libraries define in Prolog. */

@@ -57,11 +57,17 @@ final class FactKey {
 
     /** The hash of a whole fact of a known functor: a mix of its arguments' hashes. */
     static int hash(List<Symbol> args) {
-        int h = 0x2545F491;
+        int h = SEED;
         for (int i = 0; i < args.size(); i++) {
-            h = Integer.rotateLeft((h ^ argHash(args.get(i))) * 0x9E3779B1, 13);
+            h = mix(h, argHash(args.get(i)));
         }
         return h;
+    }
+
+    private static final int SEED = 0x2545F491;
+
+    private static int mix(int h, int argHash) {
+        return Integer.rotateLeft((h ^ argHash) * 0x9E3779B1, 13);
     }
 
     /**
@@ -89,15 +95,20 @@ final class FactKey {
      * Made per call: the JIT keeps it in registers when the call is inlined.
      */
     static final class Probe {
-        final int hash;
+        int hash;
+        /** {@link #argHash} of the first two arguments (0 where there is none). */
+        int h0;
+        int h1;
         long w0;
         long w1;
         long w2;
         byte[] bytes;
 
         Probe(List<Symbol> args) {
-            this.hash = hash(args);
             if (!packAscii(args)) {
+                hash = hash(args);
+                h0 = args.isEmpty() ? 0 : FactKey.argHash(args.get(0));
+                h1 = args.size() < 2 ? 0 : FactKey.argHash(args.get(1));
                 byte[] key = encode(args);
                 if (key.length > INLINE) {
                     bytes = key;
@@ -116,16 +127,24 @@ final class FactKey {
             return bytes != null;
         }
 
+        /** The {@link FactKey#argHash} of argument {@code i} of {@code args} (the probe's own). */
+        int argHash(int i, List<Symbol> args) {
+            return i == 0 ? h0 : i == 1 ? h1 : FactKey.argHash(args.get(i));
+        }
+
         /**
          * The usual case, without an intermediate array: plain symbols with ASCII names that fit in
-         * 24 bytes, written straight into the words. False (words unspecified) for anything else.
+         * 24 bytes, written straight into the words, and hashed in the same pass over the
+         * characters (the same values as {@link FactKey#hash} and {@link FactKey#argHash}, which
+         * would read each name a second time). False (fields unspecified) for anything else.
          */
         private boolean packAscii(List<Symbol> args) {
             long acc = 0;
             int at = 0;
+            int h = SEED;
             for (int i = 0; i < args.size(); i++) {
                 Symbol s = args.get(i);
-                if (s instanceof Term || s.hasType()) {
+                if (s.getClass() != Symbol.class || s.hasType()) {
                     return false;
                 }
                 String name = s.getName();
@@ -133,6 +152,7 @@ final class FactKey {
                 if (at + 1 + n > INLINE) {
                     return false;
                 }
+                int sh = 0;
                 acc |= (long) n << ((at & 7) << 3);
                 if ((++at & 7) == 0) {
                     store(at, acc);
@@ -143,16 +163,26 @@ final class FactKey {
                     if (ch >= 0x80) {
                         return false;
                     }
+                    sh = 31 * sh + ch;
                     acc |= (long) ch << ((at & 7) << 3);
                     if ((++at & 7) == 0) {
                         store(at, acc);
                         acc = 0;
                     }
                 }
+                // an untyped symbol's hashCode: its name's (String.hashCode over the chars), times 31
+                int ah = sh * 31;
+                if (i == 0) {
+                    h0 = ah;
+                } else if (i == 1) {
+                    h1 = ah;
+                }
+                h = mix(h, ah);
             }
             if ((at & 7) != 0) {
                 store(at + 8, acc);
             }
+            hash = h;
             return true;
         }
 
@@ -188,7 +218,9 @@ final class FactKey {
 
     /** The encoding of one argument on its own (what it contributes to a key). */
     static byte[] encodeArg(Symbol arg) {
-        return encode(List.of(arg), length(arg));
+        byte[] out = new byte[length(arg)];
+        write(arg, out, 0);
+        return out;
     }
 
     private static byte[] encode(List<Symbol> args, int n) {

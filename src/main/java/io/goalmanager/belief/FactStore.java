@@ -26,6 +26,13 @@ import java.util.Set;
 final class FactStore {
     private final LinkedHashMap<Functor, FunctorIndex> byFunctor;
     private int size;
+    /**
+     * The index last found or made, always the one {@link #byFunctor} holds for its functor (or
+     * null): consecutive changes and questions mostly name one functor, and finding it here
+     * costs no {@link Functor} and no map lookup. Written only under the belief's write lock
+     * (changes), read under either lock.
+     */
+    private FunctorIndex last;
 
     FactStore() {
         this.byFunctor = new LinkedHashMap<>();
@@ -45,23 +52,29 @@ final class FactStore {
         return byFunctor.containsKey(f);
     }
 
+    /** Functors with at least one fact. */
+    int functorCount() {
+        return byFunctor.size();
+    }
+
     Set<Functor> functors() {
         return byFunctor.keySet();
     }
 
     /** Adds a canonical ground fact; false when it was already there. */
     boolean add(Term fact) {
-        Functor f = Functor.of(fact);
-        FunctorIndex idx = byFunctor.get(f);
+        FunctorIndex idx = index(fact);
         if (idx == null) {
+            Functor f = Functor.of(fact);
             idx = new FunctorIndex(f.name(), f.arity());
             byFunctor.put(f, idx);
         } else if (idx.isShared()) {
             if (idx.contains(fact)) {
                 return false;
             }
-            idx = writable(f, idx);
+            idx = writable(Functor.of(fact), idx);
         }
+        last = idx;
         // one lookup in the (large) fact set when the index is our own: add says whether it was new
         if (!idx.add(fact)) {
             return false;
@@ -72,8 +85,7 @@ final class FactStore {
 
     /** Removes a canonical ground fact; false when it was not there. */
     boolean remove(Term fact) {
-        Functor f = Functor.of(fact);
-        FunctorIndex idx = byFunctor.get(f);
+        FunctorIndex idx = index(fact);
         if (idx == null) {
             return false;
         }
@@ -81,16 +93,27 @@ final class FactStore {
             if (!idx.contains(fact)) {
                 return false;
             }
-            idx = writable(f, idx);
+            idx = writable(Functor.of(fact), idx);
         }
+        last = idx;
         if (!idx.remove(fact)) {
             return false;
         }
         size--;
         if (idx.size() == 0) {
-            byFunctor.remove(f);
+            byFunctor.remove(Functor.of(fact));
+            last = null;
         }
         return true;
+    }
+
+    /** The index of the fact's functor, or null. */
+    private FunctorIndex index(Term fact) {
+        FunctorIndex l = last;
+        if (l != null && l.is(fact.getName(), fact.size())) {
+            return l;
+        }
+        return byFunctor.get(Functor.of(fact));
     }
 
     /** Removes every fact matching the pattern; returns them in the order they were held. */
@@ -103,14 +126,14 @@ final class FactStore {
     }
 
     boolean contains(Term fact) {
-        FunctorIndex idx = byFunctor.get(Functor.of(fact));
+        FunctorIndex idx = index(fact);
         return idx != null && idx.contains(fact);
     }
 
     /** The facts matching the pattern, in assertion order within the bucket read. */
     List<Term> matching(Pattern p) {
         Term q = p.term();
-        FunctorIndex idx = byFunctor.get(p.functor());
+        FunctorIndex idx = index(p.term());
         if (idx == null) {
             return new ArrayList<>(0);
         }
@@ -137,7 +160,7 @@ final class FactStore {
     /** True when some fact matches the pattern (stops at the first). */
     boolean holds(Pattern p) {
         Term q = p.term();
-        FunctorIndex idx = byFunctor.get(p.functor());
+        FunctorIndex idx = index(p.term());
         if (idx == null) {
             return false;
         }
@@ -161,7 +184,7 @@ final class FactStore {
      */
     List<Map<Variable, Symbol>> solutions(Pattern p, List<Variable> keys, int[] keySlots, int max) {
         Term q = p.term();
-        FunctorIndex idx = byFunctor.get(p.functor());
+        FunctorIndex idx = index(p.term());
         if (idx == null) {
             return new ArrayList<>(0);
         }
@@ -215,6 +238,7 @@ final class FactStore {
         }
         byFunctor.clear();
         size = 0;
+        last = null;
     }
 
     /** The index of {@code f}, cloned first when another belief still holds it. */

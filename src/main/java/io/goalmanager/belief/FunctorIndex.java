@@ -70,6 +70,11 @@ final class FunctorIndex {
         }
     }
 
+    /** True when this is the index of {@code name/arity}. */
+    boolean is(String name, int arity) {
+        return this.arity == arity && this.name.equals(name);
+    }
+
     /** A private, writable clone. */
     FunctorIndex cloneIndex() {
         return new FunctorIndex(this);
@@ -100,7 +105,8 @@ final class FunctorIndex {
     /** Adds a canonical ground fact; false when it was already there. */
     boolean add(Term fact) {
         List<Symbol> args = fact.getArgs();
-        int id = table.add(new FactKey.Probe(args));
+        FactKey.Probe probe = new FactKey.Probe(args);
+        int id = table.add(probe);
         if (id < 0) {
             return false;
         }
@@ -108,7 +114,7 @@ final class FunctorIndex {
         table.setOrderPos(id, pos);
         if (byArg != null) {
             for (int i = 0; i < arity; i++) {
-                byArg[i].add(FactKey.argHash(args.get(i)), id, pos, table);
+                byArg[i].add(probe.argHash(i, args), id, pos, table);
             }
         }
         return true;
@@ -125,8 +131,8 @@ final class FunctorIndex {
         long home0 = 0;
         long home1 = 0;
         if (byArg != null) {
-            home0 = byArg[0].homeWord(FactKey.argHash(args.get(0)));
-            home1 = byArg[1].homeWord(FactKey.argHash(args.get(1)));
+            home0 = byArg[0].homeWord(probe.h0);
+            home1 = byArg[1].homeWord(probe.h1);
             if (home0 == 0 || home1 == 0) {
                 return false;
             }
@@ -142,8 +148,8 @@ final class FunctorIndex {
         boolean newest = pos == order.span() - 1;
         order.removed(newest);
         if (byArg != null) {
-            byArg[0].remove(FactKey.argHash(args.get(0)), home0, id, pos, newest, table);
-            byArg[1].remove(FactKey.argHash(args.get(1)), home1, id, pos, newest, table);
+            byArg[0].remove(probe.h0, home0, id, pos, newest, table);
+            byArg[1].remove(probe.h1, home1, id, pos, newest, table);
             for (int i = 2; i < arity; i++) {
                 byArg[i].remove(FactKey.argHash(args.get(i)), id, pos, newest, table);
             }
@@ -159,31 +165,24 @@ final class FunctorIndex {
      * records in id order and the lists front to back: no random walk through the facts.
      */
     private void compact() {
-        int span = order.span();
-        int[] newPos = new int[span];
-        java.util.Arrays.fill(newPos, -1);
+        Renumbering r = new Renumbering(order.span());
         for (int id = 0, n = table.idLimit(); id < n; id++) {
             int p = table.orderPos(id);
             if (p >= 0) {
-                newPos[p] = 0;
+                r.keep(p);
             }
         }
-        int next = 0;
-        for (int p = 0; p < span; p++) {
-            if (newPos[p] == 0) {
-                newPos[p] = next++;
-            }
-        }
+        r.done();
         for (int id = 0, n = table.idLimit(); id < n; id++) {
             int p = table.orderPos(id);
             if (p >= 0) {
-                table.setOrderPos(id, newPos[p]);
+                table.setOrderPos(id, r.newPos(p));
             }
         }
-        order.compactTo(newPos);
+        order.compactTo(r);
         if (byArg != null) {
             for (ArgIndex a : byArg) {
-                a.remap(newPos);
+                a.remap(r);
             }
         }
     }

@@ -79,11 +79,11 @@ final class IdList {
         return size >= 8 && size - live > (long) factor * live;
     }
 
-    /** Keeps the entry at each position {@code p} with {@code newPos[p] >= 0}, in order (the order list's compaction). */
-    void compactTo(int[] newPos) {
+    /** Keeps the entry at each position {@code r} keeps, in order (the order list's compaction). */
+    void compactTo(Renumbering r) {
         int to = 0;
         for (int from = 0; from < size; from++) {
-            if (newPos[from] >= 0) {
+            if (r.isKept(from)) {
                 pages[to >>> SHIFT][to & MASK] = at(from);
                 to++;
             }

@@ -149,10 +149,9 @@ public class PrologBelief implements Belief {
     /** Caller holds the write lock. */
     boolean addFact(Term f) {
         retireSnapshot();
-        Functor functor = Functor.of(f);
-        boolean newFunctor = !store.hasFunctor(functor);
+        int functors = store.functorCount();
         boolean added = store.add(f);
-        if (added && newFunctor) {
+        if (added && store.functorCount() > functors) {
             functorGeneration++;
         }
         return added;
@@ -174,7 +173,19 @@ public class PrologBelief implements Belief {
      */
     @Override
     public boolean retractFact(Term fact) {
-        return !retractMatching(fact).isEmpty();
+        Term p = checkFact(fact);
+        if (!p.isGround()) {
+            return !retractMatching(p).isEmpty();
+        }
+        // the usual change (an effect's retract): no list of what went
+        lock.writeLock().lock();
+        try {
+            ensureOpen();
+            retireSnapshot();
+            return store.remove(p);
+        } finally {
+            lock.writeLock().unlock();
+        }
     }
 
     /**
@@ -493,8 +504,7 @@ public class PrologBelief implements Belief {
         if (fact == null) {
             throw new IllegalArgumentException("fact is null");
         }
-        Functor f = Functor.of(fact);
-        if (fact.isNegation() || Builtins.isPrimitive(f)) {
+        if (fact.isNegation() || Builtins.isPrimitive(fact.getName(), fact.size())) {
             throw new BeliefException("not a fact: " + fact);
         }
         return Terms.normalize(fact);

@@ -7,10 +7,8 @@ import io.goalmanager.fol.Variable;
 
 import java.util.ArrayList;
 import java.util.HashMap;
-import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
-import java.util.Set;
 
 /**
  * The belief's canonical form of FOL terms. The belief ignores semantic types, treats a nullary
@@ -121,14 +119,22 @@ final class Terms {
 
     /** The variables of a query as the caller wrote them (typed ones included), in order, without {@code _}. */
     static List<Variable> queryVariables(Term query) {
-        Set<Variable> vars = new LinkedHashSet<>();
-        query.collectVariables(vars);
-        List<Variable> out = new ArrayList<>(vars.size());
-        for (Variable v : vars) {
-            if (!isAnonymous(v)) {
-                out.add(v);
+        // a list, not a set: a query has a handful of variables, and this runs on every query
+        List<Variable> out = new ArrayList<>(4);
+        collectNamed(query, out);
+        return out;
+    }
+
+    private static void collectNamed(Symbol s, List<Variable> into) {
+        if (s.isVariable()) {
+            if (!isAnonymous(s) && !into.contains(s)) {
+                into.add((Variable) s);
+            }
+        } else if (s instanceof Term && !s.isGround()) {
+            List<Symbol> args = ((Term) s).getArgs();
+            for (int i = 0; i < args.size(); i++) {
+                collectNamed(args.get(i), into);
             }
         }
-        return out;
     }
 }

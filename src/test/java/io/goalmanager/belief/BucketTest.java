@@ -71,12 +71,11 @@ class BucketTest {
             b.add(2 * i, i);
         }
         Bucket copy = new Bucket(b);
-        int[] newPos = new int[100_000];
-        java.util.Arrays.fill(newPos, -1);
+        Renumbering newPos = new Renumbering(100_000);
         for (int i = 0; i < 50_000; i += 2) {
-            newPos[2 * i] = i / 2;
+            newPos.keep(2 * i);
         }
-        b.remap(newPos);
+        b.remap(newPos.done());
         assertThat(b.span()).isEqualTo(25_000);
         for (int i = 0; i < 25_000; i++) {
             if (b.id(i) != 2 * i || b.pos(i) != i) {

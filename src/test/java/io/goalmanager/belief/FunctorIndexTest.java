@@ -268,4 +268,24 @@ class FunctorIndexTest {
         assertThat(idx.contains(bb)).isTrue();
         assertThat(idx.contains(aa)).isFalse();
     }
+
+    @Test
+    void aProbeHashesInOnePassAsFactKeyDoesInTwo() {
+        // the ASCII fast path hashes while packing; a fact stored by one path must be found by the other
+        List<List<Symbol>> cases = List.of(
+                List.of(new Symbol("obj17"), new Symbol("room5")),
+                List.of(new Symbol("Aa"), new Symbol("BB"), new Symbol("c")),
+                List.of(new Symbol("a"), new Symbol("b"), new Symbol("c"), new Symbol("d")),
+                List.of(new Symbol("a-rather-long-name-of-an-object"), new Symbol("x")),
+                List.of(new Symbol("é"), new Symbol("b")),
+                List.of(new Symbol("")),
+                List.of());
+        for (List<Symbol> args : cases) {
+            FactKey.Probe p = new FactKey.Probe(args);
+            assertThat(p.hash).as("%s", args).isEqualTo(FactKey.hash(args));
+            for (int i = 0; i < args.size(); i++) {
+                assertThat(p.argHash(i, args)).as("%s arg %d", args, i).isEqualTo(FactKey.argHash(args.get(i)));
+            }
+        }
+    }
 }

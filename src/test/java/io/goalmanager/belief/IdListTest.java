@@ -57,13 +57,14 @@ class IdListTest {
         for (int i = 0; i < MANY; i++) {
             l.add(i);
         }
-        int[] newPos = new int[MANY];
+        Renumbering newPos = new Renumbering(MANY);
         int kept = 0;
-        for (int p = 0; p < MANY; p++) {
-            newPos[p] = p % 3 == 0 ? kept++ : -1;
+        for (int p = 0; p < MANY; p += 3) {
+            newPos.keep(p);
+            kept++;
         }
         IdList before = new IdList(l);
-        l.compactTo(newPos);
+        l.compactTo(newPos.done());
         assertThat(l.span()).isEqualTo(kept);
         assertThat(l.live()).isEqualTo(kept);
         for (int i = 0; i < kept; i++) {
@@ -91,11 +92,10 @@ class IdListTest {
         for (int i = 0; i < 100; i++) {
             l.add(i);
         }
-        int[] newPos = new int[100];
-        java.util.Arrays.fill(newPos, -1);
-        newPos[10] = 0;
-        newPos[90] = 1;
-        l.compactTo(newPos);
+        Renumbering newPos = new Renumbering(100);
+        newPos.keep(10);
+        newPos.keep(90);
+        l.compactTo(newPos.done());
         assertThat(l.span()).isEqualTo(2);
         assertThat(l.at(0)).isEqualTo(10);
         assertThat(l.at(1)).isEqualTo(90);

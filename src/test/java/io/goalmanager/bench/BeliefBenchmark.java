@@ -90,17 +90,27 @@ final class BeliefBenchmark implements Bench.Benchmark {
                 + ", max heap " + (Runtime.getRuntime().maxMemory() >> 20) + " MiB, flags " + ManagementFactory.getRuntimeMXBean().getInputArguments());
         Map<String, Double> figures = new LinkedHashMap<>();
         int[] sizes = sizes();
+        long t0 = System.nanoTime();
         for (int n : sizes) {
             memory(n, report, figures);
         }
+        phase(report, "memory", t0);
         int rounds = Integer.getInteger("bench.rounds", 5);
         // A silent pass first: the JIT has compiled the belief and tuProlog before anything counts
         // (without it, the first size's Prolog figures measure the interpreter on a busy 2-core box).
         BeliefBenchmark warmUp = new BeliefBenchmark(budget / 2);
         Report silent = new Report(new java.io.PrintStream(java.io.OutputStream.nullOutputStream()));
-        warmUp.benchBelief(sizes[0], silent, new LinkedHashMap<>());
-        warmUp.benchRaw(sizes[0], silent, new LinkedHashMap<>());
+        // on 1,000 facts whatever the sizes: the JIT needs the code paths, not the size (and raw
+        // tuProlog at a million facts takes seconds per query: minutes of the tuned pass went there)
+        boolean raw = Boolean.parseBoolean(System.getProperty("bench.raw", "true"));
+        int warmSize = Math.min(1_000, java.util.Arrays.stream(sizes).min().getAsInt());
+        warmUp.benchBelief(warmSize, silent, new LinkedHashMap<>());
+        if (raw) {
+            warmUp.benchRaw(warmSize, silent, new LinkedHashMap<>());
+        }
+        phase(report, "warm-up pass", t0);
         settle(java.util.Arrays.stream(sizes).max().getAsInt(), report);
+        phase(report, "settling", t0);
         // rounds interleave the sizes, and each figure is the median of its rounds' medians: a
         // shared 2-core machine has slow stretches that would otherwise land on one size only
         Map<String, List<Double>> byRound = new LinkedHashMap<>();
@@ -112,6 +122,7 @@ final class BeliefBenchmark implements Bench.Benchmark {
                 one.forEach((k, v) -> byRound.computeIfAbsent(k, x -> new ArrayList<>()).add(v));
             }
         }
+        phase(report, rounds + " rounds", t0);
         for (Map.Entry<String, List<Double>> e : byRound.entrySet()) {
             double[] a = e.getValue().stream().mapToDouble(Double::doubleValue).toArray();
             put(report, figures, e.getKey(), Report.median(a), "us");
@@ -121,7 +132,7 @@ final class BeliefBenchmark implements Bench.Benchmark {
                 line(report, "belief.query_bound_arg2_many.solutions." + n, solutionsMany.get(Integer.parseInt(n)), "solutions");
             }
         }
-        if (Boolean.parseBoolean(System.getProperty("bench.raw", "true"))) {
+        if (raw) {
             for (int n : sizes) {
                 if (n <= RAW_MAX) {
                     benchRaw(n, report, figures);
@@ -130,6 +141,7 @@ final class BeliefBenchmark implements Bench.Benchmark {
                 }
             }
         }
+        phase(report, "raw tuProlog", t0);
         ratios(report, figures, sizes);
         for (String op : new String[] {"retract_assert", "query_ground", "query_bound_arg1", "query_bound_arg2"}) {
             Double small = figures.get("belief." + op + ".1000");
@@ -156,6 +168,11 @@ final class BeliefBenchmark implements Bench.Benchmark {
                 line(report, "belief.ratio_vs_raw." + rest, ours / figures.get(key), "");
             }
         }
+    }
+
+    /** A note of the seconds since {@code t0}, at the end of a phase (what a run's wall time goes to). */
+    private void phase(Report report, String what, long t0) {
+        report.note(label + "belief: " + what + " done at " + String.format(java.util.Locale.ROOT, "%.0f s", (System.nanoTime() - t0) / 1e9));
     }
 
     /**
@@ -220,7 +237,6 @@ final class BeliefBenchmark implements Bench.Benchmark {
         beliefs.forEach(PrologBelief::close);
     }
 
-
     /**
      * Runs retract+assert on a belief of {@code n} facts until the heap is steady: at least two
      * young collections, and a batch of {@value #SETTLE_BATCH} changes with fewer than
@@ -260,12 +276,6 @@ final class BeliefBenchmark implements Bench.Benchmark {
                 + " (" + young + " collections, last batch " + String.format(java.util.Locale.ROOT, "%.4f", perOp) + " page faults per change)");
     }
 
-
-
-
-
-
-
     // ------------------------------------------------------------------ our belief
 
     private void benchBelief(int n, Report report, Map<String, Double> figures) {
@@ -292,29 +302,49 @@ final class BeliefBenchmark implements Bench.Benchmark {
         check(b.size() == n, "size " + n);
 
         String s = "." + n;
-        put(report, figures, "belief.retract_assert" + s, measure(() -> {
-            int i = pick.getAsInt();
-            b.retractFact(at(i));
-            b.assertFact(at(i));
-        }));
+        if (selected("retract_assert")) {
+            put(report, figures, "belief.retract_assert" + s, measure(() -> {
+                int i = pick.getAsInt();
+                b.retractFact(at(i));
+                b.assertFact(at(i));
+            }));
+        }
         check(b.size() == n, "size after retract/assert");
-        put(report, figures, "belief.query_ground" + s, measure(() -> b.query(at(pick.getAsInt()))));
-        put(report, figures, "belief.query_bound_arg1" + s, measure(() ->
-                b.query(new Predicate("at", new Symbol("obj" + pick.getAsInt()), new Variable("?room")))));
-        put(report, figures, "belief.query_bound_arg2" + s, measure(() ->
-                b.query(new Predicate("owner", new Variable("?obj"), new Symbol("person" + pick.getAsInt())))));
-        put(report, figures, "belief.query_bound_arg2_many" + s, measure(() -> b.query(many)));
-        solutionsMany.put(n, b.query(many).size());
-        put(report, figures, "belief.not_query" + s, measure(() -> b.holds(new Predicate("not",
-                new Predicate("at", new Symbol("obj" + pick.getAsInt()), new Symbol("nowhere"))))));
-        put(report, figures, "belief.rule_query" + s, measure(() -> b.query(reach[rnd.nextInt(ROOMS)])));
-        put(report, figures, "belief.rule_holds" + s, measure(() -> b.holds(reach[rnd.nextInt(ROOMS)])));
-        put(report, figures, "belief.copy" + s, measure(() -> b.copy().close()));
-        put(report, figures, "belief.copy_then_assert" + s, measure(() -> {
-            PrologBelief c = b.copy();
-            c.assertFact(at(objs + 1));
-            c.close();
-        }));
+        if (selected("query_ground")) {
+            put(report, figures, "belief.query_ground" + s, measure(() -> b.query(at(pick.getAsInt()))));
+        }
+        if (selected("query_bound_arg1")) {
+            put(report, figures, "belief.query_bound_arg1" + s, measure(() ->
+                    b.query(new Predicate("at", new Symbol("obj" + pick.getAsInt()), new Variable("?room")))));
+        }
+        if (selected("query_bound_arg2")) {
+            put(report, figures, "belief.query_bound_arg2" + s, measure(() ->
+                    b.query(new Predicate("owner", new Variable("?obj"), new Symbol("person" + pick.getAsInt())))));
+        }
+        if (selected("query_bound_arg2_many")) {
+            put(report, figures, "belief.query_bound_arg2_many" + s, measure(() -> b.query(many)));
+            solutionsMany.put(n, b.query(many).size());
+        }
+        if (selected("not_query")) {
+            put(report, figures, "belief.not_query" + s, measure(() -> b.holds(new Predicate("not",
+                    new Predicate("at", new Symbol("obj" + pick.getAsInt()), new Symbol("nowhere"))))));
+        }
+        if (selected("rule_query")) {
+            put(report, figures, "belief.rule_query" + s, measure(() -> b.query(reach[rnd.nextInt(ROOMS)])));
+        }
+        if (selected("rule_holds")) {
+            put(report, figures, "belief.rule_holds" + s, measure(() -> b.holds(reach[rnd.nextInt(ROOMS)])));
+        }
+        if (selected("copy")) {
+            put(report, figures, "belief.copy" + s, measure(() -> b.copy().close()));
+        }
+        if (selected("copy_then_assert")) {
+            put(report, figures, "belief.copy_then_assert" + s, measure(() -> {
+                PrologBelief c = b.copy();
+                c.assertFact(at(objs + 1));
+                c.close();
+            }));
+        }
         b.close();
     }
 
@@ -339,7 +369,6 @@ final class BeliefBenchmark implements Bench.Benchmark {
     }
 
     // ------------------------------------------------------------------ raw tuProlog
-
 
     private void benchRaw(int n, Report report, Map<String, Double> figures)
             throws InvalidLibraryException, InvalidTheoryException {
@@ -372,7 +401,6 @@ final class BeliefBenchmark implements Bench.Benchmark {
         put(report, figures, "raw.rule_query" + s, measure(() ->
                 solutions(p, new Struct("reachable", new Struct("room" + rnd.nextInt(ROOMS))))));
     }
-
 
     // ------------------------------------------------------------------ timing
 
@@ -467,23 +495,5 @@ final class BeliefBenchmark implements Bench.Benchmark {
             a[i] = samples.get(i);
         }
         return Report.median(a);
-    }
-
-    /** The process's minor page faults so far (Linux), or -1. */
-    private static long minorFaults() {
-        try {
-            String stat = java.nio.file.Files.readString(java.nio.file.Path.of("/proc/self/stat"));
-            // fields after the command name in parentheses: state ppid pgrp session tty tpgid flags minflt
-            String[] f = stat.substring(stat.lastIndexOf(')') + 2).split(" ");
-            return Long.parseLong(f[7]);
-        } catch (java.io.IOException | RuntimeException e) {
-            return -1;
-        }
-    }
-
-    private static void check(boolean ok, String what) {
-        if (!ok) {
-            throw new IllegalStateException("benchmark self-check failed: " + what);
-        }
     }
 }
