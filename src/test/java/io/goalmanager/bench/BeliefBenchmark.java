@@ -71,6 +71,8 @@ final class BeliefBenchmark implements Bench.Benchmark {
     private final Map<String, List<Double>> faults = new LinkedHashMap<>();
     /** Page faults per operation of the last {@link #measure} (NaN where the system does not say). */
     private double lastFaults = Double.NaN;
+    /** Where {@link #settle}'s garbage goes (a field, so that the JIT cannot drop the allocations). */
+    private Object sink;
     /** True under G1: see {@link #measure}. */
     private final boolean g1 = ManagementFactory.getGarbageCollectorMXBeans().stream().anyMatch(g -> g.getName().startsWith("G1"));
 
@@ -96,12 +98,10 @@ final class BeliefBenchmark implements Bench.Benchmark {
         }
         phase(report, "memory", t0);
         int rounds = Integer.getInteger("bench.rounds", 5);
-        // A silent pass first: the JIT has compiled the belief and tuProlog before anything counts
-        // (without it, the first size's Prolog figures measure the interpreter on a busy 2-core box).
+        // A silent pass first, so that the JIT has compiled the belief and tuProlog before anything
+        // counts; on 1,000 facts whatever the sizes (raw tuProlog at 1M: seconds per query)
         BeliefBenchmark warmUp = new BeliefBenchmark(budget / 2);
         Report silent = new Report(new java.io.PrintStream(java.io.OutputStream.nullOutputStream()));
-        // on 1,000 facts whatever the sizes: the JIT needs the code paths, not the size (and raw
-        // tuProlog at a million facts takes seconds per query: minutes of the tuned pass went there)
         boolean raw = Boolean.parseBoolean(System.getProperty("bench.raw", "true"));
         int warmSize = Math.min(1_000, java.util.Arrays.stream(sizes).min().getAsInt());
         warmUp.benchBelief(warmSize, silent, new LinkedHashMap<>());
@@ -170,9 +170,9 @@ final class BeliefBenchmark implements Bench.Benchmark {
         }
     }
 
-    /** A note of the seconds since {@code t0}, at the end of a phase (what a run's wall time goes to). */
+    /** A note of the seconds since {@code t0} at the end of a phase (where a run's wall time goes). */
     private void phase(Report report, String what, long t0) {
-        report.note(label + "belief: " + what + " done at " + String.format(java.util.Locale.ROOT, "%.0f s", (System.nanoTime() - t0) / 1e9));
+        report.note(label + "belief: " + what + " done at " + Math.round((System.nanoTime() - t0) / 1e9) + " s");
     }
 
     /**
@@ -238,13 +238,12 @@ final class BeliefBenchmark implements Bench.Benchmark {
     }
 
     /**
-     * Runs retract+assert on a belief of {@code n} facts until the heap is steady: at least two
-     * young collections, and a batch of {@value #SETTLE_BATCH} changes with fewer than
-     * {@value #SETTLE_FAULTS} page faults per change (at most {@code bench.settle} seconds, default 60;
-     * 0 skips this). Why: under the default flags G1 sizes the young generation from the heap it
-     * has grown to (here about 2 GiB once a million facts are built), and the first pass through it
-     * pays a page fault per 4 KiB allocated; a service reaches that steady state once, at start, and
-     * so does this benchmark before anything is timed.
+     * Runs batches of 512 MiB of garbage and {@value #SETTLE_BATCH} retract+asserts on {@code n}
+     * facts until the heap is steady: two young collections, and a batch with under
+     * {@value #SETTLE_FAULTS} page faults per change ({@code bench.settle} seconds at most, default
+     * 60; 0 skips this). Under the default flags G1 sizes the young generation from the heap it has
+     * grown to (about 2 GiB at a million facts), and the first pass through it pays a page fault
+     * per 4 KiB; a service gets past that once, at start, and so does this benchmark.
      */
     private void settle(int n, Report report) {
         double limit = Double.parseDouble(System.getProperty("bench.settle", "60"));
@@ -262,6 +261,11 @@ final class BeliefBenchmark implements Bench.Benchmark {
         double perOp;
         long young;
         do {
+            // garbage first: a batch of changes alone allocates too little to go through the young
+            // generation within the cap on a loaded machine (0 collections in 60 s at load 29)
+            for (int k = 0; k < 8192; k++) {
+                sink = new byte[64 << 10];
+            }
             long f0 = minorFaults();
             for (int k = 0; k < SETTLE_BATCH; k++) {
                 int i = rnd.nextInt(objs);
