@@ -15,7 +15,6 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
-import java.util.concurrent.TimeUnit;
 import java.util.concurrent.locks.ReentrantReadWriteLock;
 
 /**
@@ -67,16 +66,8 @@ public class PrologBelief implements Belief {
     /** The operator table Prolog text is read with, once op/3 directives extended it (null: the standard one). */
     OperatorManager ops;
     private volatile PrologLimits limits;
-    private final EnginePool engines = new EnginePool();
-    /** Bumped when clauses are removed: engines then reload their program. Guarded by lock. */
-    private long ruleEpoch;
-    /** The rules as engines load them; null after a change, made again by the next query. */
-    private volatile PrologEngine.Program program;
-    /** Bumped when a functor appears in the store: engines then bridge it. Guarded by lock. */
-    private long functorGeneration;
-    /** The store as the last Prolog queries saw it, until the store changes. Guarded by snapshotLock. */
-    private StoreSnapshot snapshot;
-    private final Object snapshotLock = new Object();
+    /** Queries that need Prolog: engines, their program, store snapshots. */
+    private final RuleSolver solver = new RuleSolver(this);
     private volatile boolean closed;
 
     /** An empty belief with the {@link PrologLimits#DEFAULT default limits}. */
@@ -148,11 +139,11 @@ public class PrologBelief implements Belief {
 
     /** Caller holds the write lock. */
     boolean addFact(Term f) {
-        retireSnapshot();
+        solver.storeChanging();
         int functors = store.functorCount();
         boolean added = store.add(f);
         if (added && store.functorCount() > functors) {
-            functorGeneration++;
+            solver.functorAdded();
         }
         return added;
     }
@@ -162,7 +153,7 @@ public class PrologBelief implements Belief {
         if (!rules.add(clause)) {
             return false;
         }
-        program = null;
+        solver.clausesAdded();
         return true;
     }
 
@@ -181,7 +172,7 @@ public class PrologBelief implements Belief {
         lock.writeLock().lock();
         try {
             ensureOpen();
-            retireSnapshot();
+            solver.storeChanging();
             return store.remove(p);
         } finally {
             lock.writeLock().unlock();
@@ -198,7 +189,7 @@ public class PrologBelief implements Belief {
         lock.writeLock().lock();
         try {
             ensureOpen();
-            retireSnapshot();
+            solver.storeChanging();
             if (p.isGround()) {
                 List<Term> gone = new ArrayList<>(1);
                 if (store.remove(p)) {
@@ -211,8 +202,7 @@ public class PrologBelief implements Belief {
             List<Term> clauses = rules.removeFactsMatching(compiled);
             if (!clauses.isEmpty()) {
                 gone.addAll(clauses);
-                ruleEpoch++;
-                program = null;
+                solver.clausesRemoved();
             }
             return gone;
         } finally {
@@ -288,91 +278,7 @@ public class PrologBelief implements Belief {
         } finally {
             lock.readLock().unlock();
         }
-        return solveWithProlog(q, keys, max);
-    }
-
-    /** Solves on an engine of the pool, against a snapshot: no lock of the belief is held meanwhile. */
-    private List<Map<Variable, Symbol>> solveWithProlog(Term q, List<Variable> keys, int max) {
-        PrologLimits lim = limits;
-        long deadline = System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(lim.timeoutMillis());
-        List<Variable> vars = new ArrayList<>(keys.size());
-        for (Variable k : keys) {
-            vars.add((Variable) k.untyped());
-        }
-        PrologEngine engine = engines.acquire(lim.engines(), deadline, q);
-        boolean healthy = false;
-        try {
-            PrologEngine.Program prog;
-            StoreSnapshot snap;
-            lock.readLock().lock();
-            try {
-                ensureOpen();
-                prog = program();
-                snap = snapshot();
-            } finally {
-                lock.readLock().unlock();
-            }
-            try {
-                engine.sync(prog, snap.facts, snap.functors);
-                List<Map<Variable, Symbol>> out = engine.solve(q, keys, vars, max, lim, deadline);
-                healthy = true;
-                return out;
-            } catch (BeliefException e) {
-                healthy = true; // a bound or a Prolog error: the engine is fine
-                throw e;
-            } finally {
-                snap.done();
-            }
-        } catch (StackOverflowError e) {
-            throw new BeliefException("query " + q + ": Prolog recursion too deep", e);
-        } catch (BeliefException | IllegalStateException e) {
-            throw e;
-        } catch (RuntimeException e) {
-            throw new BeliefException("query " + q + ": " + e, e);
-        } finally {
-            if (healthy && !engine.isSpent()) {
-                engines.release(engine);
-            } else {
-                // a Java error inside tuProlog leaves the engine's state unknown, a stopped query
-                // leaves its bindings behind: start afresh
-                engines.discard();
-            }
-        }
-    }
-
-    /** The rules as engines load them (made again after a change). Caller holds a lock. */
-    private PrologEngine.Program program() {
-        PrologEngine.Program p = program;
-        if (p == null) {
-            p = new PrologEngine.Program(ruleEpoch, List.copyOf(rules.clauses()));
-            program = p;
-        }
-        return p;
-    }
-
-    /** The store snapshot for a query, taken now if the store changed since the last one. Caller holds the read lock. */
-    private StoreSnapshot snapshot() {
-        synchronized (snapshotLock) {
-            if (snapshot == null) {
-                snapshot = new StoreSnapshot(store.copy(), functorGeneration);
-            }
-            snapshot.use();
-            return snapshot;
-        }
-    }
-
-    /** The store is about to change: queries after this one take a new snapshot. Caller holds the write lock. */
-    private void retireSnapshot() {
-        // read without snapshotLock: readers set it under the read lock, which this writer excludes
-        if (snapshot == null) {
-            return;
-        }
-        synchronized (snapshotLock) {
-            if (snapshot != null) {
-                snapshot.retire();
-                snapshot = null;
-            }
-        }
+        return solver.solve(q, keys, max, limits);
     }
 
     /** The predicate {@code p} of {@code not(p)} / {@code ~p}, or null when {@code q} is no negation. */
@@ -469,11 +375,7 @@ public class PrologBelief implements Belief {
      * Prolog has none).
      */
     public List<EngineInfo> engineInfo() {
-        List<EngineInfo> out = new ArrayList<>();
-        for (PrologEngine e : engines.idleEngines()) {
-            out.add(e.info());
-        }
-        return out;
+        return solver.engineInfo();
     }
 
     /** Releases the engines and lets copies that share facts with this belief change them in place. */
@@ -485,9 +387,8 @@ public class PrologBelief implements Belief {
                 return;
             }
             closed = true;
-            retireSnapshot();
+            solver.close();
             store.release();
-            engines.close();
         } finally {
             lock.writeLock().unlock();
         }
