@@ -7,7 +7,6 @@ import java.lang.invoke.VarHandle;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.ConcurrentLinkedDeque;
 import java.util.concurrent.ConcurrentLinkedQueue;
 import java.util.concurrent.RejectedExecutionException;
 import java.util.concurrent.TimeUnit;
@@ -66,7 +65,7 @@ public final class GoalExecutor implements GoalThreads {
     private final ConcurrentLinkedQueue<Runnable> queue = new ConcurrentLinkedQueue<>();
     final AtomicInteger queued = new AtomicInteger();
     private final AtomicInteger spinning = new AtomicInteger();
-    private final ConcurrentLinkedDeque<Worker> parked = new ConcurrentLinkedDeque<>();
+    private final ParkedWorkers parked = new ParkedWorkers();
     final List<Worker> threads = new ArrayList<>();
     // guarded by this
     private int workers;
@@ -115,7 +114,7 @@ public final class GoalExecutor implements GoalThreads {
         if (spinning.get() > 0) {
             return; // a spinning worker takes it
         }
-        Worker w = parked.pollFirst();
+        Worker w = parked.claimFirst();
         if (w != null) {
             LockSupport.unpark(w);
             return;
@@ -262,15 +261,15 @@ public final class GoalExecutor implements GoalThreads {
             synchronized (this) {
                 spare = workers > coreWorkers;
             }
-            parked.addFirst(w);
+            ParkedWorkers.Entry stay = parked.push(w);
             // re-check after announcing ourselves: a task offered just before is not lost
             t = poll();
             if (t != null) {
-                parked.remove(w);
+                stay.withdraw(); // if a waker claimed us meanwhile, its unpark only makes a later park return early
                 return t;
             }
             if (closed) {
-                parked.remove(w);
+                stay.withdraw();
                 return null;
             }
             long start = System.nanoTime();
@@ -279,7 +278,7 @@ public final class GoalExecutor implements GoalThreads {
             } else {
                 LockSupport.park(this);
             }
-            boolean stillParked = parked.remove(w);
+            boolean stillParked = stay.withdraw();
             if (spare && stillParked && System.nanoTime() - start >= SPARE_IDLE_NANOS && queued.get() == 0) {
                 synchronized (this) {
                     if (workers > coreWorkers) {

@@ -42,10 +42,18 @@ final class GoalEndpoints {
      */
     void submit(Request r, List<String> args) throws IOException {
         long wait = Math.min(r.longParam("wait", 0), ctx.config().maxWaitMillis());
-        ObjectNode body = r.jsonObject();
-        JsonFields.only(body, SUBMIT_FIELDS);
-        String text = JsonFields.requiredString(body, "goal");
-        String typeText = JsonFields.optionalString(body, "type");
+        SubmitBody common = SubmitBody.parse(r.body());
+        String text;
+        String typeText;
+        if (common != null) {
+            text = common.goal;
+            typeText = common.type;
+        } else {
+            ObjectNode body = r.jsonObject();
+            JsonFields.only(body, SUBMIT_FIELDS);
+            text = JsonFields.requiredString(body, "goal");
+            typeText = JsonFields.optionalString(body, "type");
+        }
         ExecutionType type = ExecutionType.ACT;
         if (typeText != null) {
             try {

@@ -63,6 +63,10 @@ final class JsonViews {
      * (the answers of submit, read and long poll: the service's hot path). Same fields, order and values.
      */
     byte[] goalBytes(GoalInfo g) {
+        byte[] plain = PlainGoalJson.write(g);
+        if (plain != null) {
+            return plain;
+        }
         ByteArrayBuilder out = new ByteArrayBuilder(256);
         try (JsonGenerator w = json.getFactory().createGenerator(out)) {
             w.writeStartObject();

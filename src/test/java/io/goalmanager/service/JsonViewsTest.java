@@ -25,7 +25,11 @@ class JsonViewsTest {
                 new GoalInfo(8, "say(self,\"h\u00e9 \\\"x\\\"\n\")", "robot\u20ac", ExecutionType.SIMULATE, GoalStatus.FAILED,
                         ActionStatus.FAIL_PRECONDITIONS, "not(free(door))", 1, 2, 3),
                 new GoalInfo(Long.MAX_VALUE, "on(a,b)", "self", ExecutionType.ACT, GoalStatus.SUCCEEDED, ActionStatus.SUCCESS,
-                        null, 10, 11, 12, List.of("unstack(self,c,a)", "putDown(self,c)")));
+                        null, 10, 11, 12, List.of("unstack(self,c,a)", "putDown(self,c)")),
+                new GoalInfo(9, "on(a,b)", null, ExecutionType.ACT, GoalStatus.FAILED, ActionStatus.FAIL_PRECONDITIONS,
+                        "not(name(a,\"b\"))", 10, 0, 12, List.of("say(self,\"\u00e9\")")),
+                new GoalInfo(10, "on(a,b)", "self", ExecutionType.ACT, GoalStatus.ACTIVE, ActionStatus.PROGRESS,
+                        null, 10, 11, 0, List.of("say(self,'tab\there')")));
         for (GoalInfo g : goals) {
             String tree = json.writeValueAsString(views.goal(g));
             assertThat(new String(views.goalBytes(g), StandardCharsets.UTF_8)).isEqualTo(tree);
