@@ -16,19 +16,32 @@ final class QueryString {
         if (raw == null || raw.isEmpty()) {
             return out;
         }
-        for (String part : raw.split("&")) {
-            if (part.isEmpty()) {
-                continue;
+        int start = 0;
+        while (start <= raw.length()) {
+            int end = raw.indexOf('&', start);
+            if (end < 0) {
+                end = raw.length();
             }
-            int eq = part.indexOf('=');
-            String k = eq < 0 ? part : part.substring(0, eq);
-            String v = eq < 0 ? "" : part.substring(eq + 1);
-            try {
-                out.putIfAbsent(URLDecoder.decode(k, StandardCharsets.UTF_8), URLDecoder.decode(v, StandardCharsets.UTF_8));
-            } catch (IllegalArgumentException e) {
-                throw ApiError.badRequest("malformed query parameter '" + part + "': " + e.getMessage());
+            if (end > start) {
+                put(out, raw.substring(start, end));
             }
+            start = end + 1;
         }
         return out;
+    }
+
+    private static void put(Map<String, String> out, String part) {
+        int eq = part.indexOf('=');
+        String k = eq < 0 ? part : part.substring(0, eq);
+        String v = eq < 0 ? "" : part.substring(eq + 1);
+        if (part.indexOf('%') < 0 && part.indexOf('+') < 0) {
+            out.putIfAbsent(k, v); // nothing to decode (the common wait=30000): the decoder would return it unchanged
+            return;
+        }
+        try {
+            out.putIfAbsent(URLDecoder.decode(k, StandardCharsets.UTF_8), URLDecoder.decode(v, StandardCharsets.UTF_8));
+        } catch (IllegalArgumentException e) {
+            throw ApiError.badRequest("malformed query parameter '" + part + "': " + e.getMessage());
+        }
     }
 }
