@@ -221,14 +221,14 @@ public final class BasicGoalManager implements AutoCloseable {
             ended = !g.getStatus().isTerminated();
             if (ended) {
                 g.interpreter().endRoot(a, condition);
+                // counted as ended before its end wakes a joiner, who must find the goals beyond the
+                // retention forgotten already (true here: a goal's status ends only in this block)
+                retain(g.getId());
                 ended = g.finish(s, a, condition);
             }
             if (ended) {
                 publish(g);
             }
-        }
-        if (ended) {
-            retain(g.getId());
         }
     }
 

@@ -147,9 +147,31 @@ class VirtualGoalThreadsTest {
                 });
             }
             assertThat(started.await(20, TimeUnit.SECONDS)).as("every task blocked at once").isTrue();
-            assertThat(vt.getWorkerCount()).isEqualTo(n);
+            // each blocked task holds a thread (a runner that found no task ends or parks idle, uncounted)
+            assertThat(waitFor(() -> vt.getWorkerCount() == n, 5_000)).as("a thread per blocked task").isTrue();
             release.countDown();
             assertThat(waitFor(() -> vt.getWorkerCount() == 0, 20_000)).isTrue();
+        }
+    }
+
+    @Test
+    void aStreamOfShortTasksRunsOnAFewThreadsNotAThreadEach() throws Exception {
+        assumeVirtual();
+        try (VirtualGoalThreads vt = new VirtualGoalThreads("vt-stream", 1_000_000)) {
+            int n = 10_000;
+            java.util.Set<Thread> used = java.util.concurrent.ConcurrentHashMap.newKeySet();
+            CountDownLatch done = new CountDownLatch(n);
+            for (int i = 0; i < n; i++) {
+                vt.execute(() -> {
+                    used.add(Thread.currentThread());
+                    done.countDown();
+                });
+            }
+            assertThat(done.await(20, TimeUnit.SECONDS)).isTrue();
+            // a thread per task would be 10,000; runners take the queued tasks back to back
+            assertThat(used.size()).as("threads used").isLessThan(n / 10);
+            assertThat(used).allMatch(t -> t.getName().startsWith("vt-stream-") && isVirtual(t));
+            assertThat(waitFor(() -> vt.getWorkerCount() == 0, 5_000)).as("idle runners do not count").isTrue();
         }
     }
 
