@@ -228,8 +228,11 @@ final class VirtualGoalThreads implements GoalThreads {
         volatile int state;
         /** Nesting of blocking steps (a suspension inside a sleep's checkpoint): the owner's only. */
         int depth;
-        /** Whether the last task blocked: the owner's only. */
-        boolean taskBlocked;
+        /**
+         * Whether the last task blocked, or none ran yet (a runner started for a task that another
+         * took): then it does not spin. The owner's only.
+         */
+        boolean taskBlocked = true;
 
         @Override
         public void run() {
