@@ -299,7 +299,9 @@ final class VirtualGoalThreads implements GoalThreads {
          * spinning costs nobody); null when nothing came.
          */
         private Runnable spin() {
-            if (live.get() - blocked.get() - idleCount.get() > carriers) {
+            if (spinning.get() > 0 || live.get() - blocked.get() - idleCount.get() > carriers) {
+                // one spinner at most: two would take both cores from the thread that submits
+                // (measured: half the JVMs then spun in the queue's poll at 13-15 µs per goal)
                 return null;
             }
             Runnable t = null;
