@@ -232,12 +232,22 @@ class GoalExecutorTest {
             assertThat(waitFor(() -> liveThreads("gx-wake-") >= 4, 5_000)).isTrue(); // 3 workers and the ticker
             // with one turn, two of the three wait for theirs; interrupted, they end (the spinner returns)
             assertThat(waitFor(() -> running.get() <= 1, 5_000)).isTrue();
-            for (Thread t : Thread.getAllStackTraces().keySet()) {
-                if (t.getName().startsWith("gx-wake-") && !t.getName().endsWith("ticker")
-                        && t.getState() == Thread.State.WAITING) {
-                    t.interrupt();
+            // exactly two, each seen waiting: the turn moves between the three meanwhile, so one scan
+            // could find all three waiting (and end all three) or only one
+            java.util.Set<Thread> interrupted = new java.util.HashSet<>();
+            long end = System.currentTimeMillis() + 5_000;
+            while (interrupted.size() < 2 && System.currentTimeMillis() < end) {
+                for (Thread t : Thread.getAllStackTraces().keySet()) {
+                    if (interrupted.size() < 2 && t.getName().startsWith("gx-wake-")
+                            && !t.getName().endsWith("ticker") && !interrupted.contains(t)
+                            && t.getState() == Thread.State.WAITING) {
+                        t.interrupt();
+                        interrupted.add(t);
+                    }
                 }
+                Thread.sleep(1);
             }
+            assertThat(interrupted).hasSize(2);
             assertThat(waitFor(() -> running.get() == 1 && idleWorkers("gx-wake-") >= 2, 5_000)).isTrue();
         } finally {
             stop.set(true);
