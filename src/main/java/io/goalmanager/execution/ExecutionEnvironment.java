@@ -89,7 +89,7 @@ public final class ExecutionEnvironment implements AutoCloseable {
         if (GoalThreads.Kind.resolve(kind) == GoalThreads.Kind.VIRTUAL) {
             // JDK 21+: a virtual thread per goal, async block and primitive call (docs/architecture.md, "Threads")
             this.executor = new VirtualGoalThreads(name + "-goal", goalThreads > 0 ? goalThreads : DEFAULT_VIRTUAL_GOAL_THREADS);
-            this.primitives = VirtualGoalThreads.perTaskExecutor(name + "-primitive-");
+            this.primitives = VirtualThreadApi.perTaskExecutor(name + "-primitive-");
         } else {
             int max = goalThreads > 0 ? goalThreads : DEFAULT_GOAL_THREADS;
             this.executor = new GoalExecutor(name + "-goal", Math.min(Math.max(2, cores), max), max, 32L << 20);

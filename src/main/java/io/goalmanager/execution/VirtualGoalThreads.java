@@ -4,12 +4,9 @@ import org.apache.logging.log4j.LogManager;
 
 import java.lang.invoke.MethodHandles;
 import java.lang.invoke.VarHandle;
-import java.lang.reflect.Method;
 import java.util.Set;
 import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.ConcurrentLinkedDeque;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
 import java.util.concurrent.RejectedExecutionException;
 import java.util.concurrent.ThreadFactory;
 import java.util.concurrent.TimeUnit;
@@ -52,7 +49,6 @@ final class VirtualGoalThreads implements GoalThreads {
     private static final int RUNNING = 1;
     private static final int SLOW = 2;
     private static final VarHandle STATE;
-    private static final Method OF_VIRTUAL = find(Thread.class, "ofVirtual");
 
     static {
         try {
@@ -92,7 +88,7 @@ final class VirtualGoalThreads implements GoalThreads {
 
     /** Whether this JVM has virtual threads (JDK 21 and newer). */
     static boolean available() {
-        return OF_VIRTUAL != null;
+        return VirtualThreadApi.available();
     }
 
     /**
@@ -107,40 +103,10 @@ final class VirtualGoalThreads implements GoalThreads {
         this.maxThreads = Math.max(1, maxThreads);
         this.carriers = Integer.getInteger("jdk.virtualThreadScheduler.parallelism",
                 Runtime.getRuntime().availableProcessors());
-        this.factory = virtualFactory(name + "-");
+        this.factory = VirtualThreadApi.factory(name + "-");
         this.ticker = new Thread(this::tickLoop, name + "-ticker");
         ticker.setDaemon(true);
         ticker.start();
-    }
-
-    /** A factory of virtual threads named {@code prefixN}, N from 1. */
-    static ThreadFactory virtualFactory(String prefix) {
-        try {
-            Object builder = OF_VIRTUAL.invoke(null);
-            Class<?> builderType = Class.forName("java.lang.Thread$Builder");
-            builder = builderType.getMethod("name", String.class, long.class).invoke(builder, prefix, 1L);
-            return (ThreadFactory) builderType.getMethod("factory").invoke(builder);
-        } catch (ReflectiveOperationException e) {
-            throw new IllegalStateException("cannot make virtual threads", e);
-        }
-    }
-
-    /** An executor that starts a virtual thread per task, named {@code prefixN}. */
-    static ExecutorService perTaskExecutor(String prefix) {
-        try {
-            Method m = Executors.class.getMethod("newThreadPerTaskExecutor", ThreadFactory.class);
-            return (ExecutorService) m.invoke(null, virtualFactory(prefix));
-        } catch (ReflectiveOperationException e) {
-            throw new IllegalStateException("cannot make virtual threads", e);
-        }
-    }
-
-    private static Method find(Class<?> c, String method) {
-        try {
-            return c.getMethod(method);
-        } catch (NoSuchMethodException e) {
-            return null;
-        }
     }
 
     @Override
