@@ -200,7 +200,7 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
      */
     private void awaitTurn(GoalThreads threads, int epoch) {
         Thread t = Thread.currentThread();
-        interp.blocked().put(t, this);
+        interp.blocked().add(t, this);
         try {
             if (interp.epoch == epoch) {
                 threads.awaitTurn();
@@ -211,7 +211,7 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
             }
             // the checkpoint goes on and raises the signal that interrupted the wait
         } finally {
-            interp.blocked().remove(t);
+            interp.blocked().remove(t, this);
         }
     }
 
@@ -236,7 +236,7 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
     <T> T block(Blocking<T> op, boolean started) {
         Thread t = Thread.currentThread();
         interp.env.executor.beginBlocking();
-        interp.blocked().put(t, this);
+        interp.blocked().add(t, this);
         try {
             while (true) {
                 try {
@@ -258,7 +258,7 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
                 }
             }
         } finally {
-            interp.blocked().remove(t);
+            interp.blocked().remove(t, this);
             Thread.interrupted();
             interp.env.executor.endBlocking();
         }
@@ -273,13 +273,13 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
             return;
         }
         long deadline = System.nanoTime() + millis * 1_000_000L;
-        block(() -> {
+        block(() -> { // block(op, false), not block(op): every frame under a sleep is kept while it sleeps
             long left;
             while ((left = deadline - System.nanoTime()) > 0) {
                 Thread.sleep(left / 1_000_000L, (int) (left % 1_000_000L));
             }
             return null;
-        });
+        }, false);
     }
 
     @Override
@@ -288,6 +288,7 @@ public final class ActionContext implements OperatorContext, io.goalmanager.db.C
         if (l == null || l == Level.OFF || l == Level.ALL || l == Level.FATAL) {
             throw new ActionFailure(ActionStatus.FAIL, new Predicate("unknownLogLevel", new Symbol(level)));
         }
+        interp.logged = true;
         interp.env.scriptLog(interp.goalId, l, message);
     }
 

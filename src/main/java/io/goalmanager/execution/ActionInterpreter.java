@@ -11,10 +11,10 @@ import io.goalmanager.fol.Variable;
 import io.goalmanager.state.StateMachine;
 import org.apache.logging.log4j.LogManager;
 import org.apache.logging.log4j.Logger;
+import org.apache.logging.log4j.ThreadContext;
 
 import java.util.List;
 import java.util.Map;
-import java.util.concurrent.ConcurrentHashMap;
 
 /**
  * Runs one goal's actions: the action life cycle of {@code docs/semantics.md#lifecycle} for
@@ -39,12 +39,14 @@ public final class ActionInterpreter {
     private volatile VirtualMachineError fatal;
     // Made on first use (see parts()): a small goal never blocks, starts an async block, registers
     // interrupt hooks or calls a primitive, and four maps and lists per goal were most of its bytes.
-    private volatile Map<Thread, ActionContext> blocked;
+    private volatile BlockedThreads blocked;
     private volatile AsyncBlocks async;
     private volatile InterruptHooks hooks;
     private volatile PrimitiveCalls primitives;
     private volatile SuspendListener suspendListener;
     private boolean suspended;
+    /** Set once a script of this goal logged a line: the log4j context of its thread then names the goal. */
+    volatile boolean logged;
 
     /** Told when the goal actually stops for a suspension and when it goes on again. */
     public interface SuspendListener {
@@ -111,11 +113,9 @@ public final class ActionInterpreter {
             notifyAll();
         }
         epoch++;
-        Map<Thread, ActionContext> b = blocked;
+        BlockedThreads b = blocked;
         if (b != null) {
-            for (Thread t : b.keySet()) {
-                t.interrupt();
-            }
+            b.interrupt(null);
         }
     }
 
@@ -207,14 +207,9 @@ public final class ActionInterpreter {
     /** Interrupts what the contexts under {@code target} are blocked in (timeouts, overall conditions). */
     void signal(ActionContext target) {
         epoch++;
-        Map<Thread, ActionContext> b = blocked;
-        if (b == null) {
-            return;
-        }
-        for (Map.Entry<Thread, ActionContext> e : b.entrySet()) {
-            if (e.getValue().hasAncestorOrSelf(target)) {
-                e.getKey().interrupt();
-            }
+        BlockedThreads b = blocked;
+        if (b != null) {
+            b.interrupt(target);
         }
     }
 
@@ -277,7 +272,7 @@ public final class ActionInterpreter {
     // Set by compare-and-set (no lock, no extra object per goal): the goal's own threads make them,
     // signals from outside read the volatile fields and skip a null one.
 
-    private static final java.lang.invoke.VarHandle BLOCKED = field("blocked", Map.class);
+    private static final java.lang.invoke.VarHandle BLOCKED = field("blocked", BlockedThreads.class);
     private static final java.lang.invoke.VarHandle ASYNC = field("async", AsyncBlocks.class);
     private static final java.lang.invoke.VarHandle HOOKS = field("hooks", InterruptHooks.class);
     private static final java.lang.invoke.VarHandle PRIMITIVES = field("primitives", PrimitiveCalls.class);
@@ -299,9 +294,9 @@ public final class ActionInterpreter {
     }
 
     /** The threads of this goal blocked in a wait that signals must interrupt. */
-    Map<Thread, ActionContext> blocked() {
-        Map<Thread, ActionContext> b = blocked;
-        return b != null ? b : install(BLOCKED, new ConcurrentHashMap<Thread, ActionContext>());
+    BlockedThreads blocked() {
+        BlockedThreads b = blocked;
+        return b != null ? b : install(BLOCKED, new BlockedThreads());
     }
 
     AsyncBlocks async() {
@@ -401,6 +396,18 @@ public final class ActionInterpreter {
         }
     }
 
+    /**
+     * Takes the goal id off the calling thread's log4j context, where a script's log line put it
+     * (the goal layer calls it when a goal thread is done with the goal). Only when the goal
+     * logged: asking log4j's context about a thread that never used it gives that thread a
+     * thread-local map (about 150 bytes for each new goal thread).
+     */
+    public void clearLogContext() {
+        if (logged && ThreadContext.containsKey("goal")) {
+            ThreadContext.remove("goal");
+        }
+    }
+
     /** Marks the goal's root record ended (the goal layer calls it when the goal ends). */
     public void endRoot(ActionStatus status, Term condition) {
         root.end(status, condition);
@@ -442,7 +449,7 @@ public final class ActionInterpreter {
 
     /** Runs an action as a step of this goal, from {@code ctx} (the root context for a goal's top level). */
     public Object runAction(ActionContext ctx, ActionEntry entry, Object[] args, Symbol actor) {
-        return invoke(ctx, entry, args, actor);
+        return invoke(ctx, entry, args, actor, null); // not through the 4-argument one: a frame less under a sleep
     }
 
     /**

@@ -13,7 +13,6 @@ import io.goalmanager.fol.Term;
 import io.goalmanager.state.StateMachine;
 import org.apache.logging.log4j.LogManager;
 import org.apache.logging.log4j.Logger;
-import org.apache.logging.log4j.ThreadContext;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -165,9 +164,7 @@ public final class BasicGoalManager implements AutoCloseable {
             end(g, GoalStatus.FAILED, ActionStatus.FAIL, new Predicate("exception",
                     new Symbol(e.getClass().getName()), new Symbol(String.valueOf(e.getMessage()))));
         } finally {
-            if (ThreadContext.containsKey("goal")) {
-                ThreadContext.remove("goal");
-            }
+            g.interpreter().clearLogContext();
         }
     }
 
