@@ -74,8 +74,10 @@ public final class GoalsBench implements Bench.Benchmark {
         if (Boolean.parseBoolean(System.getProperty("bench.sleeping", "true"))) {
             if (!small) {
                 // a JVM of the sleepers' own (bin/bench's pass on a JDK 21+): the code they run is
-                // compiled first, as in a service that has run goals before, by a round of 2,000
-                warmUp(Math.min(sleepers, 2_000));
+                // compiled first, as in a service that has run such goals before, by a first round of
+                // as many (reported: a round of 2,000 left C2 compiling the goals' path inside the
+                // timed round, a fifth of its CPU, and their frozen stacks 3x larger)
+                warmUp(report, sleepers);
             }
             sleepingGoals(report, sleepers);
         }
@@ -209,16 +211,20 @@ public final class GoalsBench implements Bench.Benchmark {
         }
     }
 
-    /** {@code n} sleeping goals, not measured: for the JIT. */
-    private static void warmUp(int n) {
+    /** {@code n} sleeping goals before the measured ones, for the JIT: their wall and CPU time as {@code first_round.*}. */
+    private static void warmUp(Report report, int n) {
         try (GoalManagerImpl gm = newManager()) {
             long[] ids = new long[n];
+            long cpu0 = Allocation.processCpuNanos();
+            long t0 = System.nanoTime();
             for (int i = 0; i < n; i++) {
                 ids[i] = gm.submitGoal("nap(self)");
             }
             for (long id : ids) {
                 gm.joinOnGoal(id, 60_000);
             }
+            report.line("goals.sleeping_goals.first_round.wall_time", (System.nanoTime() - t0) / 1e9, "s");
+            report.line("goals.sleeping_goals.first_round.cpu_time", (Allocation.processCpuNanos() - cpu0) / 1e9, "s");
         }
     }
 
