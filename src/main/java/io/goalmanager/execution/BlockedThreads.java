@@ -11,7 +11,7 @@ import java.lang.invoke.VarHandle;
  * every sleeping goal while it sleeps, and copied by each young collection meanwhile).
  *
  * <p>A pair is added and removed by the thread that blocks; the same thread may be registered
- * twice (a turn's wait inside a blocking step), and each removal takes its own pair only.
+ * twice (nested waits), and each removal takes its own pair only.
  */
 final class BlockedThreads {
     private static final Object[] NONE = new Object[0];

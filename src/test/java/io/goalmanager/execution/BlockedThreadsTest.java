@@ -9,8 +9,8 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 /**
  * A goal's registry of blocked threads: a signal interrupts the threads blocked under its target
- * (every one for a cancel), and a thread registered twice (a turn's wait inside a blocking step)
- * stays registered for the outer wait when the inner one ends.
+ * (every one for a cancel), and a thread registered twice (nested waits) stays registered for
+ * the outer wait when the inner one ends.
  */
 class BlockedThreadsTest {
     private final GoalManagerImpl gm = GoalManagerImpl.builder().build();
