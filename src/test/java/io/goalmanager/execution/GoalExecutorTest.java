@@ -2,6 +2,7 @@ package io.goalmanager.execution;
 
 import org.junit.jupiter.api.Test;
 
+import io.goalmanager.testsupport.LiveThreads;
 import io.goalmanager.testsupport.LogCapture;
 
 import java.util.Arrays;
@@ -15,11 +16,6 @@ import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 class GoalExecutorTest {
-
-    private static long liveThreads(String prefix) {
-        return Thread.getAllStackTraces().keySet().stream()
-                .filter(t -> t.getName().startsWith(prefix) && t.isAlive()).count();
-    }
 
     @Test
     void runsManyShortTasksOnTheCoreWorkersOnly() throws Exception {
@@ -229,7 +225,7 @@ class GoalExecutorTest {
             for (int i = 0; i < 3; i++) {
                 ex.execute(spinner(ex, stop, new AtomicLong(), running, true));
             }
-            assertThat(waitFor(() -> liveThreads("gx-wake-") >= 4, 5_000)).isTrue(); // 3 workers and the ticker
+            assertThat(waitFor(() -> LiveThreads.named("gx-wake-").size() >= 4, 5_000)).isTrue(); // 3 workers and the ticker
             // with one turn, two of the three wait for theirs; interrupted, they end (the spinner returns)
             assertThat(waitFor(() -> running.get() <= 1, 5_000)).isTrue();
             // exactly two, each seen waiting: the turn moves between the three meanwhile, so one scan
@@ -327,7 +323,7 @@ class GoalExecutorTest {
         assertThat(started.await(5, TimeUnit.SECONDS)).isTrue();
         ex.close();
         assertThat(ex.awaitTermination(5, TimeUnit.SECONDS)).isTrue();
-        assertThat(liveThreads("gx-close-")).isZero();
+        assertThat(LiveThreads.named("gx-close-")).isEmpty();
         assertThatThrownBy(() -> ex.execute(() -> { })).isInstanceOf(java.util.concurrent.RejectedExecutionException.class);
     }
 }

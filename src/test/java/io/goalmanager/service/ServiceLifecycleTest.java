@@ -2,6 +2,7 @@ package io.goalmanager.service;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import io.goalmanager.GoalManagerImpl;
+import io.goalmanager.testsupport.LiveThreads;
 import io.goalmanager.testsupport.LogCapture;
 import org.apache.logging.log4j.LogManager;
 import org.apache.logging.log4j.core.LoggerContext;
@@ -24,11 +25,6 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 /** Threads, independence of two services in one JVM, and stopping. */
 class ServiceLifecycleTest {
 
-    private static Set<String> threadsNamed(String prefix) {
-        return Thread.getAllStackTraces().keySet().stream().filter(Thread::isAlive).map(Thread::getName)
-                .filter(n -> n.startsWith(prefix)).collect(Collectors.toSet());
-    }
-
     @Test
     void everyThreadIsNamedAndStopsOnClose() throws Exception {
         Set<Thread> before = Set.copyOf(Thread.getAllStackTraces().keySet());
@@ -38,7 +34,7 @@ class ServiceLifecycleTest {
             f.awaitGoal(f.submit("quick()"));
             assertThat(f.get("/goals").statusCode()).isEqualTo(200);
             // Jetty's threads: the pool (acceptor and selector included) and the scheduler
-            assertThat(threadsNamed(prefix)).anyMatch(n -> n.startsWith(prefix + "worker-"))
+            assertThat(LiveThreads.named(prefix)).anyMatch(n -> n.startsWith(prefix + "worker-"))
                     .anyMatch(n -> n.startsWith(prefix + "timer-")).anyMatch(n -> n.contains("-acceptor-"));
             // the goal manager's threads are "gm-self-..." too; the HTTP client's are the test's own
             assertThat(Thread.getAllStackTraces().keySet().stream().filter(t -> !before.contains(t) && t.isAlive())
@@ -48,10 +44,10 @@ class ServiceLifecycleTest {
             f.close();
         }
         long deadline = System.currentTimeMillis() + 3_000;
-        while (!threadsNamed(prefix).isEmpty() && System.currentTimeMillis() < deadline) {
+        while (!LiveThreads.named(prefix).isEmpty() && System.currentTimeMillis() < deadline) {
             Thread.sleep(20);
         }
-        assertThat(threadsNamed(prefix)).isEmpty();
+        assertThat(LiveThreads.named(prefix)).isEmpty();
     }
 
     @Test

@@ -1,6 +1,7 @@
 package io.goalmanager.testing;
 
 import io.goalmanager.testsupport.JUnitRun;
+import io.goalmanager.testsupport.LiveThreads;
 import io.goalmanager.testsupport.ScriptRun;
 import org.junit.jupiter.api.MethodOrderer;
 import org.junit.jupiter.api.Order;
@@ -79,7 +80,7 @@ class GoalManagerExtensionTest {
             assertThat(t.goalManager().getGoals()).allMatch(g -> g.status().isTerminated());
         }
         // closing stopped every thread the Goal Managers started
-        assertThat(ScriptRun.await(() -> threads("gm-pertest-").isEmpty(), 10_000)).as("threads %s", threads("gm-pertest-")).isTrue();
+        assertThat(ScriptRun.await(() -> LiveThreads.named("gm-pertest-").isEmpty(), 10_000)).as("threads %s", LiveThreads.named("gm-pertest-")).isTrue();
     }
 
     /** Run through {@link JUnitRun} only. */
@@ -118,7 +119,7 @@ class GoalManagerExtensionTest {
         assertThat(results).hasSize(2).allMatch(JUnitRun.Result::passed);
         assertThat(PerClass.SEEN).hasSize(2);
         assertThat(PerClass.SEEN.get(0)).isSameAs(PerClass.SEEN.get(1));
-        assertThat(ScriptRun.await(() -> threads("gm-perclass-").isEmpty(), 10_000)).isTrue();
+        assertThat(ScriptRun.await(() -> LiveThreads.named("gm-perclass-").isEmpty(), 10_000)).isTrue();
     }
 
     @Test
@@ -126,10 +127,5 @@ class GoalManagerExtensionTest {
         GoalManagerExtension unused = new GoalManagerExtension(TestGoalManager.builder());
         assertThatThrownBy(unused::get).isInstanceOf(IllegalStateException.class)
                 .hasMessageStartingWith("no Goal Manager now: the extension builds one for each test");
-    }
-
-    private static List<String> threads(String prefix) {
-        return Thread.getAllStackTraces().keySet().stream().filter(Thread::isAlive).map(Thread::getName)
-                .filter(n -> n.startsWith(prefix)).toList();
     }
 }
