@@ -8,12 +8,12 @@ import io.goalmanager.GoalManagerImpl;
 import io.goalmanager.goal.GoalListener;
 import org.apache.logging.log4j.LogManager;
 import org.apache.logging.log4j.Logger;
+import org.eclipse.jetty.io.ManagedSelector;
 import org.eclipse.jetty.server.HttpConfiguration;
 import org.eclipse.jetty.server.HttpConnectionFactory;
 import org.eclipse.jetty.server.NetworkConnectionLimit;
 import org.eclipse.jetty.server.Server;
 import org.eclipse.jetty.server.ServerConnector;
-import org.eclipse.jetty.util.thread.QueuedThreadPool;
 import org.eclipse.jetty.util.thread.ScheduledExecutorScheduler;
 
 import java.io.IOException;
@@ -21,6 +21,7 @@ import java.net.InetAddress;
 import java.net.InetSocketAddress;
 import java.net.StandardSocketOptions;
 import java.nio.channels.ServerSocketChannel;
+import java.util.Collection;
 import java.util.concurrent.atomic.AtomicBoolean;
 
 /**
@@ -49,6 +50,7 @@ public final class AgentService implements AutoCloseable {
     private final ServiceConfig config;
     private final Server server;
     private final ServerConnector connector;
+    private final ServerThreads pool;
     private final InetSocketAddress address;
     private final InFlight inFlight = new InFlight();
     private final GoalWaiters waiters;
@@ -69,11 +71,12 @@ public final class AgentService implements AutoCloseable {
         // are several, to take over the selector's work (Jetty's reserved thread: less latency)
         int reserved = config.workerThreads() >= 4 ? 1 : 0;
         int threads = config.workerThreads() + 2 + reserved;
-        QueuedThreadPool pool = new QueuedThreadPool(threads, Math.min(4, threads));
+        ServerThreads pool = new ServerThreads(threads, Math.min(4, threads));
         pool.setReservedThreads(reserved);
         pool.setName(name + "-worker");
         pool.setDaemon(true);
         pool.setStopTimeout(1_000);
+        this.pool = pool;
         ScheduledExecutorScheduler scheduler = new ScheduledExecutorScheduler(name + "-timer", true);
         this.server = new Server(pool, scheduler, null);
 
@@ -144,6 +147,11 @@ public final class AgentService implements AutoCloseable {
         gm.getStateMachine().addListener(events);
         try {
             server.start();
+            // the connector has one selector (see the constructor); should Jetty make more, Jetty's way stays
+            Collection<ManagedSelector> selectors = connector.getSelectorManager().getBeans(ManagedSelector.class);
+            if (selectors.size() == 1) {
+                pool.resumeOn(selectors.iterator().next());
+            }
         } catch (Exception e) {
             close();
             throw e instanceof IOException io ? io : new IOException("the HTTP server did not start: " + e, e);
@@ -180,6 +188,11 @@ public final class AgentService implements AutoCloseable {
     /** Long polls parked until their goal ends (for tests). */
     int getParkedRequests() {
         return waiters.size();
+    }
+
+    /** Connections resumed on the selector after an answer written by another thread (for tests). */
+    long getResumedOnSelector() {
+        return pool.resumedOnSelector();
     }
 
     /** Open connections (for tests). */

@@ -201,12 +201,20 @@ final class ApiHandler extends Handler.Abstract {
         } catch (RuntimeException | StackOverflowError x) {
             internalError(r, x);
         } finally {
-            ThreadContext.remove("goal");
+            // a tag set by the endpoint, or by the goal layer on this thread, must not stay on it
+            if (ThreadContext.containsKey("goal")) {
+                ThreadContext.remove("goal");
+            }
         }
     }
 
     private static void internalError(Request r, Throwable x) {
-        LOG.error("{} {} failed", r.method(), r.path(), x);
+        r.tagThread();
+        try {
+            LOG.error("{} {} failed", r.method(), r.path(), x);
+        } finally {
+            ThreadContext.remove("goal");
+        }
         r.error(new ApiError(500, "internal error: " + x));
     }
 

@@ -162,6 +162,7 @@ final class GoalEndpoints {
     void control(Request r, List<String> args, String what) {
         Goal g = goal(r, args.get(0));
         long id = g.getId();
+        r.tagThread(); // the goal layer's lines about this change carry the goal
         GoalStatus before = g.getStatus();
         if (before.isTerminated()) {
             throw ApiError.conflict("goal " + id + " has already ended: " + before);

@@ -27,6 +27,7 @@ import java.util.Set;
  * accepts only that port.
  */
 final class OriginPolicy {
+    private volatile String lastAllowedHost;
     private final int port;
     private final Set<String> ownNames = new LinkedHashSet<>();
     private final Set<String> allowedHostPorts = new LinkedHashSet<>();
@@ -77,11 +78,17 @@ final class OriginPolicy {
     }
 
     private boolean hostAllowed(String hostHeader) {
-        String h = hostHeader.trim().toLowerCase(Locale.ROOT);
-        if (allowedHostPorts.contains(h)) {
+        // a client sends the same Host on every request of its connection: the last one accepted is checked first
+        String last = lastAllowedHost;
+        if (hostHeader.equals(last)) {
             return true;
         }
-        return ownNames.contains(hostName(h));
+        String h = hostHeader.trim().toLowerCase(Locale.ROOT);
+        boolean ok = allowedHostPorts.contains(h) || ownNames.contains(hostName(h));
+        if (ok) {
+            lastAllowedHost = hostHeader;
+        }
+        return ok;
     }
 
     /** Null when a request with this Origin header (null when absent) is served, else why not. */

@@ -8,6 +8,7 @@ import org.apache.logging.log4j.ThreadContext;
 import org.eclipse.jetty.http.HttpField;
 import org.eclipse.jetty.http.HttpFields;
 import org.eclipse.jetty.http.HttpHeader;
+import org.eclipse.jetty.http.PreEncodedHttpField;
 import org.eclipse.jetty.io.EndPoint;
 import org.eclipse.jetty.server.Response;
 import org.eclipse.jetty.util.Callback;
@@ -27,6 +28,9 @@ import java.util.concurrent.atomic.AtomicBoolean;
  */
 final class Request {
     static final String JSON = "application/json; charset=utf-8";
+    // the headers of every answer, encoded once: Jetty copies their bytes instead of writing each field
+    private static final HttpField JSON_CONTENT_TYPE = new PreEncodedHttpField(HttpHeader.CONTENT_TYPE, JSON);
+    private static final HttpField NO_STORE = new PreEncodedHttpField(HttpHeader.CACHE_CONTROL, "no-store");
 
     private final org.eclipse.jetty.server.Request req;
     private final Response resp;
@@ -34,12 +38,12 @@ final class Request {
     private final ServiceContext ctx;
     private final String method;
     private final String path;
-    private final Map<String, String> query;
+    private final QueryString query;
     private final long startNanos = System.nanoTime();
     private final AtomicBoolean answered = new AtomicBoolean();
     private final AtomicBoolean finished = new AtomicBoolean();
     private final ApiError queryError;
-    private volatile String goalId;
+    private volatile long goalId; // 0: none (goal ids start at 1)
     private byte[] body = new byte[0];
     // the headers the handler reads, found in one pass over the fields (each lookup by name would walk them again)
     private String host;
@@ -55,7 +59,9 @@ final class Request {
         this.resp = resp;
         this.done = done;
         this.ctx = ctx;
-        this.method = req.getMethod().toUpperCase(Locale.ROOT);
+        String m = req.getMethod();
+        // Jetty's parser hands the known methods over as its own constants, in upper case already
+        this.method = m.equals("GET") || m.equals("POST") ? m : m.toUpperCase(Locale.ROOT);
         String p = req.getHttpURI().getDecodedPath();
         if (p == null || p.isEmpty()) {
             p = "/";
@@ -64,12 +70,12 @@ final class Request {
             p = p.substring(0, p.length() - 1);
         }
         this.path = p;
-        Map<String, String> q;
+        QueryString q;
         ApiError bad = null;
         try {
             q = QueryString.parse(req.getHttpURI().getQuery());
         } catch (ApiError e) {
-            q = Map.of();
+            q = QueryString.parse(null);
             bad = e;
         }
         this.query = q;
@@ -167,10 +173,21 @@ final class Request {
         }
     }
 
-    /** Tags the access log line, and any line logged while handling this request, with its goal. */
+    /**
+     * Names the goal of this request: its access log line is tagged with it. The thread is not tagged
+     * here (log4j's ThreadContext copies its map on each change, twice a request): an endpoint that
+     * logs, or has the goal layer log, on this thread calls {@link #tagThread()}.
+     */
     void goal(long id) {
-        this.goalId = String.valueOf(id);
-        ThreadContext.put("goal", goalId); // removed by ApiHandler when the endpoint returns
+        this.goalId = id;
+    }
+
+    /** Tags every line logged on this thread from now on with the request's goal (removed by ApiHandler when the endpoint returns). */
+    void tagThread() {
+        long id = goalId;
+        if (id != 0) {
+            ThreadContext.put("goal", Long.toString(id));
+        }
     }
 
     /** True when the request carries a body (a Content-Length above 0, or chunked). */
@@ -335,14 +352,17 @@ final class Request {
         }
         resp.setStatus(status);
         HttpFields.Mutable h = resp.getHeaders();
-        if (contentType != null) {
-            h.put(HttpHeader.CONTENT_TYPE, contentType);
+        // added, not put: nothing before the answer sets these (a put searches the fields for its name)
+        if (JSON.equals(contentType)) {
+            h.add(JSON_CONTENT_TYPE);
+        } else if (contentType != null) {
+            h.add(HttpHeader.CONTENT_TYPE, contentType);
         }
-        h.put(HttpHeader.CACHE_CONTROL, "no-store");
+        h.add(NO_STORE);
         headers.forEach(h::put);
         boolean empty = bytes.length == 0 || status == 204 || status == 304;
         if (!empty) {
-            h.put(HttpHeader.CONTENT_LENGTH, bytes.length);
+            h.add(HttpHeader.CONTENT_LENGTH, bytes.length);
         }
         AnswerWritten w = new AnswerWritten(this, ctx, status, empty ? 0 : bytes.length);
         resp.write(true, empty ? ByteBuffer.allocate(0) : ByteBuffer.wrap(bytes), w);
@@ -407,14 +427,15 @@ final class Request {
         String q = req.getHttpURI().getQuery();
         long ms = (System.nanoTime() - startNanos) / 1_000_000;
         String before = ThreadContext.get("goal");
-        if (goalId != null) {
-            ThreadContext.put("goal", goalId);
+        String goal = goalId == 0 ? null : Long.toString(goalId);
+        if (goal != null) {
+            ThreadContext.put("goal", goal);
         }
         try {
             ctx.accessLog().info("{} \"{} {}{}\" {} {} {}ms{}", remote(), method, raw, q == null ? "" : "?" + q, status,
                     bytes < 0 ? "-" : bytes, ms, note == null ? "" : " " + note);
         } finally {
-            if (goalId != null) {
+            if (goal != null) {
                 if (before == null) {
                     ThreadContext.remove("goal");
                 } else {

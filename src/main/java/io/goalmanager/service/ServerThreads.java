@@ -1,0 +1,61 @@
+package io.goalmanager.service;
+
+import org.eclipse.jetty.io.Connection;
+import org.eclipse.jetty.io.ManagedSelector;
+import org.eclipse.jetty.util.thread.QueuedThreadPool;
+
+import java.util.concurrent.atomic.LongAdder;
+
+/**
+ * The service's thread pool: Jetty's {@link QueuedThreadPool}, except where a connection is resumed
+ * by a thread that is not one of its own.
+ *
+ * <p>A long poll (and {@code POST /goals?wait=}) is answered on the goal thread that ended its goal.
+ * Once that answer is out, Jetty resumes reading the connection by handing the connection to the
+ * pool, which wakes an idle worker only to find (nearly always) nothing to read yet and ask the
+ * selector to watch the connection again; on two cores that wake-up and the worker's switches in and
+ * out cost about as much as the answer. This pool hands such a resumption to the selector thread
+ * instead, as an update of its loop: no thread is woken while the selector is busy, only the selector
+ * while it waits. The selector reads the connection as it reads every connection (the service's
+ * handler never blocks). The goal thread only queues the update: it never reads a request, so no
+ * client can keep a goal thread busy.
+ */
+final class ServerThreads extends QueuedThreadPool {
+    // set on each of this pool's threads as it starts: a resumption from one of them goes Jetty's way
+    private final ThreadLocal<Boolean> own = new ThreadLocal<>();
+    private final LongAdder onSelector = new LongAdder();
+    private volatile ManagedSelector selector;
+
+    ServerThreads(int maxThreads, int minThreads) {
+        super(maxThreads, minThreads);
+    }
+
+    /** From now on, connections resumed by other threads are resumed on {@code s} (the connector's only selector). */
+    void resumeOn(ManagedSelector s) {
+        this.selector = s;
+    }
+
+    /** Connections resumed on the selector so far (for tests). */
+    long resumedOnSelector() {
+        return onSelector.sum();
+    }
+
+    @Override
+    public Thread newThread(Runnable runnable) {
+        return super.newThread(() -> {
+            own.set(Boolean.TRUE);
+            runnable.run();
+        });
+    }
+
+    @Override
+    public void execute(Runnable job) {
+        ManagedSelector s = selector;
+        if (s != null && job instanceof Connection && own.get() == null) {
+            onSelector.increment();
+            s.submit(sel -> job.run());
+            return;
+        }
+        super.execute(job);
+    }
+}

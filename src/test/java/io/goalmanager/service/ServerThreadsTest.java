@@ -1,0 +1,54 @@
+package io.goalmanager.service;
+
+import org.junit.jupiter.api.Test;
+
+import java.io.BufferedInputStream;
+import java.io.InputStream;
+import java.io.OutputStream;
+import java.net.Socket;
+import java.nio.charset.StandardCharsets;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+/**
+ * A connection whose answer a goal thread wrote is read on by the selector (no worker woken for it),
+ * and goes on serving its client: the next request, and requests the client sent before the answer.
+ */
+class ServerThreadsTest {
+    private static String post(String path, String body, String host) {
+        return "POST " + path + " HTTP/1.1\r\nHost: " + host + "\r\nContent-Type: application/json\r\nContent-Length: "
+                + body.getBytes(StandardCharsets.UTF_8).length + "\r\n\r\n" + body;
+    }
+
+    @Test
+    void aConnectionAnsweredByAGoalThreadIsResumedOnTheSelectorAndKeepsServing() throws Exception {
+        try (ServiceFixture f = ServiceFixture.start();
+             Socket s = new Socket(f.service.getAddress().getAddress(), f.service.getPort())) {
+            s.setSoTimeout(15_000);
+            String host = "127.0.0.1:" + f.service.getPort();
+            OutputStream out = s.getOutputStream();
+            InputStream in = new BufferedInputStream(s.getInputStream());
+            long before = f.service.getResumedOnSelector();
+            for (int i = 0; i < 20; i++) {
+                // parked until its goal ends (a 20 ms sleep), then answered by the goal's thread
+                out.write(post("/goals?wait=10000", "{\"goal\": \"sleepy(20)\"}", host).getBytes(StandardCharsets.UTF_8));
+                out.flush();
+                RawHttp.Answer a = RawHttp.read(in);
+                assertThat(a.status()).isEqualTo(201);
+                assertThat(a.json().get("status").asText()).isEqualTo("SUCCEEDED");
+            }
+            assertThat(f.service.getResumedOnSelector() - before).isPositive();
+
+            // sent before the long poll's answer: waits in the connection's buffer, then is answered in turn
+            out.write((post("/goals?wait=10000", "{\"goal\": \"sleepy(50)\"}", host)
+                    + "GET /goals/1 HTTP/1.1\r\nHost: " + host + "\r\n\r\n").getBytes(StandardCharsets.UTF_8));
+            out.flush();
+            RawHttp.Answer waited = RawHttp.read(in);
+            RawHttp.Answer next = RawHttp.read(in);
+            assertThat(waited.status()).isEqualTo(201);
+            assertThat(waited.json().get("status").asText()).isEqualTo("SUCCEEDED");
+            assertThat(next.status()).isEqualTo(200);
+            assertThat(next.json().get("id").asLong()).isEqualTo(1);
+        }
+    }
+}
