@@ -5,6 +5,7 @@ import org.eclipse.jetty.util.thread.Scheduler;
 
 import java.io.ByteArrayOutputStream;
 import java.nio.ByteBuffer;
+import java.util.Arrays;
 import java.util.Map;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
@@ -19,6 +20,9 @@ final class BodyReader {
     private final int max;
     private final Consumer<byte[]> then;
     private final ByteArrayOutputStream buf;
+    // a declared Content-Length gets its array at once, filled straight from Jetty's chunks (one copy)
+    private final byte[] exact;
+    private int filled;
     private final AtomicBoolean reading = new AtomicBoolean(true);
     private volatile Scheduler.Task deadline;
 
@@ -30,7 +34,8 @@ final class BodyReader {
         this.ctx = ctx;
         this.max = max;
         this.then = then;
-        this.buf = new ByteArrayOutputStream(declared < 0 ? 256 : (int) declared);
+        this.exact = declared < 0 ? null : new byte[(int) declared];
+        this.buf = declared < 0 ? new ByteArrayOutputStream(256) : null;
     }
 
     void start() {
@@ -84,11 +89,18 @@ final class BodyReader {
             }
             ByteBuffer b = chunk.getByteBuffer();
             int n = b.remaining();
-            boolean over = buf.size() + n > max;
+            int size = exact != null ? filled : buf.size();
+            // Jetty delivers no more than the declared length; the check covers a chunked body
+            boolean over = size + n > (exact != null ? exact.length : max);
             if (!over && n > 0) {
-                byte[] part = new byte[n];
-                b.get(part);
-                buf.write(part, 0, n);
+                if (exact != null) {
+                    b.get(exact, filled, n);
+                    filled += n;
+                } else {
+                    byte[] part = new byte[n];
+                    b.get(part);
+                    buf.write(part, 0, n);
+                }
             }
             boolean last = chunk.isLast();
             chunk.release();
@@ -100,7 +112,7 @@ final class BodyReader {
             }
             if (last) {
                 if (stop()) {
-                    then.accept(buf.toByteArray());
+                    then.accept(exact == null ? buf.toByteArray() : filled == exact.length ? exact : Arrays.copyOf(exact, filled));
                 }
                 return;
             }
