@@ -3,10 +3,11 @@ package io.goalmanager.service;
 import io.goalmanager.goal.GoalInfo;
 import org.apache.logging.log4j.LogManager;
 import org.apache.logging.log4j.Logger;
-import org.eclipse.jetty.util.thread.Scheduler;
+import org.eclipse.jetty.io.CyclicTimeouts;
 
 import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.Iterator;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.ConcurrentHashMap;
@@ -38,9 +39,28 @@ final class GoalWaiters {
     private final ServiceContext ctx;
     // most goals have one waiter: a small array per goal, changed only inside the map's atomic compute
     private final Map<Long, Waiter[]> byGoal = new ConcurrentHashMap<>();
+    // one timer for every parked request, set for the earliest deadline: a request parked with the same
+    // wait as those before it (the common case) schedules nothing, and one answered cancels nothing
+    private final CyclicTimeouts<Waiter> deadlines;
 
     GoalWaiters(ServiceContext ctx) {
         this.ctx = ctx;
+        this.deadlines = new CyclicTimeouts<>(ctx.scheduler()) {
+            @Override
+            protected Iterator<Waiter> iterator() {
+                List<Waiter> all = new ArrayList<>();
+                for (Waiter[] ws : byGoal.values()) {
+                    all.addAll(Arrays.asList(ws));
+                }
+                return all.iterator();
+            }
+
+            @Override
+            protected boolean onExpired(Waiter w) {
+                w.fire(null); // its deadline is then "never": it is gone from the map
+                return false;
+            }
+        };
     }
 
     /**
@@ -48,7 +68,7 @@ final class GoalWaiters {
      * is asked after parking, so that a goal ending meanwhile is not missed.
      */
     void await(long id, long millis, java.util.function.BooleanSupplier terminal, Answer answer) {
-        Waiter w = new Waiter(id, answer);
+        Waiter w = new Waiter(id, answer, System.nanoTime() + TimeUnit.MILLISECONDS.toNanos(millis));
         byGoal.compute(id, (k, ws) -> {
             if (ws == null) {
                 return new Waiter[] {w};
@@ -57,7 +77,7 @@ final class GoalWaiters {
             more[ws.length] = w;
             return more;
         });
-        w.timeout = ctx.scheduler().schedule(() -> w.fire(null), millis, TimeUnit.MILLISECONDS);
+        deadlines.schedule(w);
         if (terminal.getAsBoolean()) {
             w.fire(null);
         }
@@ -85,8 +105,9 @@ final class GoalWaiters {
         return n;
     }
 
-    /** Answers every parked request now (the service is stopping). */
+    /** Answers every parked request now (the service is stopping), and stops the deadlines' timer. */
     void releaseAll() {
+        deadlines.destroy();
         List<Waiter> all = new ArrayList<>();
         for (Waiter[] ws : byGoal.values()) {
             all.addAll(Arrays.asList(ws));
@@ -96,25 +117,27 @@ final class GoalWaiters {
         }
     }
 
-    private final class Waiter {
+    private final class Waiter implements CyclicTimeouts.Expirable {
         private final long id;
         private final Answer answer;
+        private final long deadline;
         private final AtomicBoolean done = new AtomicBoolean();
-        private volatile Scheduler.Task timeout;
 
-        Waiter(long id, Answer answer) {
+        Waiter(long id, Answer answer, long deadline) {
             this.id = id;
             this.answer = answer;
+            this.deadline = deadline;
+        }
+
+        @Override
+        public long getExpireNanoTime() {
+            return done.get() ? Long.MAX_VALUE : deadline;
         }
 
         /** Answers once; {@code ended}: the goal's end as its listener was told, else null. */
         void fire(GoalInfo ended) {
             if (!done.compareAndSet(false, true)) {
                 return;
-            }
-            Scheduler.Task t = timeout;
-            if (t != null) {
-                t.cancel();
             }
             // atomic per goal: a newcomer is either in the array seen here or makes a new one
             byGoal.computeIfPresent(id, (k, ws) -> {
