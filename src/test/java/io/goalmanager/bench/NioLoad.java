@@ -19,8 +19,10 @@ import java.util.List;
  * of the goal API. One thread for all clients keeps the generator's share of the two cores small: no
  * thread per client to wake for every answer. Answers are read as they come ({@code Content-Length}
  * bodies only) and only the two fields a client needs ({@code "id"}, {@code "status"}) are scanned.
- * Requests are encoded once (a poll has its goal's digits written into a buffer of its connection), so
- * the generator allocates nothing per request: its cost is the system calls, as a fair client's is.
+ * Requests are encoded once (a poll has its goal's digits written into a buffer of its connection) and
+ * sockets are read and written through direct buffers (a heap buffer would go through the JDK's
+ * temporary direct buffers: a thread-local lookup and a copy per call), so the generator allocates
+ * nothing per request: its cost is the system calls, as a fair client's is.
  *
  * <p>A goal is counted when its client has seen it {@code SUCCEEDED}: with {@link Flow#TWO_REQUESTS}
  * after {@code POST /goals} and {@code GET /goals/{id}?wait=} (again while the answer says PENDING or
@@ -132,7 +134,10 @@ final class NioLoad {
         final SocketChannel ch;
         final byte[] post;
         final Flow flow;
-        final ByteBuffer in = ByteBuffer.allocate(64 * 1024);
+        // direct buffers: a heap buffer's every read and write goes through a temporary direct buffer
+        // of the JDK's (a thread-local lookup and a copy); answers are copied once into inBytes to be scanned
+        final ByteBuffer in = ByteBuffer.allocateDirect(64 * 1024);
+        final byte[] inBytes = new byte[64 * 1024];
         final ByteBuffer postOut;
         final byte[] pollSuffix;
         final byte[] poll;
@@ -150,11 +155,11 @@ final class NioLoad {
             this.ch = ch;
             this.post = post;
             this.flow = flow;
-            this.postOut = ByteBuffer.wrap(post);
+            this.postOut = ByteBuffer.allocateDirect(post.length).put(post).flip();
             this.pollSuffix = ("?wait=10000 HTTP/1.1\r\nHost: " + host + "\r\n\r\n").getBytes(StandardCharsets.US_ASCII);
             this.poll = new byte[POLL_PREFIX.length + 20 + pollSuffix.length];
             System.arraycopy(POLL_PREFIX, 0, poll, 0, POLL_PREFIX.length);
-            this.pollOut = ByteBuffer.wrap(poll);
+            this.pollOut = ByteBuffer.allocateDirect(poll.length);
         }
 
         void startGoal(long now) throws IOException {
@@ -182,7 +187,8 @@ final class NioLoad {
             }
             i += digits;
             System.arraycopy(pollSuffix, 0, b, i, pollSuffix.length);
-            pollOut.clear().limit(i + pollSuffix.length);
+            pollOut.clear();
+            pollOut.put(b, 0, i + pollSuffix.length).flip();
             out = pollOut;
             flush();
         }
@@ -194,12 +200,14 @@ final class NioLoad {
         }
 
         void readable(long now) throws IOException {
+            int from = in.position();
             if (ch.read(in) < 0) {
                 throw new IOException("the server closed a connection");
             }
             // one request in flight: at most one answer in the buffer
             int limit = in.position();
-            byte[] b = in.array();
+            byte[] b = inBytes;
+            in.get(from, b, from, limit - from);
             int headEnd = indexOf(b, 0, limit, HEADER_END);
             if (headEnd < 0) {
                 return;
@@ -212,9 +220,14 @@ final class NioLoad {
             int status = (b[9] - '0') * 100 + (b[10] - '0') * 10 + (b[11] - '0');
             int bodyEnd = bodyStart + length;
             answer(now, status, b, bodyStart, bodyEnd);
-            // keep what follows (nothing, with one request in flight)
-            in.limit(limit).position(bodyEnd);
-            in.compact();
+            // keep what follows (nothing, with one request in flight; its answer cannot have come yet)
+            if (bodyEnd == limit) {
+                in.clear();
+            } else {
+                System.arraycopy(b, bodyEnd, b, 0, limit - bodyEnd);
+                in.limit(limit).position(bodyEnd);
+                in.compact();
+            }
         }
 
         private void answer(long now, int status, byte[] b, int from, int to) throws IOException {
