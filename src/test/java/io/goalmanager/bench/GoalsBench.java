@@ -98,6 +98,12 @@ public final class GoalsBench implements Bench.Benchmark {
         double[] cpuText = new double[runs];
         double[] cpuJason = new double[runs];
         double[] jasonParsed = new double[runs];
+        int kinds = TaskCpu.KINDS.length;
+        // per round, the CPU time of the process's threads by kind (TaskCpu), in us per goal
+        double[][] splitText = new double[kinds][runs];
+        double[][] splitJason = new double[kinds][runs];
+        double[] threadCpuText = new double[runs];
+        double[] threadCpuJason = new double[runs];
         double[] bytesJasonParse = new double[runs];
         for (int r = -5; r < runs; r++) {
             // bytes and the process's CPU time: from the first submit to the last goal's end (what
@@ -105,7 +111,7 @@ public final class GoalsBench implements Bench.Benchmark {
             double[] t = smallGoals(goals, true);
             double[] b = smallGoals(goals, false);
             double[] j = withJason ? JasonBaseline.measure(goals, JASON_WINDOW)
-                    : new double[] {Double.NaN, Double.NaN, Double.NaN, Double.NaN, Double.NaN};
+                    : nans(5 + kinds);
             // Jason with every goal at once, as ours: quadratic there (see JasonBaseline), so one round only
             double jAll = withJason && r == 0 ? JasonBaseline.measure(goals, goals)[0] : Double.NaN;
             if (r >= 0) {
@@ -121,6 +127,12 @@ public final class GoalsBench implements Bench.Benchmark {
                 // Jason with its goals parsed from text inside the window, as ours from text are
                 jasonParsed[r] = goals / (goals / j[0] + j[2]);
                 bytesJasonParse[r] = j[3] / goals;
+                for (int k = 0; k < kinds; k++) {
+                    splitText[k][r] = t[3 + k] / 1e3 / goals;
+                    splitJason[k][r] = j[5 + k] / 1e3 / goals;
+                    threadCpuText[r] += splitText[k][r];
+                    threadCpuJason[r] += splitJason[k][r];
+                }
             }
         }
         double t = Report.median(text);
@@ -143,10 +155,33 @@ public final class GoalsBench implements Bench.Benchmark {
         report.line("goals.small_goals.text.cpu_us_per_goal", ct, "us");
         report.line("goals.small_goals.jason.cpu_us_per_goal", cj, "us");
         report.line("goals.small_goals.text.cpu_ratio_vs_jason", cj / ct, "x");
+        // the same from the threads' own clocks (Linux: nanoseconds, native threads included; a
+        // thread ended inside the window is missed): fine enough to compare rounds and builds
+        double tt = Report.median(threadCpuText);
+        double tj = Report.median(threadCpuJason);
+        report.line("goals.small_goals.text.thread_cpu_us_per_goal", tt, "us");
+        report.line("goals.small_goals.jason.thread_cpu_us_per_goal", tj, "us");
+        report.line("goals.small_goals.text.thread_cpu_ratio_vs_jason", tj / tt, "x");
+        report.note("goals: text, CPU by thread (medians): " + TaskCpu.format(medians(splitText)));
+        report.note("goals: jason, CPU by thread (medians): " + TaskCpu.format(medians(splitJason)));
         report.line("goals.small_goals.text.bytes_per_goal", Report.median(bytesText), "B");
         report.line("goals.small_goals.predicates.bytes_per_goal", Report.median(bytesBuilt), "B");
         report.line("goals.small_goals.jason.bytes_per_goal", Report.median(bytesJason), "B");
         report.line("goals.small_goals.jason.parse_bytes_per_goal", Report.median(bytesJasonParse), "B");
+    }
+
+    private static double[] nans(int n) {
+        double[] a = new double[n];
+        java.util.Arrays.fill(a, Double.NaN);
+        return a;
+    }
+
+    private static double[] medians(double[][] byKind) {
+        double[] m = new double[byKind.length];
+        for (int k = 0; k < m.length; k++) {
+            m[k] = Report.median(byKind[k]);
+        }
+        return m;
     }
 
     private static GoalManagerImpl newManager() {
@@ -162,7 +197,8 @@ public final class GoalsBench implements Bench.Benchmark {
      * Goals per second for {@code n} goals submitted at once from one thread, checked afterwards:
      * as text ({@code tick(self,gI)}, parsed by {@code submitGoal(String)}) or as predicates built
      * beforehand (as a component would give them). Returns goals/s, and the bytes allocated and
-     * the process's CPU nanoseconds from the first submit to the last goal's end.
+     * the process's CPU nanoseconds from the first submit to the last goal's end, then its threads' CPU
+     * nanoseconds in that window by kind ({@link TaskCpu}).
      */
     private static double[] smallGoals(int n, boolean asText) {
         try (GoalManagerImpl gm = newManager()) {
@@ -178,6 +214,7 @@ public final class GoalsBench implements Bench.Benchmark {
             }
             long a0 = Allocation.total();
             long c0 = Allocation.processCpuNanos();
+            TaskCpu tasks = TaskCpu.start();
             long t0 = System.nanoTime();
             if (asText) {
                 for (int i = 0; i < n; i++) {
@@ -195,6 +232,7 @@ public final class GoalsBench implements Bench.Benchmark {
             }
             long t = System.nanoTime() - t0;
             long cpu = Allocation.processCpuNanos() - c0;
+            long[] split = tasks.since();
             long bytes = Allocation.total() - a0;
             for (int i = 0; i < n; i++) {
                 if (!gm.getStateMachine().holds("ticked(g" + i + ")")) {
@@ -205,7 +243,14 @@ public final class GoalsBench implements Bench.Benchmark {
             if (infos.size() != n || infos.stream().anyMatch(g -> g.status() != GoalStatus.SUCCEEDED)) {
                 throw new IllegalStateException("goal statuses not recorded");
             }
-            return new double[] {n / (t / 1e9), bytes, cpu};
+            double[] out = new double[3 + split.length];
+            out[0] = n / (t / 1e9);
+            out[1] = bytes;
+            out[2] = cpu;
+            for (int k = 0; k < split.length; k++) {
+                out[3 + k] = split[k];
+            }
+            return out;
         }
     }
 

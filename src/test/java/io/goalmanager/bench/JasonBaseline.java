@@ -55,7 +55,8 @@ final class JasonBaseline extends AgArch {
      * windowed run is its best case. Returns goals/s and the bytes allocated from the first goal
      * given to the last intention's end, then the seconds and bytes that parsing the n goals from
      * text took beforehand ({@code Literal.parseLiteral}, outside the timed window), and the
-     * process's CPU nanoseconds in the timed window.
+     * process's CPU nanoseconds in the timed window, then the CPU nanoseconds of its threads in the
+     * window by kind ({@link TaskCpu#KINDS}: Jason's reasoning is the calling thread's, "submitter").
      */
     static double[] measure(int n, int window) throws Exception {
         JasonBaseline a = new JasonBaseline();
@@ -76,6 +77,7 @@ final class JasonBaseline extends AgArch {
         Circumstance c = a.ts.getC();
         long a0 = Allocation.total();
         long c0 = Allocation.processCpuNanos();
+        TaskCpu tasks = TaskCpu.start();
         long t0 = System.nanoTime();
         int given = 0;
         jason.bb.BeliefBase bb = a.ts.getAg().getBB();
@@ -92,11 +94,18 @@ final class JasonBaseline extends AgArch {
         }
         long t = System.nanoTime() - t0;
         long cpu = Allocation.processCpuNanos() - c0;
+        long[] split = tasks.since();
         long bytes = Allocation.total() - a0;
         int ticked = a.ts.getAg().getBB().size() - 1;
         if (ticked != n) {
             throw new IllegalStateException("Jason baseline: " + ticked + " of " + n + " goals ticked");
         }
-        return new double[] {n / (t / 1e9), bytes, parseSeconds, parseBytes, cpu};
+        double[] out = new double[5 + split.length];
+        double[] head = {n / (t / 1e9), bytes, parseSeconds, parseBytes, cpu};
+        System.arraycopy(head, 0, out, 0, head.length);
+        for (int i = 0; i < split.length; i++) {
+            out[5 + i] = split[i];
+        }
+        return out;
     }
 }
