@@ -158,6 +158,16 @@ final class FactStore {
     }
 
     /** True when some fact matches the pattern (stops at the first). */
+    /** Whether the ground fact {@code q} of functor {@code f} is held: 1 or 0; -1 when no fact of {@code f} is. */
+    int holdsGround(Functor f, Term q) {
+        FunctorIndex l = last;
+        FunctorIndex idx = l != null && l.is(f.name(), f.arity()) ? l : byFunctor.get(f);
+        if (idx == null) {
+            return -1;
+        }
+        return idx.contains(q) ? 1 : 0;
+    }
+
     boolean holds(Pattern p) {
         Term q = p.term();
         FunctorIndex idx = index(p.term());

@@ -200,10 +200,26 @@ final class FactTable {
         count--;
     }
 
+    /**
+     * Below this many slots a table grows by two of its steps at once (2.25x): a functor that
+     * gains thousands of facts in a burst (10,000 goals' effects) then moves each fact about once
+     * instead of twice, and from here on the capacities are those of single steps, so a large
+     * table's slack is as before.
+     */
+    private static final int DOUBLE_STEP_BELOW = 1 << 16;
+
+    private static int next(int cap) {
+        return cap + (cap >> 1);
+    }
+
     private void grow() {
         LongPages old = slots;
         int oldCap = old.capacity();
-        slots = new LongPages(oldCap + (oldCap >> 1));
+        int newCap = next(oldCap);
+        if (newCap < DOUBLE_STEP_BELOW) {
+            newCap = next(newCap);
+        }
+        slots = new LongPages(newCap);
         int cap = slots.capacity();
         for (int s = 0; s < oldCap; s++) {
             long w = old.get(s);
@@ -226,7 +242,11 @@ final class FactTable {
         if ((nextId + 1) * REC > rec.capacity()) {
             // by half while one page holds them, then a page at a time
             int ids = rec.capacity() / REC;
-            long more = Math.max(4, ids + (ids >> 1)) * (long) REC;
+            int grown = ids + (ids >> 1);
+            if (grown < DOUBLE_STEP_BELOW) {
+                grown = grown + (grown >> 1);
+            }
+            long more = Math.max(4, grown) * (long) REC;
             rec.grow(more <= LongPages.PAGE ? (int) more : Math.max(LongPages.PAGE, (nextId + 1) * REC));
             if (longKeys != null) {
                 longKeys = Arrays.copyOf(longKeys, rec.capacity() / REC);

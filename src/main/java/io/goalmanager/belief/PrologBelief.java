@@ -243,7 +243,20 @@ public class PrologBelief implements Belief {
             lock.readLock().lock();
             try {
                 ensureOpen();
-                if (storeAnswers(q)) {
+                if (!q.isNegation()) {
+                    // a fact's question (a precondition): its functor made and looked up once, where
+                    // storeAnswers and storeHolds would each look it up again
+                    Functor f = Functor.of(q);
+                    if (!rules.defines(f)) {
+                        int held = store.holdsGround(f, q);
+                        if (held >= 0) {
+                            return held == 1;
+                        }
+                        if (!Builtins.isBuiltin(f)) {
+                            return false; // no fact, no rule, no builtin of that name
+                        }
+                    }
+                } else if (storeAnswers(q)) {
                     return storeHolds(q);
                 }
             } finally {

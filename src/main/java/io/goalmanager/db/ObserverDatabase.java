@@ -19,17 +19,22 @@ public final class ObserverDatabase {
     public record Observation(ActionEntry observer, Predicate observes) {
     }
 
-    private final Map<String, List<Observation>> byFunctor = new ConcurrentHashMap<>();
+    /**
+     * By the observed predicate's name, not {@code name/arity}: every condition and verified effect
+     * of every action asks here, and the name is the bound term's own string (its hash kept in it),
+     * where {@code name/arity} would be a string made and hashed per question.
+     */
+    private final Map<String, List<Observation>> byName = new ConcurrentHashMap<>();
 
     void add(ActionEntry e) {
         for (Predicate p : e.getObserves()) {
-            byFunctor.computeIfAbsent(p.getFunctor(), k -> new CopyOnWriteArrayList<>()).add(new Observation(e, p));
+            byName.computeIfAbsent(p.getName(), k -> new CopyOnWriteArrayList<>()).add(new Observation(e, p));
         }
     }
 
     void remove(ActionEntry e) {
         for (Predicate p : e.getObserves()) {
-            List<Observation> list = byFunctor.get(p.getFunctor());
+            List<Observation> list = byName.get(p.getName());
             if (list != null) {
                 list.removeIf(o -> o.observer() == e);
             }
@@ -39,13 +44,16 @@ public final class ObserverDatabase {
     /** The observers whose observed predicate unifies with {@code p} (a {@code not(q)} is looked up as q). */
     public List<Observation> find(Term p) {
         Term q = p.isNegation() && p.get(0) instanceof Term ? (Term) p.get(0) : p;
-        List<Observation> list = byFunctor.get(q.getFunctor());
+        if (byName.isEmpty()) {
+            return List.of(); // no observers at all, the usual case
+        }
+        List<Observation> list = byName.get(q.getName());
         if (list == null || list.isEmpty()) {
             return List.of();
         }
         List<Observation> out = new ArrayList<>(1);
         for (Observation o : list) {
-            if (Unifier.unify(o.observes(), q.untyped()) != null) {
+            if (o.observes().size() == q.size() && Unifier.unify(o.observes(), q.untyped()) != null) {
                 out.add(o);
             }
         }

@@ -78,7 +78,11 @@ public final class GoalResolver implements GoalSolver {
             Symbol who = args.get(0);
             ActionEntry e = db.lookup(goal.getName(), args.size() - 1, who.getName());
             if (e != null) {
-                return new Signature(e, who, args.subList(1, args.size()).toArray(), version);
+                Object[] rest = new Object[args.size() - 1]; // the arguments after the actor, no sublist between
+                for (int i = 0; i < rest.length; i++) {
+                    rest[i] = args.get(i + 1);
+                }
+                return new Signature(e, who, rest, version);
             }
         }
         ActionEntry e = db.lookup(goal.getName(), args.size(), actor.getName());
