@@ -40,6 +40,8 @@ final class ActionCall {
     private boolean failureEffects = true;
     private boolean hooksRegistered;
     private Object result;
+    /** The success effects as verifyEffects bound them (an inferred one's entry null), for succeed. */
+    private Predicate[] verifiedSuccess;
 
     /** Opens the call's node in the context tree under {@code caller}'s and tells the listeners. */
     ActionCall(ActionInterpreter interp, ActionContext caller, ActionEntry entry, Object[] args, Symbol actor) {
@@ -171,9 +173,11 @@ final class ActionCall {
     void verifyEffects() {
         if (code.verifiesEffects) {
             rec.setStatus(ActionStatus.VERIFYING_EFFECTS);
-            Term unverified = Effects.verify(interp, ctx, code.always);
-            if (unverified == null) {
-                unverified = Effects.verify(interp, ctx, code.success);
+            Term unverified = Effects.verify(interp, ctx, code.always, null);
+            if (unverified == null && code.success.length > 0) {
+                // nothing runs between this and succeed(): the slots, hence the bound effects, stay
+                verifiedSuccess = new Predicate[code.success.length];
+                unverified = Effects.verify(interp, ctx, code.success, verifiedSuccess);
             }
             if (unverified != null) {
                 throw new ActionFailure(ActionStatus.FAIL_POSTCONDITIONS, unverified);
@@ -183,7 +187,7 @@ final class ActionCall {
 
     /** The success effects; the call's value (the primitive's, or the script's return roles). */
     Object succeed() {
-        Effects.apply(interp, ctx, code.success);
+        Effects.apply(interp, ctx, code.success, verifiedSuccess);
         status = ActionStatus.SUCCESS;
         return code.body == null ? result : results(ctx, code);
     }

@@ -29,7 +29,7 @@ final class Conditions {
         }
         List<Term> failed = null;
         for (CompiledAction.Clause c : clauses) {
-            Predicate[] tried = new Predicate[c.atoms.length];
+            Predicate[] tried = null; // what failed, made only when an atom does
             boolean ok = false;
             for (int i = 0; i < c.atoms.length; i++) {
                 CompiledAction.Atom a = c.atoms[i];
@@ -42,11 +42,17 @@ final class Conditions {
                     ok = true;
                     break;
                 }
+                if (tried == null) {
+                    tried = new Predicate[c.atoms.length];
+                }
                 tried[i] = p;
             }
             if (!ok) {
                 if (failed == null) {
                     failed = new ArrayList<>(1);
+                }
+                if (tried == null) {
+                    tried = new Predicate[0]; // a clause of no atoms
                 }
                 failed.add(tried.length == 1 ? negate(tried[0]) : new Predicate("not", new Predicate("or", tried)));
             }

@@ -46,12 +46,22 @@ final class Effects {
     }
 
     static void apply(ActionInterpreter interp, ActionContext ctx, CompiledAction.Effect[] effects) {
+        apply(interp, ctx, effects, null);
+    }
+
+    /**
+     * As {@link #apply(ActionInterpreter, ActionContext, CompiledAction.Effect[])}; {@code bound}
+     * (may be null, as may its entries) holds effects {@link #verify} bound already, with the
+     * same slots: not bound again.
+     */
+    static void apply(ActionInterpreter interp, ActionContext ctx, CompiledAction.Effect[] effects, Predicate[] bound) {
         if (effects.length == 0) {
             return;
         }
         ChangeCause cause = null;
-        for (CompiledAction.Effect e : effects) {
-            Predicate p = e.template.bind(ctx.slots);
+        for (int i = 0; i < effects.length; i++) {
+            CompiledAction.Effect e = effects[i];
+            Predicate p = bound != null && bound[i] != null ? bound[i] : e.template.bind(ctx.slots);
             if (!p.isGround() && !p.isNegation()) {
                 TRACE.warn("goal {}: effect {} of {} has unbound variables and is not asserted", interp.goalId, p,
                         ctx.entry.getName());
@@ -74,13 +84,20 @@ final class Effects {
         }
     }
 
-    /** Null when every observable effect is observed to hold; else the first that is not, negated. */
-    static Term verify(ActionInterpreter interp, ActionContext ctx, CompiledAction.Effect[] effects) {
-        for (CompiledAction.Effect e : effects) {
+    /**
+     * Null when every observable effect is observed to hold; else the first that is not, negated.
+     * The effects bound on the way are put in {@code bound} (when not null) by index.
+     */
+    static Term verify(ActionInterpreter interp, ActionContext ctx, CompiledAction.Effect[] effects, Predicate[] bound) {
+        for (int i = 0; i < effects.length; i++) {
+            CompiledAction.Effect e = effects[i];
             if (e.mode == Observability.INFER) {
                 continue;
             }
             Predicate p = e.template.bind(ctx.slots);
+            if (bound != null) {
+                bound[i] = p;
+            }
             List<Map<Variable, Symbol>> seen = Observations.observeOnly(interp, ctx, p);
             if (seen == null) {
                 if (e.mode == Observability.OBSERVE && !interp.simulate) {
