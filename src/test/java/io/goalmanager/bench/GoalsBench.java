@@ -107,7 +107,10 @@ public final class GoalsBench implements Bench.Benchmark {
         double[] threadCpuText = new double[runs];
         double[] threadCpuJason = new double[runs];
         double[] bytesJasonParse = new double[runs];
-        for (int r = -5; r < runs; r++) {
+        // warm-up rounds (all three kinds, interleaved): after 5 the JIT compilers were still at work
+        // inside the measured rounds, a third to a half of ours and Jason's CPU per goal
+        int warmUps = Integer.getInteger("bench.warmups", 20);
+        for (int r = -warmUps; r < runs; r++) {
             // bytes and the process's CPU time: from the first submit to the last goal's end (what
             // the goals cost, not the Goal Manager's set-up, Jason's parsing or the checks afterwards)
             double[] t = smallGoals(goals, true);
