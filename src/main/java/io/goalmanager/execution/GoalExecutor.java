@@ -18,7 +18,9 @@ import java.util.concurrent.locks.LockSupport;
  *
  * <ul>
  * <li><b>Core workers</b> (as many as cores, at least 2) take tasks back to back; an idle worker
- * spins a moment before it parks, so a stream of goals does not pay a thread wake-up each.</li>
+ * spins a moment before it parks, so a stream of goals does not pay a thread wake-up each; after
+ * eight spins in a row that found nothing, idle workers park at once (but one idle turn in 16
+ * spins again), so goals at a steady trickle do not pay a spinning core.</li>
  * <li><b>Blocked workers</b> (sleeping, joining, waiting for a lock or a primitive) let spare
  * workers start while tasks wait, at most as many as are blocked, so that 2,000 sleeping goals do
  * not queue behind each other. Spares end after two idle seconds.</li>
@@ -47,6 +49,9 @@ public final class GoalExecutor implements GoalThreads {
     static final long TICK_NANOS = SLICE_NANOS / 2;
     private static final long SPARE_IDLE_NANOS = TimeUnit.SECONDS.toNanos(2);
     private static final int SPINS = 200;
+    // spins that found no task in a row before idle workers stop spinning (but one idle in PROBE_EVERY)
+    private static final int SPIN_CREDIT = 8;
+    private static final int PROBE_EVERY = 16;
     static final VarHandle STATE;
 
     static {
@@ -65,6 +70,11 @@ public final class GoalExecutor implements GoalThreads {
     private final ConcurrentLinkedQueue<Runnable> queue = new ConcurrentLinkedQueue<>();
     final AtomicInteger queued = new AtomicInteger();
     private final AtomicInteger spinning = new AtomicInteger();
+    // Spinning pays while goals come back to back; when spins keep missing (goals at a steady
+    // trickle, as from HTTP clients) it only burns a core the submitters need. A heuristic: racy
+    // plain updates are fine (a lost update spins once more or once less).
+    private int spinCredit = SPIN_CREDIT;
+    private int idleTurns;
     private final ParkedWorkers parked = new ParkedWorkers();
     final List<Worker> threads = new ArrayList<>();
     // guarded by this
@@ -232,6 +242,21 @@ public final class GoalExecutor implements GoalThreads {
         return t;
     }
 
+    /** Polls the queue for a moment before the worker parks: the next task, or null. */
+    private Runnable spin() {
+        Runnable t = null;
+        spinning.incrementAndGet();
+        try {
+            for (int i = 0; i < SPINS && t == null; i++) {
+                Thread.onSpinWait();
+                t = poll();
+            }
+        } finally {
+            spinning.decrementAndGet();
+        }
+        return t;
+    }
+
     /** The next task, or null when the worker should end (closed, or an idle spare). */
     Runnable take(Worker w) {
         if (w.fresh) {
@@ -245,17 +270,15 @@ public final class GoalExecutor implements GoalThreads {
             if (t != null) {
                 return t;
             }
-            spinning.incrementAndGet();
-            try {
-                for (int i = 0; i < SPINS && t == null; i++) {
-                    Thread.onSpinWait();
-                    t = poll();
+            if (spinCredit > 0 || ++idleTurns % PROBE_EVERY == 0) {
+                t = spin();
+                if (t != null) {
+                    spinCredit = SPIN_CREDIT;
+                    return t;
                 }
-            } finally {
-                spinning.decrementAndGet();
-            }
-            if (t != null) {
-                return t;
+                if (spinCredit > 0) {
+                    spinCredit--;
+                }
             }
             boolean spare;
             synchronized (this) {
