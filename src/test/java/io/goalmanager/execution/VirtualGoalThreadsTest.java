@@ -205,11 +205,15 @@ class VirtualGoalThreadsTest {
     void beyondTheBoundTasksWaitInOrder() throws Exception {
         assumeVirtual();
         try (VirtualGoalThreads vt = new VirtualGoalThreads("vt-bound", 2)) {
-            CountDownLatch release = new CountDownLatch(1);
+            // one blocker released first: the waiting tasks then run on one thread, so the order in
+            // which they run is the order in which they were taken (with two free threads two tasks
+            // could record themselves either way round)
+            CountDownLatch[] release = {new CountDownLatch(1), new CountDownLatch(1)};
             for (int i = 0; i < 2; i++) {
+                CountDownLatch mine = release[i];
                 vt.execute(() -> {
                     try {
-                        release.await();
+                        mine.await();
                     } catch (InterruptedException e) {
                         Thread.currentThread().interrupt();
                     }
@@ -228,11 +232,12 @@ class VirtualGoalThreadsTest {
             }
             assertThat(after.await(300, TimeUnit.MILLISECONDS)).as("both threads are taken").isFalse();
             assertThat(vt.getWorkerCount()).isEqualTo(2);
-            release.countDown();
+            release[0].countDown();
             assertThat(after.await(5, TimeUnit.SECONDS)).isTrue();
             synchronized (order) {
                 assertThat(order).containsExactly(0, 1, 2);
             }
+            release[1].countDown();
         }
     }
 
