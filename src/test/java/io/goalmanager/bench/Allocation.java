@@ -44,4 +44,16 @@ final class Allocation {
         }
         return sum;
     }
+
+    /** The process's minor page faults so far (Linux), or -1: first touches of memory the JVM committed. */
+    static long minorFaults() {
+        try {
+            String stat = java.nio.file.Files.readString(java.nio.file.Path.of("/proc/self/stat"));
+            // fields after the command name in parentheses: state ppid pgrp session tty tpgid flags minflt
+            String[] f = stat.substring(stat.lastIndexOf(')') + 2).split(" ");
+            return Long.parseLong(f[7]);
+        } catch (java.io.IOException | RuntimeException e) {
+            return -1;
+        }
+    }
 }

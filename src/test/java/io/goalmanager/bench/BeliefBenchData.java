@@ -105,18 +105,6 @@ final class BeliefBenchData {
         return java.util.Arrays.stream(p.split(",")).mapToInt(x -> Math.max(400, Integer.parseInt(x.trim()))).toArray();
     }
 
-    /** The process's minor page faults so far (Linux), or -1. */
-    static long minorFaults() {
-        try {
-            String stat = java.nio.file.Files.readString(java.nio.file.Path.of("/proc/self/stat"));
-            // fields after the command name in parentheses: state ppid pgrp session tty tpgid flags minflt
-            String[] f = stat.substring(stat.lastIndexOf(')') + 2).split(" ");
-            return Long.parseLong(f[7]);
-        } catch (java.io.IOException | RuntimeException e) {
-            return -1;
-        }
-    }
-
     static void check(boolean ok, String what) {
         if (!ok) {
             throw new IllegalStateException("benchmark self-check failed: " + what);

@@ -266,13 +266,13 @@ final class BeliefBenchmark implements Bench.Benchmark {
             for (int k = 0; k < 8192; k++) {
                 sink = new byte[64 << 10];
             }
-            long f0 = minorFaults();
+            long f0 = Allocation.minorFaults();
             for (int k = 0; k < SETTLE_BATCH; k++) {
                 int i = rnd.nextInt(objs);
                 b.retractFact(at(i));
                 b.assertFact(at(i));
             }
-            perOp = (minorFaults() - f0) / (double) SETTLE_BATCH;
+            perOp = (Allocation.minorFaults() - f0) / (double) SETTLE_BATCH;
             young = collections() - gc0;
         } while ((young < 2 || perOp >= SETTLE_FAULTS) && System.nanoTime() - start < limit * 1e9);
         b.close();
@@ -466,20 +466,20 @@ final class BeliefBenchmark implements Bench.Benchmark {
             // budget until one pays fewer than SETTLE_FAULTS faults per operation, 3 s at most
             long cap = System.nanoTime() + 3_000_000_000L;
             while (System.nanoTime() < cap) {
-                long f0 = minorFaults();
+                long f0 = Allocation.minorFaults();
                 long sliceEnd = System.nanoTime() + budgetNs / 6;
                 long n = 0;
                 while (System.nanoTime() < sliceEnd) {
                     op.run();
                     n++;
                 }
-                long f1 = minorFaults();
+                long f1 = Allocation.minorFaults();
                 if (f0 < 0 || f1 < 0 || (f1 - f0) < SETTLE_FAULTS * n) {
                     break;
                 }
             }
         }
-        long faults0 = minorFaults();
+        long faults0 = Allocation.minorFaults();
         long ops = 0;
         int batch = (int) Math.max(1, Math.min(10_000, 20_000 / one));
         List<Double> samples = new ArrayList<>();
@@ -492,7 +492,7 @@ final class BeliefBenchmark implements Bench.Benchmark {
             samples.add((System.nanoTime() - s) / 1e3 / batch);
             ops += batch;
         }
-        long faults1 = minorFaults();
+        long faults1 = Allocation.minorFaults();
         lastFaults = faults0 < 0 || faults1 < 0 ? Double.NaN : (faults1 - faults0) / (double) Math.max(1, ops);
         double[] a = new double[samples.size()];
         for (int i = 0; i < a.length; i++) {

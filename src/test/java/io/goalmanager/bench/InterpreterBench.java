@@ -38,6 +38,10 @@ public final class InterpreterBench implements Bench.Benchmark {
         measure(new Report(System.out), args);
     }
 
+    // page faults per loop iteration below which the heap counts as touched (a fresh 4 KB page per
+    // 100 iterations of 40 bytes each would be 0.01)
+    private static final double SETTLED_FAULTS = 0.0002;
+
     static void measure(Report report, String[] args) throws Exception {
         int n = args.length > 0 ? Integer.parseInt(args[0]) : 1_000_000;
         int runs = args.length > 1 ? Integer.parseInt(args[1]) : 7;
@@ -50,6 +54,7 @@ public final class InterpreterBench implements Bench.Benchmark {
                 runAsl(gm, n);
                 runJava(n);
             }
+            settle(report, gm, n);
             double[] asl = new double[runs];
             double[] java = new double[runs];
             double[] aslCpu = new double[runs];
@@ -58,6 +63,7 @@ public final class InterpreterBench implements Bench.Benchmark {
             double[] javaThread = new double[runs];
             double[] aslBytes = new double[runs];
             double[] javaBytes = new double[runs];
+            long faults0 = Allocation.minorFaults();
             for (int r = 0; r < runs; r++) {
                 // alternate which goes first, so that a change of load falls on both alike
                 for (int k = 0; k < 2; k++) {
@@ -78,6 +84,7 @@ public final class InterpreterBench implements Bench.Benchmark {
                     }
                 }
             }
+            double faults = (Allocation.minorFaults() - faults0) / (2.0 * n * runs);
             double a = Report.median(asl);
             double j = Report.median(java);
             double ac = Report.median(aslCpu);
@@ -86,6 +93,8 @@ public final class InterpreterBench implements Bench.Benchmark {
             double jt = Report.median(javaThread);
             report.line("interpreter.for_loop_op_plus.ns_per_iteration", a, "ns");
             report.line("interpreter.for_loop_op_plus.iterations_per_second", 1e9 / a, "it/s");
+            // the kernel's first touches of heap pages during the timed rounds (both loops): ~0 once settled
+            report.line("interpreter.page_faults_per_iteration", faults, "faults");
             report.line("interpreter.java_reflective_loop.ns_per_iteration", j, "ns");
             report.line("interpreter.ratio_vs_java_reflective", a / j, "x");
             report.line("interpreter.ratio_vs_target_25ns", a / 25.0, "x");
@@ -137,6 +146,29 @@ public final class InterpreterBench implements Bench.Benchmark {
             throw new IllegalStateException("bench goal did not succeed: " + gm.getGoals());
         }
         return System.nanoTime() - t0;
+    }
+
+    /**
+     * More warm-up rounds until a round of both loops faults (almost) no page in: under G1 with no heap
+     * flags the first rounds allocate into heap regions the process has never touched, and the
+     * kernel's first touch of each page made both loops 5x-25x slower in about half of the JVMs
+     * (with {@code -XX:+AlwaysPreTouch} every JVM was fast). A service that has run a while has
+     * touched its heap; so are these rounds.
+     */
+    private static void settle(Report report, GoalManagerImpl gm, int n) throws Exception {
+        long start = System.nanoTime();
+        int rounds = 0;
+        double perIteration;
+        do {
+            long f0 = Allocation.minorFaults();
+            runAsl(gm, n);
+            runJava(n);
+            perIteration = (Allocation.minorFaults() - f0) / (2.0 * n);
+            rounds++;
+        } while (perIteration >= SETTLED_FAULTS && rounds < 60 && System.nanoTime() - start < 60e9);
+        report.note(String.format(java.util.Locale.ROOT,
+                "interpreter: settled after %d more warm-up rounds in %.1f s (last round %.5f page faults per iteration)",
+                rounds, (System.nanoTime() - start) / 1e9, perIteration));
     }
 
     private static double runJava(int n) throws Exception {
