@@ -158,14 +158,17 @@ public final class InterpreterBench implements Bench.Benchmark {
     private static void settle(Report report, GoalManagerImpl gm, int n) throws Exception {
         long start = System.nanoTime();
         int rounds = 0;
+        int quiet = 0; // rounds in a row below the mark: a collector that resizes its young generation
+                       // (the parallel one does) touches new pages again after a quiet round or two
         double perIteration;
         do {
             long f0 = Allocation.minorFaults();
             runAsl(gm, n);
             runJava(n);
             perIteration = (Allocation.minorFaults() - f0) / (2.0 * n);
+            quiet = perIteration < SETTLED_FAULTS ? quiet + 1 : 0;
             rounds++;
-        } while (perIteration >= SETTLED_FAULTS && rounds < 60 && System.nanoTime() - start < 60e9);
+        } while (quiet < 5 && rounds < 80 && System.nanoTime() - start < 60e9);
         report.note(String.format(java.util.Locale.ROOT,
                 "interpreter: settled after %d more warm-up rounds in %.1f s (last round %.5f page faults per iteration)",
                 rounds, (System.nanoTime() - start) / 1e9, perIteration));
