@@ -32,19 +32,7 @@ final class QueryString {
         if (raw.indexOf('%') < 0 && raw.indexOf('+') < 0) {
             return new QueryString(raw, null);
         }
-        Map<String, String> out = new HashMap<>();
-        int start = 0;
-        while (start <= raw.length()) {
-            int end = raw.indexOf('&', start);
-            if (end < 0) {
-                end = raw.length();
-            }
-            if (end > start) {
-                put(out, raw.substring(start, end));
-            }
-            start = end + 1;
-        }
-        return new QueryString(null, out);
+        return new QueryString(null, decodeAll(raw));
     }
 
     /** The value of parameter {@code name} ({@code ""} when it has no {@code =}), or null. */
@@ -78,15 +66,20 @@ final class QueryString {
         if (plain == null) {
             return Collections.unmodifiableMap(decoded);
         }
+        return decodeAll(plain);
+    }
+
+    /** Every {@code &}-separated parameter of {@code raw}, decoded; the first of a name wins. */
+    private static Map<String, String> decodeAll(String raw) {
         Map<String, String> out = new HashMap<>();
         int start = 0;
-        while (start <= plain.length()) {
-            int end = plain.indexOf('&', start);
+        while (start <= raw.length()) {
+            int end = raw.indexOf('&', start);
             if (end < 0) {
-                end = plain.length();
+                end = raw.length();
             }
             if (end > start) {
-                put(out, plain.substring(start, end));
+                put(out, raw.substring(start, end));
             }
             start = end + 1;
         }
