@@ -48,11 +48,7 @@ final class GoalWaiters {
         this.deadlines = new CyclicTimeouts<>(ctx.scheduler()) {
             @Override
             protected Iterator<Waiter> iterator() {
-                List<Waiter> all = new ArrayList<>();
-                for (Waiter[] ws : byGoal.values()) {
-                    all.addAll(Arrays.asList(ws));
-                }
-                return all.iterator();
+                return parked().iterator();
             }
 
             @Override
@@ -108,13 +104,18 @@ final class GoalWaiters {
     /** Answers every parked request now (the service is stopping), and stops the deadlines' timer. */
     void releaseAll() {
         deadlines.destroy();
+        for (Waiter w : parked()) {
+            w.fire(null);
+        }
+    }
+
+    /** The requests parked now, copied (answering one changes the map). */
+    private List<Waiter> parked() {
         List<Waiter> all = new ArrayList<>();
         for (Waiter[] ws : byGoal.values()) {
             all.addAll(Arrays.asList(ws));
         }
-        for (Waiter w : all) {
-            w.fire(null);
-        }
+        return all;
     }
 
     private final class Waiter implements CyclicTimeouts.Expirable {
