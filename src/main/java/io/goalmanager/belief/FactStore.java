@@ -109,11 +109,16 @@ final class FactStore {
 
     /** The index of the fact's functor, or null. */
     private FunctorIndex index(Term fact) {
+        return index(fact, null);
+    }
+
+    /** The index of {@code fact}'s functor, {@code f} when the caller has it (else made here only if needed). */
+    private FunctorIndex index(Term fact, Functor f) {
         FunctorIndex l = last;
         if (l != null && l.is(fact.getName(), fact.size())) {
             return l;
         }
-        return byFunctor.get(Functor.of(fact));
+        return byFunctor.get(f != null ? f : Functor.of(fact));
     }
 
     /** Removes every fact matching the pattern; returns them in the order they were held. */
@@ -157,17 +162,16 @@ final class FactStore {
         return out;
     }
 
-    /** True when some fact matches the pattern (stops at the first). */
     /** Whether the ground fact {@code q} of functor {@code f} is held: 1 or 0; -1 when no fact of {@code f} is. */
     int holdsGround(Functor f, Term q) {
-        FunctorIndex l = last;
-        FunctorIndex idx = l != null && l.is(f.name(), f.arity()) ? l : byFunctor.get(f);
+        FunctorIndex idx = index(q, f);
         if (idx == null) {
             return -1;
         }
         return idx.contains(q) ? 1 : 0;
     }
 
+    /** True when some fact matches the pattern (stops at the first). */
     boolean holds(Pattern p) {
         Term q = p.term();
         FunctorIndex idx = index(p.term());

@@ -242,9 +242,9 @@ final class FactTable {
         if ((nextId + 1) * REC > rec.capacity()) {
             // by half while one page holds them, then a page at a time
             int ids = rec.capacity() / REC;
-            int grown = ids + (ids >> 1);
+            int grown = next(ids);
             if (grown < DOUBLE_STEP_BELOW) {
-                grown = grown + (grown >> 1);
+                grown = next(grown);
             }
             long more = Math.max(4, grown) * (long) REC;
             rec.grow(more <= LongPages.PAGE ? (int) more : Math.max(LongPages.PAGE, (nextId + 1) * REC));
