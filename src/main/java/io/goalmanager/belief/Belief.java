@@ -9,6 +9,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import java.util.concurrent.locks.Lock;
 
 /**
  * The knowledge base the StateMachine keeps the world in: ground facts plus Prolog rules.
@@ -68,6 +69,16 @@ public interface Belief extends AutoCloseable {
 
     /** The number of ground facts. */
     int size();
+
+    /**
+     * The lock this belief's changes take, lent to a caller that must make a change and its own
+     * record of it one step (the state machine's history): while the caller holds it, the belief's
+     * changes re-enter it. Null (the default) when the belief has none to lend; the caller then
+     * keeps a lock of its own around the belief's.
+     */
+    default Lock changeLock() {
+        return null;
+    }
 
     /** Releases resources; the belief must not be used afterwards. */
     @Override

@@ -162,7 +162,9 @@ final class FactTable {
     private int slotOf(FactKey.Probe p) {
         int cap = slots.capacity();
         int hash = p.hash;
-        for (int i = FactKey.home(hash, cap); ; i = i + 1 == cap ? 0 : i + 1) {
+        // at most cap probes: a table is at most three quarters full, so only a question read
+        // without a lock, seeing a change half made, could otherwise go round for ever
+        for (int i = FactKey.home(hash, cap), n = 0; n < cap; i = i + 1 == cap ? 0 : i + 1, n++) {
             long w = slots.get(i);
             if (w == 0) {
                 return -1;
@@ -179,6 +181,7 @@ final class FactTable {
                 return i;
             }
         }
+        return -1;
     }
 
     private void delete(int hole) {

@@ -15,6 +15,7 @@ import java.util.HashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import java.util.concurrent.locks.Lock;
 import java.util.concurrent.locks.ReentrantReadWriteLock;
 
 /**
@@ -58,9 +59,13 @@ import java.util.concurrent.locks.ReentrantReadWriteLock;
 public class PrologBelief implements Belief {
     /** Default maximum number of solutions of one Prolog query (guards against endless streams). */
     public static final int DEFAULT_SOLUTION_LIMIT = PrologLimits.DEFAULT.maxSolutions();
+    /** Looks at a held write lock before a question parks behind it: a few microseconds. */
+    private static final int READ_SPINS = 200;
 
     // lock, store, rules, ops and the members loading uses: package-private for TheoryLoading
     final ReentrantReadWriteLock lock = new ReentrantReadWriteLock();
+    /** The write lock for changes, with the change count that questions read without a lock. */
+    final ChangeLock changeLock = new ChangeLock(lock);
     final FactStore store;
     final RuleBase rules;
     /** The operator table Prolog text is read with, once op/3 directives extended it (null: the standard one). */
@@ -119,21 +124,21 @@ public class PrologBelief implements Belief {
     public boolean assertFact(Term fact) {
         Term f = checkFact(fact);
         if (f.isGround()) {
-            lock.writeLock().lock();
+            changeLock.lock();
             try {
                 ensureOpen();
                 return addFact(f);
             } finally {
-                lock.writeLock().unlock();
+                changeLock.unlock();
             }
         }
         Term clause = Terms.canonicalVariables(f);
-        lock.writeLock().lock();
+        changeLock.lock();
         try {
             ensureOpen();
             return addClause(clause);
         } finally {
-            lock.writeLock().unlock();
+            changeLock.unlock();
         }
     }
 
@@ -169,13 +174,13 @@ public class PrologBelief implements Belief {
             return !retractMatching(p).isEmpty();
         }
         // the usual change (an effect's retract): no list of what went
-        lock.writeLock().lock();
+        changeLock.lock();
         try {
             ensureOpen();
             solver.storeChanging();
             return store.remove(p);
         } finally {
-            lock.writeLock().unlock();
+            changeLock.unlock();
         }
     }
 
@@ -186,7 +191,7 @@ public class PrologBelief implements Belief {
     @Override
     public List<Term> retractMatching(Term pattern) {
         Term p = checkFact(pattern);
-        lock.writeLock().lock();
+        changeLock.lock();
         try {
             ensureOpen();
             solver.storeChanging();
@@ -206,7 +211,7 @@ public class PrologBelief implements Belief {
             }
             return gone;
         } finally {
-            lock.writeLock().unlock();
+            changeLock.unlock();
         }
     }
 
@@ -240,30 +245,71 @@ public class PrologBelief implements Belief {
         if (query.isGround()) {
             // the most frequent question (a ground condition): no variables to collect or bind
             Term q = Terms.normalize(query);
-            lock.readLock().lock();
-            try {
-                ensureOpen();
-                if (!q.isNegation()) {
-                    // a fact's question (a precondition): its functor made and looked up once, where
-                    // storeAnswers and storeHolds would each look it up again
-                    Functor f = Functor.of(q);
-                    if (!rules.defines(f)) {
-                        int held = store.holdsGround(f, q);
-                        if (held >= 0) {
-                            return held == 1;
-                        }
-                        if (!Builtins.isBuiltin(f)) {
-                            return false; // no fact, no rule, no builtin of that name
-                        }
-                    }
-                } else if (storeAnswers(q)) {
-                    return storeHolds(q);
+            if (!q.isNegation()) {
+                // a fact's question (a precondition): its functor made and looked up once, where
+                // storeAnswers and storeHolds would each look it up again; first without a lock
+                Functor f = Functor.of(q);
+                int held = optimisticHolds(f, q);
+                if (held >= 0) {
+                    return held == 1;
                 }
-            } finally {
-                lock.readLock().unlock();
+                readLock();
+                try {
+                    ensureOpen();
+                    held = groundAnswer(f, q);
+                } finally {
+                    lock.readLock().unlock();
+                }
+                if (held >= 0) {
+                    return held == 1;
+                }
+            } else {
+                readLock();
+                try {
+                    ensureOpen();
+                    if (storeAnswers(q)) {
+                        return storeHolds(q);
+                    }
+                } finally {
+                    lock.readLock().unlock();
+                }
             }
         }
         return !ask(query, 1).isEmpty();
+    }
+
+    /**
+     * {@link #groundAnswer} read without a lock, kept only when no change began or ended meanwhile
+     * ({@link ChangeLock#stamp()}); -1 when it must be asked again under the lock. A read that
+     * overlapped a change may have seen the store half changed and failed: it is discarded too.
+     */
+    private int optimisticHolds(Functor f, Term q) {
+        long stamp = changeLock.stamp();
+        if ((stamp & 1) != 0 || closed) {
+            return -1;
+        }
+        int held;
+        try {
+            held = groundAnswer(f, q);
+        } catch (RuntimeException e) {
+            return -1; // a torn read (an index out of bounds, a null): the lock's answer is the one
+        }
+        return changeLock.validate(stamp) ? held : -1;
+    }
+
+    /**
+     * Whether the ground fact {@code q} of functor {@code f} holds by the store alone: 1 or 0; -1
+     * when rules or a builtin must answer. Reads only (safe to run without a lock: see above).
+     */
+    private int groundAnswer(Functor f, Term q) {
+        if (rules.defines(f)) {
+            return -1;
+        }
+        int held = store.holdsGround(f, q);
+        if (held >= 0) {
+            return held;
+        }
+        return Builtins.isBuiltin(f) ? -1 : 0; // no fact, no rule, no builtin of that name
     }
 
     private List<Map<Variable, Symbol>> ask(Term query, int max) {
@@ -348,6 +394,16 @@ public class PrologBelief implements Belief {
         }
     }
 
+    /**
+     * The write lock (reentrant; it tries for a moment before it parks; see {@link ChangeLock}): a
+     * state machine holds it around a change and its history entry, one lock for both where there
+     * were two per effect.
+     */
+    @Override
+    public Lock changeLock() {
+        return changeLock;
+    }
+
     /** The ground facts, functor by functor in order of first assertion (canonical form). */
     @Override
     public Set<Term> facts() {
@@ -394,7 +450,7 @@ public class PrologBelief implements Belief {
     /** Releases the engines and lets copies that share facts with this belief change them in place. */
     @Override
     public void close() {
-        lock.writeLock().lock();
+        changeLock.lock();
         try {
             if (closed) {
                 return;
@@ -403,8 +459,20 @@ public class PrologBelief implements Belief {
             solver.close();
             store.release();
         } finally {
-            lock.writeLock().unlock();
+            changeLock.unlock();
         }
+    }
+
+    /**
+     * The read lock for a question: while a change holds the write lock (well under a microsecond)
+     * it waits spinning, not parked behind it (a park and its wake-up cost tens of microseconds);
+     * then it asks the lock as usual, so writers waiting in its queue still go first.
+     */
+    private void readLock() {
+        for (int i = 0; i < READ_SPINS && lock.isWriteLocked(); i++) {
+            Thread.onSpinWait();
+        }
+        lock.readLock().lock();
     }
 
     void ensureOpen() {

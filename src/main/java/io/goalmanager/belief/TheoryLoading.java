@@ -40,7 +40,7 @@ final class TheoryLoading {
     }
 
     private static void install(PrologBelief belief, TheoryParser.Parsed parsed) {
-        belief.lock.writeLock().lock();
+        belief.changeLock.lock();
         try {
             belief.ensureOpen();
             if (!parsed.ops.isEmpty()) {
@@ -57,7 +57,7 @@ final class TheoryLoading {
                 belief.addClause(c);
             }
         } finally {
-            belief.lock.writeLock().unlock();
+            belief.changeLock.unlock();
         }
     }
 

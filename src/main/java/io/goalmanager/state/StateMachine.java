@@ -16,6 +16,8 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.locks.Lock;
+import java.util.concurrent.locks.ReentrantLock;
 
 import org.apache.logging.log4j.LogManager;
 import org.apache.logging.log4j.Logger;
@@ -26,7 +28,8 @@ import org.apache.logging.log4j.Logger;
  *
  * <p>Thread-safe. A change of the belief and its history entry happen together under one lock, so
  * the history's order is the order the belief changed in, and {@link #copy()} sees a belief and a
- * history that match. Listeners are called after the change, outside that lock, on the changing
+ * history that match. That lock is the belief's own write lock when the belief lends it
+ * ({@link Belief#changeLock()}): one lock per effect, not one around the other. Listeners are called after the change, outside that lock, on the changing
  * thread (so they may query or change the state); with several changing threads they may be called
  * out of sequence order, which {@link StateChange#getSequence()} restores. A listener that throws
  * is logged and does not stop the others.
@@ -44,8 +47,13 @@ public class StateMachine implements AutoCloseable {
     private final int historyLimit;
     private final ArrayDeque<StateChange> history = new ArrayDeque<>();
     private final CopyOnWriteArrayList<StateListener> listeners = new CopyOnWriteArrayList<>();
-    /** Guards history and sequence, and makes "change the belief, record it" one step. */
-    private final Object changeLock = new Object();
+    /**
+     * Guards history and sequence, and makes "change the belief, record it" one step: the
+     * belief's write lock when it lends it, so that an effect takes one lock, not two nested
+     * (two goal threads' effects and questions then wait for one lock, never for a holder of the
+     * other that waits in turn).
+     */
+    private final Lock changeLock;
     private long sequence;
 
     /** A state machine over a fresh embedded Prolog belief. */
@@ -62,6 +70,8 @@ public class StateMachine implements AutoCloseable {
     public StateMachine(Belief belief, int historyLimit) {
         this.belief = belief;
         this.historyLimit = Math.max(0, historyLimit);
+        Lock lent = belief.changeLock();
+        this.changeLock = lent != null ? lent : new ReentrantLock();
     }
 
     /** The belief underneath (shared, not a copy). */
@@ -82,10 +92,13 @@ public class StateMachine implements AutoCloseable {
     /** Asserts a fact; when the belief changed, records it (history entry, listeners) with its cause. */
     public boolean assertFact(Term fact, ChangeCause cause) {
         StateChange change = null;
-        synchronized (changeLock) {
+        changeLock.lock();
+        try {
             if (belief.assertFact(fact)) {
                 change = record(StateChange.Kind.ASSERT, fact, cause);
             }
+        } finally {
+            changeLock.unlock();
         }
         notifyListeners(change);
         return change != null;
@@ -97,7 +110,8 @@ public class StateMachine implements AutoCloseable {
      */
     public boolean retractFact(Term fact, ChangeCause cause) {
         List<StateChange> changes = new ArrayList<>(1);
-        synchronized (changeLock) {
+        changeLock.lock();
+        try {
             if (fact.isGround()) {
                 if (belief.retractFact(fact)) {
                     changes.add(record(StateChange.Kind.RETRACT, fact, cause));
@@ -107,6 +121,8 @@ public class StateMachine implements AutoCloseable {
                     changes.add(record(StateChange.Kind.RETRACT, gone, cause));
                 }
             }
+        } finally {
+            changeLock.unlock();
         }
         for (StateChange c : changes) {
             notifyListeners(c);
@@ -167,11 +183,14 @@ public class StateMachine implements AutoCloseable {
      * never reach this state machine (simulated goals run on a clone: {@code docs/semantics.md#simulation}).
      */
     public StateMachine copy() {
-        synchronized (changeLock) {
+        changeLock.lock();
+        try {
             StateMachine c = new StateMachine(belief.copy(), historyLimit);
             c.history.addAll(history);
             c.sequence = sequence;
             return c;
+        } finally {
+            changeLock.unlock();
         }
     }
 
@@ -182,14 +201,18 @@ public class StateMachine implements AutoCloseable {
 
     /** The recorded changes, oldest first (a snapshot). */
     public List<StateChange> getHistory() {
-        synchronized (changeLock) {
+        changeLock.lock();
+        try {
             return new ArrayList<>(history);
+        } finally {
+            changeLock.unlock();
         }
     }
 
     /** The changes caused by one goal, oldest first. */
     public List<StateChange> getHistory(long goalId) {
-        synchronized (changeLock) {
+        changeLock.lock();
+        try {
             List<StateChange> out = new ArrayList<>();
             for (StateChange c : history) {
                 if (c.getCause().getGoalId() == goalId) {
@@ -197,6 +220,8 @@ public class StateMachine implements AutoCloseable {
                 }
             }
             return out;
+        } finally {
+            changeLock.unlock();
         }
     }
 

@@ -148,4 +148,64 @@ class PrologBeliefConcurrencyTest {
         assertThat(state.holds("near(cup)")).isTrue();
         state.close();
     }
+
+    /**
+     * Ground questions are answered without a lock while no change is under way: while one thread
+     * grows a functor's table from empty to 10,000 facts and empties it again (every growth and
+     * every backward shift of a removal overlapping the questions), questions of that functor and
+     * of a quiet one always get the right answer.
+     */
+    @Test
+    @Timeout(value = 60, unit = TimeUnit.SECONDS)
+    void groundQuestionsReadWithoutALockNeverSeeAChangeHalfMade() throws Exception {
+        PrologBelief belief = new PrologBelief();
+        StateMachine state = new StateMachine(belief);
+        Term stable = new Predicate("ready", new Symbol("self"));
+        Term kept = item(0, -1);
+        state.assertFact(stable, ChangeCause.EXTERNAL);
+        state.assertFact(kept, ChangeCause.EXTERNAL);
+        int n = 10_000;
+        CountDownLatch start = new CountDownLatch(1);
+        CompletableFuture<Void> writer = CompletableFuture.runAsync(() -> {
+            try {
+                start.await();
+            } catch (InterruptedException e) {
+                throw new IllegalStateException(e);
+            }
+            for (int round = 0; round < 3; round++) {
+                for (int i = 0; i < n; i++) {
+                    state.assertFact(item(1, i), ChangeCause.EXTERNAL);
+                }
+                for (int i = 0; i < n; i++) {
+                    state.retractFact(item(1, i), ChangeCause.EXTERNAL);
+                }
+            }
+        });
+        ExecutorService readers = Executors.newFixedThreadPool(2);
+        List<Future<Integer>> asked = new ArrayList<>();
+        for (int r = 0; r < 2; r++) {
+            asked.add(readers.submit(() -> {
+                start.await();
+                int questions = 0;
+                while (!writer.isDone()) {
+                    assertThat(belief.holds(stable)).isTrue();
+                    assertThat(belief.holds(kept)).isTrue();
+                    assertThat(belief.holds(item(0, 7))).isFalse();
+                    assertThat(belief.holds(item(2, questions % n))).isFalse();
+                    questions++;
+                }
+                return questions;
+            }));
+        }
+        start.countDown();
+        writer.get(50, TimeUnit.SECONDS);
+        for (Future<Integer> f : asked) {
+            assertThat(f.get(10, TimeUnit.SECONDS)).isPositive();
+        }
+        readers.shutdown();
+        assertThat(belief.holds(kept)).isTrue();
+        assertThat(belief.holds(item(1, 5))).isFalse();
+        assertThat(state.getHistory().size()).isEqualTo(2 + 3 * 2 * n);
+        state.close();
+    }
 }
