@@ -61,6 +61,8 @@ public class PrologBelief implements Belief {
     public static final int DEFAULT_SOLUTION_LIMIT = PrologLimits.DEFAULT.maxSolutions();
     /** Looks at a held write lock before a question parks behind it: a few microseconds. */
     private static final int READ_SPINS = 200;
+    /** Lock-free reads of a ground question before it takes the read lock (each a fraction of a microsecond). */
+    private static final int OPTIMISTIC_TRIES = 64;
 
     // lock, store, rules, ops and the members loading uses: package-private for TheoryLoading
     final ReentrantReadWriteLock lock = new ReentrantReadWriteLock();
@@ -284,17 +286,28 @@ public class PrologBelief implements Belief {
      * overlapped a change may have seen the store half changed and failed: it is discarded too.
      */
     private int optimisticHolds(Functor f, Term q) {
-        long stamp = changeLock.stamp();
-        if ((stamp & 1) != 0 || closed) {
-            return -1;
+        // a few tries: two goal threads' effects change the belief all the time, and a change
+        // ends within the next microsecond, far sooner than a wait behind it in the read lock
+        for (int i = 0; i < OPTIMISTIC_TRIES; i++) {
+            long stamp = changeLock.stamp();
+            if ((stamp & 1) != 0) {
+                Thread.onSpinWait();
+                continue;
+            }
+            if (closed) {
+                return -1;
+            }
+            int held;
+            try {
+                held = groundAnswer(f, q);
+            } catch (RuntimeException e) {
+                continue; // a torn read (an index out of bounds, a null): ask again
+            }
+            if (changeLock.validate(stamp)) {
+                return held;
+            }
         }
-        int held;
-        try {
-            held = groundAnswer(f, q);
-        } catch (RuntimeException e) {
-            return -1; // a torn read (an index out of bounds, a null): the lock's answer is the one
-        }
-        return changeLock.validate(stamp) ? held : -1;
+        return -1;
     }
 
     /**
