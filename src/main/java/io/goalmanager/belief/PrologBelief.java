@@ -46,7 +46,10 @@ import java.util.concurrent.locks.ReentrantReadWriteLock;
  *
  * <h2>Threads</h2>
  * A read-write lock guards the store and the rules: store-only queries, {@link #facts()},
- * {@link #size()} and {@link #copy()} share it, changes take it exclusively. A Prolog query holds
+ * {@link #size()} and {@link #copy()} share it, changes take it exclusively. A ground question the
+ * store alone answers first reads the store without any lock and keeps the answer only when no
+ * change began or ended meanwhile ({@link ChangeLock}); the write lock is lent to the state
+ * machine ({@link #changeLock()}), which holds it around a change and its history entry. A Prolog query holds
  * it only to take a copy-on-write snapshot of the store and the rule list; it then runs on an
  * engine of its own ({@link EnginePool}, up to {@link PrologLimits#engines()} at once) without any
  * lock of the belief, so a write never waits for a query, however long the query runs.
