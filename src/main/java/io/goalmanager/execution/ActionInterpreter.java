@@ -30,7 +30,13 @@ public final class ActionInterpreter {
     final StateMachine state;
     final boolean simulate;
     private final ContextRecord root;
-    private final ActionContext rootContext;
+    private final Symbol actor;
+    /**
+     * Made on first use by the goal's thread (see {@link #getRootContext()}), not by the submitting
+     * thread: read at every step's checkpoint, it then sits in the goal thread's cache, not in a
+     * line the goal thread must first fetch from the submitter's core.
+     */
+    private volatile ActionContext rootContext;
 
     volatile boolean cancelRequested;
     volatile boolean suspendRequested;
@@ -66,7 +72,7 @@ public final class ActionInterpreter {
         this.state = state;
         this.simulate = simulate;
         this.root = new ContextRecord(ContextRecord.Kind.GOAL, goalText);
-        this.rootContext = new ActionContext(this, null, null, ROOT_CODE, new Object[] {actor}, actor, root, false);
+        this.actor = actor;
     }
 
     private static CompiledAction rootCode() {
@@ -93,7 +99,9 @@ public final class ActionInterpreter {
 
     /** The context the goal's top level runs in (no action, the goal's actor). */
     public ActionContext getRootContext() {
-        return rootContext;
+        ActionContext c = rootContext;
+        return c != null ? c
+                : install(ROOT_CONTEXT, new ActionContext(this, null, null, ROOT_CODE, new Object[] {actor}, actor, root, false));
     }
 
     public ExecutionEnvironment getEnvironment() {
@@ -276,6 +284,7 @@ public final class ActionInterpreter {
     private static final java.lang.invoke.VarHandle ASYNC = field("async", AsyncBlocks.class);
     private static final java.lang.invoke.VarHandle HOOKS = field("hooks", InterruptHooks.class);
     private static final java.lang.invoke.VarHandle PRIMITIVES = field("primitives", PrimitiveCalls.class);
+    private static final java.lang.invoke.VarHandle ROOT_CONTEXT = field("rootContext", ActionContext.class);
 
     private static java.lang.invoke.VarHandle field(String name, Class<?> type) {
         try {
