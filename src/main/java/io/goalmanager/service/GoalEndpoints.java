@@ -131,10 +131,11 @@ final class GoalEndpoints {
         r.keepOpen();
         boolean act = g.getType() == ExecutionType.ACT;
         waiters.await(g.getId(), wait, () -> g.getStatus().isTerminated(), ended -> {
-            if (ended == null) {
+            if (act) {
+                // the goal object, as detail(g) makes it for an ACT goal
+                r.jsonBytes(status, views.goalBytes(ended != null ? ended : g.info()));
+            } else if (ended == null) {
                 r.json(status, detail(g));
-            } else if (act) {
-                r.jsonBytes(status, views.goalBytes(ended)); // the goal object, as detail(g) makes it for an ACT goal
             } else if (!ctx.dispatch(() -> r.json(status, detail(g)))) {
                 // a simulated goal's facts are read and sorted on a server thread, not on the goal's
                 r.error(new ApiError(503, "the service is stopping", java.util.Map.of("Connection", "close")));

@@ -23,7 +23,9 @@ import java.util.concurrent.atomic.AtomicBoolean;
  * its listener got: Jetty's write never blocks (a client that does not read gets the write time, then
  * its connection is closed), so the goal thread only encodes a few hundred bytes and hands them to the
  * socket, and no server thread has to be woken for it (on two cores, a wake-up costs about as much as
- * the answer). Timeouts and the service's stop answer on the server's threads, reading the goal then.
+ * the answer). A goal that ended while its request parked (before its goal thread could see the
+ * waiter) is answered at once by the parking request's own thread. Timeouts and the service's stop
+ * answer on the server's threads, reading the goal then.
  */
 final class GoalWaiters {
     /** The answer of a parked request. */
@@ -53,7 +55,7 @@ final class GoalWaiters {
 
             @Override
             protected boolean onExpired(Waiter w) {
-                w.fire(null); // its deadline is then "never": it is gone from the map
+                w.fire(null, false); // its deadline is then "never": it is gone from the map
                 return false;
             }
         };
@@ -75,7 +77,9 @@ final class GoalWaiters {
         });
         deadlines.schedule(w);
         if (terminal.getAsBoolean()) {
-            w.fire(null);
+            // ended while it parked (its goal thread found no waiter yet): answered here, on the
+            // request's own thread, which is free to write now; a dispatch would wake a pool thread for it
+            w.fire(null, true);
         }
     }
 
@@ -87,7 +91,7 @@ final class GoalWaiters {
         Waiter[] ws = byGoal.remove(g.id());
         if (ws != null) {
             for (Waiter w : ws) {
-                w.fire(g);
+                w.fire(g, true);
             }
         }
     }
@@ -105,7 +109,7 @@ final class GoalWaiters {
     void releaseAll() {
         deadlines.destroy();
         for (Waiter w : parked()) {
-            w.fire(null);
+            w.fire(null, false);
         }
     }
 
@@ -135,8 +139,11 @@ final class GoalWaiters {
             return done.get() ? Long.MAX_VALUE : deadline;
         }
 
-        /** Answers once; {@code ended}: the goal's end as its listener was told, else null. */
-        void fire(GoalInfo ended) {
+        /**
+         * Answers once; {@code ended}: the goal's end as its listener was told, else null; {@code here}:
+         * on this thread (the goal's, or the request's own), else on the server's threads.
+         */
+        void fire(GoalInfo ended, boolean here) {
             if (!done.compareAndSet(false, true)) {
                 return;
             }
@@ -154,7 +161,11 @@ final class GoalWaiters {
                 System.arraycopy(ws, i + 1, fewer, i, ws.length - i - 1);
                 return fewer;
             });
-            if (ended != null) {
+            if (here && ended == null) {
+                answer.send(null); // on the request's own thread, in its handler: a failure is its 500
+                return;
+            }
+            if (here) {
                 // told by the goal's end: answer from its snapshot right here (a write that never blocks);
                 // a failure must not reach the goal's listener loop (the event stream and other waiters come next)
                 try {
