@@ -9,6 +9,7 @@ import io.goalmanager.goal.ExecutionType;
 import io.goalmanager.goal.Goal;
 import io.goalmanager.goal.GoalInfo;
 import io.goalmanager.goal.GoalStatus;
+import org.eclipse.jetty.http.HttpHeader;
 
 import java.io.IOException;
 import java.util.ArrayList;
@@ -70,7 +71,7 @@ final class GoalEndpoints {
             throw new ApiError(503, "the goal manager is stopping: " + e.getMessage());
         }
         r.goal(id);
-        r.responseHeader("Location", "/goals/" + id);
+        r.responseHeader(HttpHeader.LOCATION, "/goals/" + id);
         if (wait > 0) {
             answerWhenDone(r, gm().getGoal(id), wait, 201);
             return;

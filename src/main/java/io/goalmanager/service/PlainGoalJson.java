@@ -95,7 +95,21 @@ final class PlainGoalJson {
     }
 
     private void number(long n) {
-        raw(Long.toString(n));
+        if (n < 0) {
+            raw(Long.toString(n)); // no id or time is negative; kept exact all the same
+            return;
+        }
+        // the digits straight into the buffer: no string per number (an answer has four)
+        int digits = 1;
+        for (long v = n / 10; v > 0; v /= 10) {
+            digits++;
+        }
+        room(digits);
+        for (int i = len + digits - 1; i >= len; i--) {
+            buf[i] = (byte) ('0' + n % 10);
+            n /= 10;
+        }
+        len += digits;
     }
 
     private void room(int n) {

@@ -151,6 +151,11 @@ final class Request {
         resp.getHeaders().put(name, value);
     }
 
+    /** The same for a header Jetty knows: its name is not looked up again (once per submitted goal). */
+    void responseHeader(HttpHeader name, String value) {
+        resp.getHeaders().put(name, value);
+    }
+
     /** A query parameter, or null. */
     String param(String name) {
         return query.get(name);

@@ -29,7 +29,12 @@ class JsonViewsTest {
                 new GoalInfo(9, "on(a,b)", null, ExecutionType.ACT, GoalStatus.FAILED, ActionStatus.FAIL_PRECONDITIONS,
                         "not(name(a,\"b\"))", 10, 0, 12, List.of("say(self,\"\u00e9\")")),
                 new GoalInfo(10, "on(a,b)", "self", ExecutionType.ACT, GoalStatus.ACTIVE, ActionStatus.PROGRESS,
-                        null, 10, 11, 0, List.of("say(self,'tab\there')")));
+                        null, 10, 11, 0, List.of("say(self,'tab\there')")),
+                // numbers at the digit counts' edges (written digit by digit)
+                new GoalInfo(0, "step()", "self", ExecutionType.ACT, GoalStatus.SUCCEEDED, ActionStatus.SUCCESS,
+                        null, 9, 99, 100, List.of()),
+                new GoalInfo(1_000_000, "step()", "self", ExecutionType.ACT, GoalStatus.SUCCEEDED, ActionStatus.SUCCESS,
+                        null, 999_999, 1_000_000_000_000_000_000L, Long.MAX_VALUE - 1));
         for (GoalInfo g : goals) {
             String tree = json.writeValueAsString(views.goal(g));
             assertThat(new String(views.goalBytes(g), StandardCharsets.UTF_8)).isEqualTo(tree);
