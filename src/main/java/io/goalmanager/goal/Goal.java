@@ -31,6 +31,11 @@ public final class Goal {
     private boolean wasStarted;
     // copied on write by recordPlan: most goals never plan, and an empty List.of() costs nothing
     private volatile List<GoalPlan> plans = List.of();
+    // the goal's and actor's text, written out once: every snapshot carries them (one per transition
+    // with a listener, one per answer about the goal), and the terms never change; a racy first write
+    // only writes the same text twice
+    private String predicateText;
+    private String actorText;
 
     Goal(long id, Predicate predicate, Symbol actor, ExecutionType type, ActionInterpreter interpreter) {
         this.id = id;
@@ -104,7 +109,17 @@ public final class Goal {
 
     public GoalInfo info() {
         Term fc = failCondition;
-        return new GoalInfo(id, predicate.toString(), actor.toString(), type, status, getActionStatus(),
+        String text = predicateText;
+        if (text == null) {
+            text = predicate.toString();
+            predicateText = text;
+        }
+        String by = actorText;
+        if (by == null) {
+            by = actor.toString();
+            actorText = by;
+        }
+        return new GoalInfo(id, text, by, type, status, getActionStatus(),
                 fc == null ? null : fc.toString(), submitted, started, ended, getPlan());
     }
 

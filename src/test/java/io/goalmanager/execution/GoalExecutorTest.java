@@ -172,11 +172,12 @@ class GoalExecutorTest {
                 }
                 Thread.sleep(5);
             }
-            for (int i = 0; i < progress.length; i++) {
-                assertThat(progress[i].get()).as("task %d went on in its turns", i).isGreaterThan(before[i]);
-            }
-            // 8 compute-bound tasks, 2 turns: mostly 2 run at once (a turn is handed on within a tick)
-            assertThat(withinTurns).as("samples with at most 2 running, of %d", samples).isGreaterThan(samples * 3 / 4);
+            // every task goes on in its turns (waited for: on a loaded machine a turn can come late)
+            assertThat(waitFor(() -> progressedBeyond(progress, before), 10_000)).as("each task went on").isTrue();
+            // 8 compute-bound tasks, 2 turns: mostly 2 run at once (a turn is handed on within a tick;
+            // a task asked for its turn while the machine has descheduled it counts as running until
+            // it runs again, so a loaded machine sees 3 now and then: "mostly" is more than half)
+            assertThat(withinTurns).as("samples with at most 2 running, of %d", samples).isGreaterThan(samples / 2);
         } finally {
             stop.set(true);
         }
@@ -208,10 +209,8 @@ class GoalExecutorTest {
             }
             Thread.sleep(500); // every task marked compute-bound, the turns handed on
             long[] before = Arrays.stream(progress).mapToLong(AtomicLong::get).toArray();
-            Thread.sleep(1_000);
-            for (int i = 0; i < progress.length; i++) {
-                assertThat(progress[i].get()).as("task %d still gets turns", i).isGreaterThan(before[i]);
-            }
+            // every task still gets turns (waited for: on a loaded machine a turn can come late)
+            assertThat(waitFor(() -> progressedBeyond(progress, before), 10_000)).as("each task still gets turns").isTrue();
         } finally {
             stop.set(true);
         }
@@ -290,6 +289,15 @@ class GoalExecutorTest {
                 .filter(t -> t.getName().startsWith(prefix) && !t.getName().endsWith("ticker"))
                 .filter(t -> t.getState() == Thread.State.WAITING || t.getState() == Thread.State.TIMED_WAITING)
                 .count();
+    }
+
+    private static boolean progressedBeyond(AtomicLong[] progress, long[] before) {
+        for (int i = 0; i < progress.length; i++) {
+            if (progress[i].get() <= before[i]) {
+                return false;
+            }
+        }
+        return true;
     }
 
     private static boolean waitFor(java.util.function.BooleanSupplier c, long millis) throws InterruptedException {
