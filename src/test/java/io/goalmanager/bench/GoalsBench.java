@@ -43,6 +43,7 @@ public final class GoalsBench implements Bench.Benchmark {
      * window is its best case; 100 cost it about half again as much CPU per goal).
      */
     static final int JASON_WINDOW = Integer.getInteger("bench.jasonWindow", 4);
+    static final boolean TRACE = Boolean.getBoolean("bench.trace");
 
     GoalsBench() {
     }
@@ -119,6 +120,12 @@ public final class GoalsBench implements Bench.Benchmark {
                     : nans(5 + kinds);
             // Jason with every goal at once, as ours: quadratic there (see JasonBaseline), so one round only
             double jAll = withJason && r == 0 ? JasonBaseline.measure(goals, goals)[0] : Double.NaN;
+            if (TRACE) {
+                // -Dbench.trace=true: every round as a comment, to tell a JVM's steady speed from a round's
+                System.out.printf("# goals: round %d: text %.0f goals/s, %.2f us submitting + %.2f us goal threads"
+                        + " + %.2f us JIT per goal; jason %.0f goals/s%n", r, t[0], t[3] / 1e3 / goals,
+                        t[4] / 1e3 / goals, t[5] / 1e3 / goals, j[0]);
+            }
             if (r >= 0) {
                 text[r] = t[0];
                 built[r] = b[0];
