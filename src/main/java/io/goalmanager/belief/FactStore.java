@@ -11,6 +11,7 @@ import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import java.util.concurrent.ConcurrentHashMap;
 
 /**
  * The ground facts of a belief, kept outside Prolog: a {@link FunctorIndex} per functor.
@@ -19,12 +20,19 @@ import java.util.Set;
  * over a run) and a query with an unbound first argument scans every clause. Here assert and retract
  * are a few hash operations and a query reads the smallest index bucket of its bound arguments.
  *
- * <p>Not thread-safe: {@link PrologBelief} guards it with its read-write lock. {@link #copy()} is
+ * <p>Not thread-safe: {@link PrologBelief} guards it with its read-write lock, except for
+ * {@link #holdsGround}, which it also calls with no lock and keeps the answer only when no change
+ * overlapped (a {@link ChangeLock} count): that path must end, whatever half-made change it meets,
+ * so it finds indexes in a {@link ConcurrentHashMap} (whose lookups never loop while a writer
+ * changes it, where a {@code HashMap}'s tree bin, made by names that collide, might) and probes a
+ * table for at most its size. {@link #copy()} is
  * copy-on-write per functor, so copying a belief for simulation costs O(functors), and the first
  * change of a functor on either side clones just that functor's index.
  */
 final class FactStore {
     private final LinkedHashMap<Functor, FunctorIndex> byFunctor;
+    /** The same entries as {@link #byFunctor}, for lookups that may run beside a change. */
+    private final ConcurrentHashMap<Functor, FunctorIndex> lookup;
     private int size;
     /**
      * The index last found or made, always the one {@link #byFunctor} holds for its functor (or
@@ -36,10 +44,12 @@ final class FactStore {
 
     FactStore() {
         this.byFunctor = new LinkedHashMap<>();
+        this.lookup = new ConcurrentHashMap<>();
     }
 
     private FactStore(LinkedHashMap<Functor, FunctorIndex> byFunctor, int size) {
         this.byFunctor = byFunctor;
+        this.lookup = new ConcurrentHashMap<>(byFunctor);
         this.size = size;
     }
 
@@ -68,6 +78,7 @@ final class FactStore {
             Functor f = Functor.of(fact);
             idx = new FunctorIndex(f.name(), f.arity());
             byFunctor.put(f, idx);
+            lookup.put(f, idx);
         } else if (idx.isShared()) {
             if (idx.contains(fact)) {
                 return false;
@@ -101,7 +112,9 @@ final class FactStore {
         }
         size--;
         if (idx.size() == 0) {
-            byFunctor.remove(Functor.of(fact));
+            Functor f = Functor.of(fact);
+            byFunctor.remove(f);
+            lookup.remove(f);
             last = null;
         }
         return true;
@@ -118,7 +131,7 @@ final class FactStore {
         if (l != null && l.is(fact.getName(), fact.size())) {
             return l;
         }
-        return byFunctor.get(f != null ? f : Functor.of(fact));
+        return lookup.get(f != null ? f : Functor.of(fact));
     }
 
     /** Removes every fact matching the pattern; returns them in the order they were held. */
@@ -251,6 +264,7 @@ final class FactStore {
             idx.release();
         }
         byFunctor.clear();
+        lookup.clear();
         size = 0;
         last = null;
     }
@@ -262,6 +276,7 @@ final class FactStore {
         }
         FunctorIndex own = idx.cloneIndex();
         byFunctor.put(f, own);
+        lookup.put(f, own);
         idx.release();
         return own;
     }

@@ -5,10 +5,10 @@ import io.goalmanager.fol.Term;
 
 import java.util.ArrayList;
 import java.util.Collection;
-import java.util.HashMap;
 import java.util.Iterator;
 import java.util.LinkedHashSet;
 import java.util.List;
+import java.util.concurrent.ConcurrentHashMap;
 
 /**
  * What the belief hands to Prolog: rules ({@code head :- body}) and non-ground facts, in FOL form
@@ -19,16 +19,17 @@ import java.util.List;
 final class RuleBase {
     /** In load order; a set because loading the same clause twice must not double its solutions. */
     private final LinkedHashSet<Term> clauses;
-    private final HashMap<Functor, Integer> counts;
+    /** Clauses per head functor; concurrent, because a belief's lock-free ground question asks {@link #defines}. */
+    private final ConcurrentHashMap<Functor, Integer> counts;
 
     RuleBase() {
         this.clauses = new LinkedHashSet<>();
-        this.counts = new HashMap<>();
+        this.counts = new ConcurrentHashMap<>();
     }
 
     private RuleBase(RuleBase from) {
         this.clauses = new LinkedHashSet<>(from.clauses);
-        this.counts = new HashMap<>(from.counts);
+        this.counts = new ConcurrentHashMap<>(from.counts);
     }
 
     /** An independent copy (the FOL clauses are immutable and shared). */

@@ -208,4 +208,67 @@ class PrologBeliefConcurrencyTest {
         assertThat(state.getHistory().size()).isEqualTo(2 + 3 * 2 * n);
         state.close();
     }
+
+    /**
+     * The same with many functors whose names collide ("Aa" and "BB" hash alike): the functors come
+     * and go while the questions run, so the lock-free question meets the store's functor lookup
+     * half changed, in a bin where every name collides; it must still end and answer right.
+     */
+    @Test
+    @Timeout(value = 60, unit = TimeUnit.SECONDS)
+    void groundQuestionsReadWithoutALockEndWhileCollidingFunctorsComeAndGo() throws Exception {
+        List<String> names = new ArrayList<>();
+        for (int bits = 0; bits < 64; bits++) {
+            StringBuilder b = new StringBuilder("f");
+            for (int k = 0; k < 6; k++) {
+                b.append((bits >> k & 1) == 0 ? "Aa" : "BB");
+            }
+            names.add(b.toString());
+        }
+        assertThat(names.stream().map(String::hashCode).distinct()).hasSize(1);
+        PrologBelief belief = new PrologBelief();
+        StateMachine state = new StateMachine(belief);
+        Term kept = new Predicate(names.get(0), new Symbol("k"));
+        state.assertFact(kept, ChangeCause.EXTERNAL);
+        CountDownLatch start = new CountDownLatch(1);
+        CompletableFuture<Void> writer = CompletableFuture.runAsync(() -> {
+            try {
+                start.await();
+            } catch (InterruptedException e) {
+                throw new IllegalStateException(e);
+            }
+            for (int round = 0; round < 200; round++) {
+                for (int f = 1; f < names.size(); f++) {
+                    state.assertFact(new Predicate(names.get(f), new Symbol("v" + round)), ChangeCause.EXTERNAL);
+                }
+                for (int f = 1; f < names.size(); f++) {
+                    state.retractFact(new Predicate(names.get(f), new Symbol("v" + round)), ChangeCause.EXTERNAL);
+                }
+            }
+        });
+        ExecutorService readers = Executors.newFixedThreadPool(2);
+        List<Future<Integer>> asked = new ArrayList<>();
+        for (int r = 0; r < 2; r++) {
+            asked.add(readers.submit(() -> {
+                start.await();
+                int questions = 0;
+                while (!writer.isDone()) {
+                    assertThat(belief.holds(kept)).isTrue();
+                    String other = names.get(1 + questions % (names.size() - 1));
+                    assertThat(belief.holds(new Predicate(other, new Symbol("never")))).isFalse();
+                    questions++;
+                }
+                return questions;
+            }));
+        }
+        start.countDown();
+        writer.get(50, TimeUnit.SECONDS);
+        for (Future<Integer> f : asked) {
+            assertThat(f.get(10, TimeUnit.SECONDS)).isPositive();
+        }
+        readers.shutdown();
+        assertThat(belief.holds(kept)).isTrue();
+        assertThat(belief.facts()).containsExactly(kept);
+        state.close();
+    }
 }
