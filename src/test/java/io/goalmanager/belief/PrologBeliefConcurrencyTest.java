@@ -165,13 +165,7 @@ class PrologBeliefConcurrencyTest {
         state.assertFact(stable, ChangeCause.EXTERNAL);
         state.assertFact(kept, ChangeCause.EXTERNAL);
         int n = 10_000;
-        CountDownLatch start = new CountDownLatch(1);
-        CompletableFuture<Void> writer = CompletableFuture.runAsync(() -> {
-            try {
-                start.await();
-            } catch (InterruptedException e) {
-                throw new IllegalStateException(e);
-            }
+        askWhileChanging(() -> {
             for (int round = 0; round < 3; round++) {
                 for (int i = 0; i < n; i++) {
                     state.assertFact(item(1, i), ChangeCause.EXTERNAL);
@@ -180,29 +174,12 @@ class PrologBeliefConcurrencyTest {
                     state.retractFact(item(1, i), ChangeCause.EXTERNAL);
                 }
             }
+        }, question -> {
+            assertThat(belief.holds(stable)).isTrue();
+            assertThat(belief.holds(kept)).isTrue();
+            assertThat(belief.holds(item(0, 7))).isFalse();
+            assertThat(belief.holds(item(2, question % n))).isFalse();
         });
-        ExecutorService readers = Executors.newFixedThreadPool(2);
-        List<Future<Integer>> asked = new ArrayList<>();
-        for (int r = 0; r < 2; r++) {
-            asked.add(readers.submit(() -> {
-                start.await();
-                int questions = 0;
-                while (!writer.isDone()) {
-                    assertThat(belief.holds(stable)).isTrue();
-                    assertThat(belief.holds(kept)).isTrue();
-                    assertThat(belief.holds(item(0, 7))).isFalse();
-                    assertThat(belief.holds(item(2, questions % n))).isFalse();
-                    questions++;
-                }
-                return questions;
-            }));
-        }
-        start.countDown();
-        writer.get(50, TimeUnit.SECONDS);
-        for (Future<Integer> f : asked) {
-            assertThat(f.get(10, TimeUnit.SECONDS)).isPositive();
-        }
-        readers.shutdown();
         assertThat(belief.holds(kept)).isTrue();
         assertThat(belief.holds(item(1, 5))).isFalse();
         assertThat(state.getHistory().size()).isEqualTo(2 + 3 * 2 * n);
@@ -230,13 +207,7 @@ class PrologBeliefConcurrencyTest {
         StateMachine state = new StateMachine(belief);
         Term kept = new Predicate(names.get(0), new Symbol("k"));
         state.assertFact(kept, ChangeCause.EXTERNAL);
-        CountDownLatch start = new CountDownLatch(1);
-        CompletableFuture<Void> writer = CompletableFuture.runAsync(() -> {
-            try {
-                start.await();
-            } catch (InterruptedException e) {
-                throw new IllegalStateException(e);
-            }
+        askWhileChanging(() -> {
             for (int round = 0; round < 200; round++) {
                 for (int f = 1; f < names.size(); f++) {
                     state.assertFact(new Predicate(names.get(f), new Symbol("v" + round)), ChangeCause.EXTERNAL);
@@ -245,30 +216,52 @@ class PrologBeliefConcurrencyTest {
                     state.retractFact(new Predicate(names.get(f), new Symbol("v" + round)), ChangeCause.EXTERNAL);
                 }
             }
+        }, question -> {
+            assertThat(belief.holds(kept)).isTrue();
+            String other = names.get(1 + question % (names.size() - 1));
+            assertThat(belief.holds(new Predicate(other, new Symbol("never")))).isFalse();
         });
-        ExecutorService readers = Executors.newFixedThreadPool(2);
-        List<Future<Integer>> asked = new ArrayList<>();
-        for (int r = 0; r < 2; r++) {
-            asked.add(readers.submit(() -> {
-                start.await();
-                int questions = 0;
-                while (!writer.isDone()) {
-                    assertThat(belief.holds(kept)).isTrue();
-                    String other = names.get(1 + questions % (names.size() - 1));
-                    assertThat(belief.holds(new Predicate(other, new Symbol("never")))).isFalse();
-                    questions++;
-                }
-                return questions;
-            }));
-        }
-        start.countDown();
-        writer.get(50, TimeUnit.SECONDS);
-        for (Future<Integer> f : asked) {
-            assertThat(f.get(10, TimeUnit.SECONDS)).isPositive();
-        }
-        readers.shutdown();
         assertThat(belief.holds(kept)).isTrue();
         assertThat(belief.facts()).containsExactly(kept);
         state.close();
+    }
+
+    /**
+     * Runs {@code changes} on one thread while two others ask {@code question} (given how many they
+     * asked before) until the changes are done; each must have asked at least once, and every
+     * question's assertion must hold.
+     */
+    private static void askWhileChanging(Runnable changes, java.util.function.IntConsumer question) throws Exception {
+        CountDownLatch start = new CountDownLatch(1);
+        CompletableFuture<Void> writer = CompletableFuture.runAsync(() -> {
+            try {
+                start.await();
+            } catch (InterruptedException e) {
+                throw new IllegalStateException(e);
+            }
+            changes.run();
+        });
+        ExecutorService readers = Executors.newFixedThreadPool(2);
+        try {
+            List<Future<Integer>> asked = new ArrayList<>();
+            for (int r = 0; r < 2; r++) {
+                asked.add(readers.submit(() -> {
+                    start.await();
+                    int questions = 0;
+                    while (!writer.isDone()) {
+                        question.accept(questions);
+                        questions++;
+                    }
+                    return questions;
+                }));
+            }
+            start.countDown();
+            writer.get(50, TimeUnit.SECONDS);
+            for (Future<Integer> f : asked) {
+                assertThat(f.get(10, TimeUnit.SECONDS)).isPositive();
+            }
+        } finally {
+            readers.shutdownNow();
+        }
     }
 }
