@@ -6,6 +6,7 @@ import io.goalmanager.testsupport.LiveThreads;
 import io.goalmanager.testsupport.LogCapture;
 
 import java.util.Arrays;
+import java.util.Map;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicBoolean;
@@ -225,25 +226,25 @@ class GoalExecutorTest {
                 ex.execute(spinner(ex, stop, new AtomicLong(), running, true));
             }
             assertThat(waitFor(() -> LiveThreads.named("gx-wake-").size() >= 4, 5_000)).isTrue(); // 3 workers and the ticker
-            // with one turn, two of the three wait for theirs; interrupted, they end (the spinner returns)
-            assertThat(waitFor(() -> running.get() <= 1, 5_000)).isTrue();
-            // exactly two, each seen waiting: the turn moves between the three meanwhile, so one scan
-            // could find all three waiting (and end all three) or only one
-            java.util.Set<Thread> interrupted = new java.util.HashSet<>();
-            long end = System.currentTimeMillis() + 5_000;
-            while (interrupted.size() < 2 && System.currentTimeMillis() < end) {
-                for (Thread t : Thread.getAllStackTraces().keySet()) {
-                    if (interrupted.size() < 2 && t.getName().startsWith("gx-wake-")
-                            && !t.getName().endsWith("ticker") && !interrupted.contains(t)
-                            && t.getState() == Thread.State.WAITING) {
-                        t.interrupt();
-                        interrupted.add(t);
+            // with one turn, the others wait for theirs; interrupted, a wait ends (the spinner returns)
+            // one seen waiting for its turn (in awaitTurn, not an idle worker parked for a task): once
+            // interrupted, its wait ends and its spinner returns, and its worker goes back to the pool.
+            // (Only one: with one task ended, the other two may both run, the one not yet marked
+            // compute-bound beside the turn's holder, since no task waits that the turns would serve.)
+            Thread waiter = null;
+            long end = System.currentTimeMillis() + 10_000;
+            while (waiter == null && System.currentTimeMillis() < end) {
+                for (Map.Entry<Thread, StackTraceElement[]> e : Thread.getAllStackTraces().entrySet()) {
+                    if (waiter == null && e.getKey().getName().startsWith("gx-wake-") && inAwaitTurn(e.getValue())) {
+                        waiter = e.getKey();
                     }
                 }
                 Thread.sleep(1);
             }
-            assertThat(interrupted).hasSize(2);
-            assertThat(waitFor(() -> running.get() == 1 && idleWorkers("gx-wake-") >= 2, 5_000)).isTrue();
+            assertThat(waiter).as("a worker waiting for its turn").isNotNull();
+            waiter.interrupt();
+            Thread interrupted = waiter;
+            assertThat(waitFor(() -> !runsASpinner(interrupted), 5_000)).as("its spinner returned").isTrue();
         } finally {
             stop.set(true);
         }
@@ -284,11 +285,12 @@ class GoalExecutorTest {
         }
     }
 
-    private static long idleWorkers(String prefix) {
-        return Thread.getAllStackTraces().keySet().stream()
-                .filter(t -> t.getName().startsWith(prefix) && !t.getName().endsWith("ticker"))
-                .filter(t -> t.getState() == Thread.State.WAITING || t.getState() == Thread.State.TIMED_WAITING)
-                .count();
+    private static boolean inAwaitTurn(StackTraceElement[] stack) {
+        return java.util.Arrays.stream(stack).anyMatch(f -> f.getMethodName().equals("awaitTurn"));
+    }
+
+    private static boolean runsASpinner(Thread t) {
+        return java.util.Arrays.stream(t.getStackTrace()).anyMatch(f -> f.getMethodName().startsWith("lambda$spinner"));
     }
 
     private static boolean progressedBeyond(AtomicLong[] progress, long[] before) {
