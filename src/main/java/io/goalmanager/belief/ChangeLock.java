@@ -8,8 +8,8 @@ import java.util.concurrent.locks.Lock;
 import java.util.concurrent.locks.ReentrantReadWriteLock;
 
 /**
- * The write side of a belief's read-write lock, with two additions for the questions that are
- * asked most (a ground precondition):
+ * The write side of a belief's read-write lock (and the read side's taking for a question), with
+ * two additions for the questions that are asked most (a ground precondition):
  *
  * <ul>
  * <li>A <b>change count</b>, odd while a change holds the lock: a question may read the store
@@ -17,9 +17,9 @@ import java.util.concurrent.locks.ReentrantReadWriteLock;
  * ({@link #stamp()}, {@link #validate(long)}; the idea of {@code StampedLock}'s optimistic read,
  * kept beside a reentrant lock). Two goal threads' questions then neither park behind an effect
  * nor bounce the read lock's counter between their cores.</li>
- * <li>{@link #lock()} <b>tries for a moment before it parks</b>: a change holds the lock for well
- * under a microsecond, while a park and its wake-up cost tens of microseconds and the waker a
- * system call.</li>
+ * <li>{@link #lock()} <b>tries for a moment before it parks</b>, and so does a question's read lock
+ * ({@link #lockQuestion()}): a change holds the lock for well under a microsecond, while a park and
+ * its wake-up cost tens of microseconds and the waker a system call.</li>
  * </ul>
  *
  * Reentrant: the count moves only when the outermost hold begins and ends. No conditions.
@@ -27,6 +27,8 @@ import java.util.concurrent.locks.ReentrantReadWriteLock;
 final class ChangeLock implements Lock {
     /** Tries before parking: a few microseconds, several times a change's hold. */
     private static final int SPINS = 100;
+    /** Looks at a held write lock before a question parks behind it: a few microseconds. */
+    private static final int READ_SPINS = 200;
     private static final VarHandle COUNT;
 
     static {
@@ -56,6 +58,18 @@ final class ChangeLock implements Lock {
     boolean validate(long stamp) {
         VarHandle.acquireFence(); // the reads before stay before the count's second read
         return count == stamp;
+    }
+
+    /**
+     * The read lock for a question (released with the read lock's {@code unlock}): while a change
+     * holds the write lock it waits spinning, not parked behind it; then it asks the read lock as
+     * usual, so that writers waiting in its queue still go first.
+     */
+    void lockQuestion() {
+        for (int i = 0; i < READ_SPINS && rw.isWriteLocked(); i++) {
+            Thread.onSpinWait();
+        }
+        rw.readLock().lock();
     }
 
     private void entered() {

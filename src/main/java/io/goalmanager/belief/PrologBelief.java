@@ -62,8 +62,6 @@ import java.util.concurrent.locks.ReentrantReadWriteLock;
 public class PrologBelief implements Belief {
     /** Default maximum number of solutions of one Prolog query (guards against endless streams). */
     public static final int DEFAULT_SOLUTION_LIMIT = PrologLimits.DEFAULT.maxSolutions();
-    /** Looks at a held write lock before a question parks behind it: a few microseconds. */
-    private static final int READ_SPINS = 200;
     /** Lock-free reads of a ground question before it takes the read lock (each a fraction of a microsecond). */
     private static final int OPTIMISTIC_TRIES = 64;
 
@@ -258,7 +256,7 @@ public class PrologBelief implements Belief {
                 if (held >= 0) {
                     return held == 1;
                 }
-                readLock();
+                changeLock.lockQuestion();
                 try {
                     ensureOpen();
                     held = groundAnswer(f, q);
@@ -269,7 +267,7 @@ public class PrologBelief implements Belief {
                     return held == 1;
                 }
             } else {
-                readLock();
+                changeLock.lockQuestion();
                 try {
                     ensureOpen();
                     if (storeAnswers(q)) {
@@ -477,18 +475,6 @@ public class PrologBelief implements Belief {
         } finally {
             changeLock.unlock();
         }
-    }
-
-    /**
-     * The read lock for a question: while a change holds the write lock (well under a microsecond)
-     * it waits spinning, not parked behind it (a park and its wake-up cost tens of microseconds);
-     * then it asks the lock as usual, so writers waiting in its queue still go first.
-     */
-    private void readLock() {
-        for (int i = 0; i < READ_SPINS && lock.isWriteLocked(); i++) {
-            Thread.onSpinWait();
-        }
-        lock.readLock().lock();
     }
 
     void ensureOpen() {
