@@ -22,6 +22,10 @@
     <!-- remote components (io.goalmanager.remote): gRPC and the protobuf runtime its generated code needs -->
     <grpc.version>1.85.1</grpc.version>
     <protobuf.version>4.33.5</protobuf.version>
+    <!-- JVM options of the forked test JVMs beyond -Xss8m. Native access: gRPC's Netty loads its
+         native transport, which JDK 22+ warns about unless allowed (JDK 17 accepts the option too).
+         The profile jdk23+ adds the one for protobuf's sun.misc.Unsafe use. -->
+    <test.jvm.flags>--enable-native-access=ALL-UNNAMED</test.jvm.flags>
   </properties>
 
   <!-- What a user of the library gets (see docs/embedding.md):
@@ -338,7 +342,7 @@
         <version>3.5.4</version>
         <configuration>
           <trimStackTrace>true</trimStackTrace>
-          <argLine>-Xss8m</argLine>
+          <argLine>-Xss8m ${test.jvm.flags}</argLine>
           <systemPropertyVariables>
             <!-- what LibraryArtifactTest builds and installs: this project's version -->
             <goalmanager.version>${project.version}</goalmanager.version>
@@ -459,6 +463,8 @@
                   <manifestEntries>
                     <Multi-Release>true</Multi-Release>
                     <Implementation-Version>${project.version}</Implementation-Version>
+                    <!-- java -jar on JDK 22+: gRPC's Netty may load its native transport without a warning -->
+                    <Enable-Native-Access>ALL-UNNAMED</Enable-Native-Access>
                   </manifestEntries>
                 </transformer>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ServicesResourceTransformer"/>
@@ -476,4 +482,16 @@
       </plugin>
     </plugins>
   </build>
+
+  <profiles>
+    <!-- JDK 23 and later warn once per process when a library uses sun.misc.Unsafe's memory access
+         (protobuf does, in the remote components' tests); the option exists only there. -->
+    <profile>
+      <id>jdk23+</id>
+      <activation><jdk>[23,)</jdk></activation>
+      <properties>
+        <test.jvm.flags>--enable-native-access=ALL-UNNAMED --sun-misc-unsafe-memory-access=allow</test.jvm.flags>
+      </properties>
+    </profile>
+  </profiles>
 </project>
