@@ -11,12 +11,10 @@ package io.goalmanager.belief;
  * list too: a second cache miss per entry at a million facts.) Kept in {@link LongPages}, so a
  * bucket of a million facts is no humongous array.
  */
-final class Bucket {
+final class Bucket extends StaleEntries {
     private static final long LOW = 0xFFFFFFFFL;
 
     private LongPages entries;
-    private int size;
-    private int live;
 
     Bucket() {
         this.entries = new LongPages(4);
@@ -26,16 +24,6 @@ final class Bucket {
         this.entries = new LongPages(from.entries, Math.max(4, from.size));
         this.size = from.size;
         this.live = from.live;
-    }
-
-    /** Entries whose fact is still held. */
-    int live() {
-        return live;
-    }
-
-    /** Entries in use, stale ones included (the bound of {@link #pos} and {@link #id}). */
-    int span() {
-        return size;
     }
 
     int pos(int i) {
@@ -53,19 +41,6 @@ final class Bucket {
         }
         entries.set(size++, ((long) pos << 32) | (id & LOW));
         live++;
-    }
-
-    /** An entry's fact went; with {@code last}, that entry was the last one and is dropped. */
-    void removed(boolean last) {
-        live--;
-        if (last) {
-            size--;
-        }
-    }
-
-    /** True when stale entries outnumber live ones {@code factor} to one in a bucket worth compacting. */
-    boolean stale(int factor) {
-        return size >= 8 && size - live > (long) factor * live;
     }
 
     /** Drops the stale entries (those whose record no longer holds their position), keeping the order. */
@@ -98,8 +73,7 @@ final class Bucket {
 
     /** All {@code n} entries left are live; lets go of most of the room they no longer need. */
     private void finish(int n) {
-        size = n;
-        live = n;
+        compacted(n);
         int cap = entries.capacity();
         if (cap > 16 && n * 3L < cap) {
             entries = new LongPages(entries, Math.max(4, n + (n >> 1)));

@@ -11,15 +11,13 @@ import java.util.Arrays;
  * <p>Paged like {@link LongPages} (256 KiB pages once past one), so that a list of a million
  * entries is no humongous array for G1 and grows without copying itself.
  */
-final class IdList {
+final class IdList extends StaleEntries {
     private static final int SHIFT = 16;
     private static final int PAGE = 1 << SHIFT;
     private static final int MASK = PAGE - 1;
 
     private int[][] pages;
     private int capacity;
-    private int size;
-    private int live;
 
     IdList(int capacity) {
         this.capacity = Math.max(2, capacity);
@@ -42,16 +40,6 @@ final class IdList {
         }
     }
 
-    /** Entries whose fact is still held. */
-    int live() {
-        return live;
-    }
-
-    /** Entries in use, stale ones included (the bound of {@link #at}). */
-    int span() {
-        return size;
-    }
-
     int at(int pos) {
         return pages[pos >>> SHIFT][pos & MASK];
     }
@@ -66,19 +54,6 @@ final class IdList {
         return size++;
     }
 
-    /** An entry's fact went; with {@code last}, that entry was the last one and is dropped. */
-    void removed(boolean last) {
-        live--;
-        if (last) {
-            size--;
-        }
-    }
-
-    /** True when stale entries outnumber live ones {@code factor} to one in a list worth compacting. */
-    boolean stale(int factor) {
-        return size >= 8 && size - live > (long) factor * live;
-    }
-
     /** Keeps the entry at each position {@code r} keeps, in order (the order list's compaction). */
     void compactTo(Renumbering r) {
         int to = 0;
@@ -88,8 +63,7 @@ final class IdList {
                 to++;
             }
         }
-        size = to;
-        live = to;
+        compacted(to);
         shrink();
     }
 

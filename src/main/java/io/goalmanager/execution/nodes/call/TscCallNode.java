@@ -13,37 +13,15 @@ import io.goalmanager.fol.Symbol;
  * {@code tsc3(Symbol actor, Symbol arg)} with both); the actor prefix only chooses whose
  * primitives are looked at: the actor's agent's first, then generic ones.
  */
-public final class TscCallNode extends CallNode {
-    private final String name;
-    private final ExprNode actor;
-    private final ExprNode[] args;
-    private volatile CachedLookup cached;
+public final class TscCallNode extends NamedCallNode<PrimitiveEntry> {
 
     /** {@code actor} null: the running action's actor. */
     public TscCallNode(String name, ExprNode actor, ExprNode[] args) {
-        this.name = name;
-        this.actor = actor;
-        this.args = args;
+        super(name, actor, args);
     }
 
     @Override
-    public Object eval(ActionContext ctx) {
-        Object[] a = evalArgs(args, ctx);
-        Symbol who = actorOf(actor, ctx);
-        PrimitiveEntry e = lookup(ctx, who, a.length);
-        if (e == null) {
-            throw notFound(name);
-        }
-        return callPrimitive(ctx, e, a, who);
-    }
-
-    private PrimitiveEntry lookup(ActionContext ctx, Symbol who, int arity) {
-        ActionDatabase db = database(ctx);
-        long v = db.getVersion();
-        CachedLookup c = cached;
-        if (c != null && c.holdsFor(v, who, arity)) {
-            return (PrimitiveEntry) c.entry;
-        }
+    PrimitiveEntry find(ActionDatabase db, Symbol who, int arity) {
         PrimitiveEntry best = null;
         for (ActionEntry e : db.getEntries(name)) {
             if (!(e instanceof PrimitiveEntry)) {
@@ -58,7 +36,11 @@ public final class TscCallNode extends CallNode {
                 best = p; // the agent's own before a generic one; else the first loaded
             }
         }
-        cached = new CachedLookup(v, who, arity, best);
         return best;
+    }
+
+    @Override
+    Object call(ActionContext ctx, PrimitiveEntry entry, Object[] args, Symbol who) {
+        return callPrimitive(ctx, entry, args, who);
     }
 }
