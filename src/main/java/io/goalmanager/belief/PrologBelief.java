@@ -346,7 +346,14 @@ public class PrologBelief implements Belief {
                 for (int i = 0; i < slots.length; i++) {
                     slots[i] = p.slotOf((Variable) keys.get(i).untyped());
                 }
-                return store.solutions(p, keys, slots, max);
+                // bounded as a Prolog query is: a fact store of a million facts answers a query
+                // with free arguments by a million maps otherwise, built under the read lock
+                int bound = limits.maxSolutions();
+                List<Map<Variable, Symbol>> out = store.solutions(p, keys, slots, (int) Math.min(max, bound + 1L));
+                if (out.size() > bound) {
+                    throw new BeliefException("query " + query + " has more than " + bound + " solutions");
+                }
+                return out;
             }
         } finally {
             lock.readLock().unlock();

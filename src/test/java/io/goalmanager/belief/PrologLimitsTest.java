@@ -75,6 +75,23 @@ class PrologLimitsTest {
     }
 
     @Test
+    void queriesTheFactStoreAnswersAloneAreBoundedAlike() {
+        limits(PrologLimits.DEFAULT.withMaxSolutions(1_000));
+        for (int i = 0; i < 1_001; i++) {
+            belief.assertFact(p("cell(c" + i + ",free)"));
+        }
+        assertThatThrownBy(() -> belief.query(p("cell(X,Y)"))).isInstanceOf(BeliefException.class)
+                .hasMessage("query cell(X,Y) has more than 1000 solutions");
+        assertThatThrownBy(() -> belief.query(p("cell(X,free)"))).isInstanceOf(BeliefException.class)
+                .hasMessage("query cell(X,free) has more than 1000 solutions");
+        // exactly as many as the bound, a bound argument, a ground question: answered
+        belief.retractFact(p("cell(c0,free)"));
+        assertThat(belief.query(p("cell(X,free)"))).hasSize(1_000);
+        assertThat(belief.query(p("cell(c7,Y)"))).hasSize(1);
+        assertThat(belief.holds(p("cell(X,free)"))).isTrue();
+    }
+
+    @Test
     void atomsCannotGrowWithoutBound() {
         limits(PrologLimits.DEFAULT.withMaxAtomLength(100_000));
         belief.loadTheory("double(A, 0, A) :- !.\n"
