@@ -31,6 +31,12 @@ final class ArgIndex {
     private int[] freeBuckets;
     private int freeBucketCount;
     private int bucketCount;
+    /**
+     * Marks the buckets this index may change in place ({@link Bucket#owner}). A copy and the
+     * index it was made from share their buckets: both take a new mark, so each copies a bucket
+     * before it first changes it, and copying costs no bucket at all.
+     */
+    private Object token = new Object();
 
     ArgIndex() {
         this.words = new LongPages(8);
@@ -38,14 +44,12 @@ final class ArgIndex {
         this.freeBuckets = new int[4];
     }
 
+    /** An independent copy sharing the table's pages and the buckets copy-on-write. */
     ArgIndex(ArgIndex from) {
         this.words = new LongPages(from.words);
         this.count = from.count;
-        this.buckets = new Bucket[Math.max(4, from.bucketCount)];
-        for (int i = 0; i < from.bucketCount; i++) {
-            Bucket b = from.buckets[i];
-            buckets[i] = b == null ? null : new Bucket(b);
-        }
+        this.buckets = Arrays.copyOf(from.buckets, Math.max(4, from.bucketCount));
+        from.token = new Object();
         this.freeBuckets = from.freeBuckets.clone();
         this.freeBucketCount = from.freeBucketCount;
         this.bucketCount = from.bucketCount;
@@ -69,7 +73,7 @@ final class ArgIndex {
             buckets[b].add(pos, id);
             words.set(slot, ((long) key << 32) | ((-(b + 1)) & LOW));
         } else {
-            buckets[-entry - 1].add(pos, id);
+            writableBucket(-entry - 1).add(pos, id);
         }
     }
 
@@ -98,7 +102,7 @@ final class ArgIndex {
             return;
         }
         int b = -entry - 1;
-        Bucket list = buckets[b];
+        Bucket list = writableBucket(b);
         list.removed(newest && list.span() > 0 && list.pos(list.span() - 1) == pos);
         if (list.live() == 0) {
             buckets[b] = null;
@@ -130,11 +134,20 @@ final class ArgIndex {
     /** The order was compacted: every bucket's position {@code p} becomes {@code r.newPos(p)} (stale ones go). */
     void remap(Renumbering r) {
         for (int i = 0; i < bucketCount; i++) {
-            Bucket b = buckets[i];
-            if (b != null) {
-                b.remap(r);
+            if (buckets[i] != null) {
+                writableBucket(i).remap(r);
             }
         }
+    }
+
+    /** Bucket {@code b}, to change: a bucket shared with a copy of this index is copied first. */
+    private Bucket writableBucket(int b) {
+        Bucket x = buckets[b];
+        if (x.owner != token) {
+            x = new Bucket(x, token);
+            buckets[b] = x;
+        }
+        return x;
     }
 
     // ------------------------------------------------------------------ table
@@ -221,7 +234,7 @@ final class ArgIndex {
             }
             b = bucketCount++;
         }
-        buckets[b] = new Bucket();
+        buckets[b] = new Bucket(token);
         return b;
     }
 }

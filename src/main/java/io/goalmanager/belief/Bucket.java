@@ -15,15 +15,23 @@ final class Bucket extends StaleEntries {
     private static final long LOW = 0xFFFFFFFFL;
 
     private LongPages entries;
+    /**
+     * The argument index that may change this bucket in place; any other holder (an index copied
+     * from it, sharing its buckets) changes a copy ({@link ArgIndex}).
+     */
+    final Object owner;
 
-    Bucket() {
+    Bucket(Object owner) {
         this.entries = new LongPages(4);
+        this.owner = owner;
     }
 
-    Bucket(Bucket from) {
-        this.entries = new LongPages(from.entries, Math.max(4, from.size));
+    /** An independent copy for {@code owner}, sharing {@code from}'s entries copy-on-write. */
+    Bucket(Bucket from, Object owner) {
+        this.entries = new LongPages(from.entries);
         this.size = from.size;
         this.live = from.live;
+        this.owner = owner;
     }
 
     int pos(int i) {

@@ -2,14 +2,11 @@ package io.goalmanager.belief;
 
 import io.goalmanager.fol.Symbol;
 import io.goalmanager.fol.Term;
-import io.goalmanager.fol.Variable;
 
 import java.util.ArrayList;
-import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.LinkedHashSet;
 import java.util.List;
-import java.util.Map;
 import java.util.Set;
 import java.util.concurrent.ConcurrentHashMap;
 
@@ -120,6 +117,11 @@ final class FactStore {
         return true;
     }
 
+    /** The index of the term's functor, or null (read under a lock). */
+    FunctorIndex indexOf(Term term) {
+        return index(term);
+    }
+
     /** The index of the fact's functor, or null. */
     private FunctorIndex index(Term fact) {
         return index(fact, null);
@@ -203,42 +205,6 @@ final class FactStore {
             }
         }
         return false;
-    }
-
-    /**
-     * The solutions of the pattern (at most {@code max}) as bindings keyed by the caller's
-     * variables: {@code keys.get(i)} takes the value of slot {@code keySlots[i]}.
-     */
-    List<Map<Variable, Symbol>> solutions(Pattern p, List<Variable> keys, int[] keySlots, int max) {
-        Term q = p.term();
-        FunctorIndex idx = index(p.term());
-        if (idx == null) {
-            return new ArrayList<>(0);
-        }
-        if (q.isGround()) {
-            List<Map<Variable, Symbol>> one = new ArrayList<>(1);
-            if (idx.contains(q)) {
-                one.add(new HashMap<>(2));
-            }
-            return one;
-        }
-        FunctorIndex.Cursor c = idx.cursor(q);
-        KeyPattern k = new KeyPattern(p);
-        List<Map<Variable, Symbol>> out = new ArrayList<>(Math.min(c.size(), 16));
-        Symbol[] values = new Symbol[p.slotCount()];
-        for (int id = c.next(); id >= 0; id = c.next()) {
-            if (k.match(idx.key(id), values)) {
-                Map<Variable, Symbol> m = new HashMap<>(keys.size() * 2);
-                for (int i = 0; i < keySlots.length; i++) {
-                    m.put(keys.get(i), values[keySlots[i]]);
-                }
-                out.add(m);
-                if (out.size() >= max) {
-                    break;
-                }
-            }
-        }
-        return out;
     }
 
     /** A snapshot of every fact, functor by functor in first-assertion order. */

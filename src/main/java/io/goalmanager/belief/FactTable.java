@@ -40,10 +40,11 @@ final class FactTable {
         this.freeIds = new int[4];
     }
 
+    /** An independent copy, sharing the slots and records copy-on-write ({@link LongPages}). */
     FactTable(FactTable from) {
         this.slots = new LongPages(from.slots);
         this.count = from.count;
-        this.rec = new LongPages(from.rec, Math.max(REC, from.nextId * REC));
+        this.rec = new LongPages(from.rec);
         this.longKeys = from.longKeys == null ? null : Arrays.copyOf(from.longKeys, rec.capacity() / REC);
         this.freeIds = Arrays.copyOf(from.freeIds, Math.max(4, from.freeCount));
         this.freeCount = from.freeCount;
@@ -77,7 +78,7 @@ final class FactTable {
         }
         int id = newId();
         int r = id * REC;
-        long[] page = rec.page(r);
+        long[] page = rec.writablePage(r);
         int o = r & LongPages.MASK;
         page[o] = p.w0;
         page[o + 1] = p.w1;

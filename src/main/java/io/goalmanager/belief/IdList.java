@@ -9,7 +9,8 @@ import java.util.Arrays;
  * kept in the fact's record. The owner compacts a list when stale entries pile up.
  *
  * <p>Paged like {@link LongPages} (256 KiB pages once past one), so that a list of a million
- * entries is no humongous array for G1 and grows without copying itself.
+ * entries is no humongous array for G1 and grows without copying itself. A copy shares the pages
+ * copy-on-write, as {@link LongPages} does.
  */
 final class IdList extends StaleEntries {
     private static final int SHIFT = 16;
@@ -18,26 +19,27 @@ final class IdList extends StaleEntries {
 
     private int[][] pages;
     private int capacity;
+    /** {@code shared[p]}: page {@code p} is also another copy's, to be copied before a write; null while none is. */
+    private boolean[] shared;
 
     IdList(int capacity) {
         this.capacity = Math.max(2, capacity);
         this.pages = new int[][] {new int[this.capacity]};
     }
 
+    /**
+     * An independent copy sharing {@code from}'s pages copy-on-write (each side copies a page before
+     * it first writes it); {@code from} must not be written meanwhile.
+     */
     IdList(IdList from) {
         this.size = from.size;
         this.live = from.live;
-        int n = Math.max(1, (int) ((from.size + (long) MASK) >>> SHIFT));
-        this.pages = new int[n][];
-        if (n == 1) {
-            pages[0] = Arrays.copyOf(from.pages[0], Math.max(2, Math.min(from.size, PAGE)));
-            this.capacity = pages[0].length;
-        } else {
-            for (int i = 0; i < n; i++) {
-                pages[i] = from.pages[i].clone();
-            }
-            this.capacity = n * PAGE;
-        }
+        this.pages = from.pages.clone();
+        this.capacity = from.capacity;
+        boolean[] all = new boolean[pages.length];
+        Arrays.fill(all, true);
+        this.shared = all;
+        from.shared = all.clone();
     }
 
     int at(int pos) {
@@ -49,7 +51,7 @@ final class IdList extends StaleEntries {
         if (size == capacity) {
             grow();
         }
-        pages[size >>> SHIFT][size & MASK] = v;
+        writablePage(size)[size & MASK] = v;
         live++;
         return size++;
     }
@@ -59,7 +61,7 @@ final class IdList extends StaleEntries {
         int to = 0;
         for (int from = 0; from < size; from++) {
             if (r.isKept(from)) {
-                pages[to >>> SHIFT][to & MASK] = at(from);
+                writablePage(to)[to & MASK] = at(from);
                 to++;
             }
         }
@@ -67,15 +69,32 @@ final class IdList extends StaleEntries {
         shrink();
     }
 
+    /** The page holding position {@code pos}, to write: a page shared with a copy is copied first. */
+    private int[] writablePage(int pos) {
+        int p = pos >>> SHIFT;
+        boolean[] s = shared;
+        if (s != null && s[p]) {
+            pages[p] = pages[p].clone();
+            s[p] = false;
+        }
+        return pages[p];
+    }
+
     private void grow() {
         if (capacity < PAGE) {
             int next = (int) Math.min(PAGE, capacity + Math.max(2L, capacity >> 1));
             pages[0] = Arrays.copyOf(pages[0], next);
             capacity = next;
+            if (shared != null) {
+                shared[0] = false; // a new copy
+            }
             return;
         }
         pages = Arrays.copyOf(pages, pages.length + 1);
         pages[pages.length - 1] = new int[PAGE];
+        if (shared != null) {
+            shared = Arrays.copyOf(shared, pages.length);
+        }
         capacity += PAGE;
     }
 
@@ -86,10 +105,16 @@ final class IdList extends StaleEntries {
             if (n < pages.length) {
                 pages = Arrays.copyOf(pages, n);
                 capacity = n * PAGE;
+                if (shared != null) {
+                    shared = Arrays.copyOf(shared, n);
+                }
             }
         } else if (capacity > 16 && size * 3 < capacity) {
             pages[0] = Arrays.copyOf(pages[0], Math.max(2, size + (size >> 1)));
             capacity = pages[0].length;
+            if (shared != null) {
+                shared[0] = false; // a new copy
+            }
         }
     }
 }

@@ -12,6 +12,10 @@ import java.util.Arrays;
  * copying keeps up to half of itself as slack, where a paged one keeps less than a page. A page
  * is never that large, whatever the heap. Reading costs one more load, from the small page table,
  * which stays in cache.
+ *
+ * <p>A copy shares the pages copy-on-write ({@link #LongPages(LongPages)}): both sides copy a page
+ * before they first write it, so copying a million entries costs the page table, and a write
+ * after a copy one page (256 KiB), not the whole array.
  */
 final class LongPages {
     static final int SHIFT = 15;
@@ -21,6 +25,8 @@ final class LongPages {
 
     private long[][] pages;
     private int capacity;
+    /** {@code shared[p]}: page {@code p} is also another copy's, to be copied before a write; null while none is. */
+    private boolean[] shared;
 
     /** At least {@code length} zeros (whole pages past one page: see {@link #capacity}). */
     LongPages(int length) {
@@ -28,12 +34,18 @@ final class LongPages {
         grow(length);
     }
 
+    /**
+     * An independent copy that shares {@code from}'s pages copy-on-write. {@code from} copies a
+     * shared page before it writes it too; it must not be written meanwhile (the caller holds its
+     * lock, or it is shared and nobody writes it).
+     */
     LongPages(LongPages from) {
-        this.pages = new long[from.pages.length][];
-        for (int i = 0; i < pages.length; i++) {
-            pages[i] = from.pages[i].clone();
-        }
+        this.pages = from.pages.clone();
         this.capacity = from.capacity;
+        boolean[] all = new boolean[pages.length];
+        Arrays.fill(all, true);
+        this.shared = all;
+        from.shared = all.clone();
     }
 
     /** A copy of the first {@code length} entries ({@code length <= capacity}), sized to them. */
@@ -58,12 +70,19 @@ final class LongPages {
         if (length <= PAGE) {
             pages = new long[][] {pages.length == 0 ? new long[length] : Arrays.copyOf(pages[0], length)};
             capacity = length;
+            shared = null; // the one page is a new copy
             return;
         }
         int n = (int) ((length + (long) MASK) >>> SHIFT);
         long[][] next = Arrays.copyOf(pages, n);
+        if (shared != null) {
+            shared = Arrays.copyOf(shared, n); // the new pages are this copy's own
+        }
         if (pages.length == 1 && pages[0].length < PAGE) {
             next[0] = Arrays.copyOf(pages[0], PAGE);
+            if (shared != null) {
+                shared[0] = false;
+            }
         }
         for (int i = pages.length; i < n; i++) {
             next[i] = new long[PAGE];
@@ -77,7 +96,7 @@ final class LongPages {
     }
 
     void set(int i, long v) {
-        pages[i >>> SHIFT][i & MASK] = v;
+        writablePage(i)[i & MASK] = v;
     }
 
     /**
@@ -86,5 +105,16 @@ final class LongPages {
      */
     long[] page(int i) {
         return pages[i >>> SHIFT];
+    }
+
+    /** As {@link #page}, to write: a page shared with a copy is copied first. */
+    long[] writablePage(int i) {
+        int p = i >>> SHIFT;
+        boolean[] s = shared;
+        if (s != null && s[p]) {
+            pages[p] = pages[p].clone();
+            s[p] = false;
+        }
+        return pages[p];
     }
 }

@@ -45,8 +45,10 @@ import java.util.concurrent.locks.ReentrantReadWriteLock;
  * the size of terms; exceeding one is a {@link BeliefException} for that query alone.
  *
  * <h2>Threads</h2>
- * A read-write lock guards the store and the rules: store-only queries, {@link #facts()},
- * {@link #size()} and {@link #copy()} share it, changes take it exclusively. A ground question the
+ * A read-write lock guards the store and the rules: store-only queries, {@link #size()} and
+ * {@link #copy()} share it, changes take it exclusively; a long store answer and {@link #facts()}
+ * are read from the store shared copy-on-write after the lock is let go ({@link StoreAnswer}),
+ * so writers never wait for them (a writer copies the pages it writes). A ground question the
  * store alone answers first reads the store without any lock and keeps the answer only when no
  * change began or ended meanwhile ({@link ChangeLock}); the write lock is lent to the state
  * machine ({@link #changeLock()}), which holds it around a change and its history entry. A Prolog query holds
@@ -329,6 +331,7 @@ public class PrologBelief implements Belief {
     private List<Map<Variable, Symbol>> ask(Term query, int max) {
         Term q = Terms.normalize(query);
         List<Variable> keys = Terms.queryVariables(query);
+        StoreAnswer answer = null;
         lock.readLock().lock();
         try {
             ensureOpen();
@@ -341,24 +344,13 @@ public class PrologBelief implements Belief {
                 return out;
             }
             if (negated == null && storeAnswers(q)) {
-                Pattern p = new Pattern(q);
-                int[] slots = new int[keys.size()];
-                for (int i = 0; i < slots.length; i++) {
-                    slots[i] = p.slotOf((Variable) keys.get(i).untyped());
-                }
-                // bounded as a Prolog query is: a fact store of a million facts answers a query
-                // with free arguments by a million maps otherwise, built under the read lock
-                int bound = limits.maxSolutions();
-                List<Map<Variable, Symbol>> out = store.solutions(p, keys, slots, (int) Math.min(max, bound + 1L));
-                if (out.size() > bound) {
-                    throw new BeliefException("query " + query + " has more than " + bound + " solutions");
-                }
-                return out;
+                // bounded as a Prolog query is; a long answer is read after the lock is let go
+                answer = StoreAnswer.prepare(store, q, keys, max, limits.maxSolutions());
             }
         } finally {
             lock.readLock().unlock();
         }
-        return solver.solve(q, keys, max, limits);
+        return answer != null ? answer.finish(query) : solver.solve(q, keys, max, limits);
     }
 
     /** The predicate {@code p} of {@code not(p)} / {@code ~p}, or null when {@code q} is no negation. */
@@ -428,12 +420,20 @@ public class PrologBelief implements Belief {
     /** The ground facts, functor by functor in order of first assertion (canonical form). */
     @Override
     public Set<Term> facts() {
+        // read from a copy-on-write copy after the lock is let go: listing a million facts takes
+        // seconds, and writers must not wait for it (one that writes meanwhile copies a page or two)
+        FactStore copy;
         lock.readLock().lock();
         try {
             ensureOpen();
-            return store.snapshot();
+            copy = store.copy();
         } finally {
             lock.readLock().unlock();
+        }
+        try {
+            return copy.snapshot();
+        } finally {
+            copy.release();
         }
     }
 

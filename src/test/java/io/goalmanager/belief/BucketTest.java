@@ -31,7 +31,7 @@ class BucketTest {
     @Test
     void compactionDropsTheEntriesWhoseRecordMovedOrWentAway() {
         FactTable t = table(6);
-        Bucket b = new Bucket();
+        Bucket b = new Bucket(this);
         for (int id = 0; id < 6; id++) {
             b.add(id, id);
         }
@@ -52,7 +52,7 @@ class BucketTest {
 
     @Test
     void staleWhenStaleEntriesOutnumberLiveOnesByTheFactor() {
-        Bucket b = new Bucket();
+        Bucket b = new Bucket(this);
         for (int i = 0; i < 9; i++) {
             b.add(i, i);
         }
@@ -66,11 +66,11 @@ class BucketTest {
 
     @Test
     void remapRenumbersPositionsAndDropsTheGoneOnes() {
-        Bucket b = new Bucket();
+        Bucket b = new Bucket(this);
         for (int i = 0; i < 50_000; i++) {
             b.add(2 * i, i);
         }
-        Bucket copy = new Bucket(b);
+        Bucket copy = new Bucket(b, this);
         Renumbering newPos = new Renumbering(100_000);
         for (int i = 0; i < 50_000; i += 2) {
             newPos.keep(2 * i);
@@ -97,7 +97,7 @@ class BucketTest {
 
     @Test
     void removingTheLastEntryDropsIt() {
-        Bucket b = new Bucket();
+        Bucket b = new Bucket(this);
         b.add(3, 1);
         b.add(4, 2);
         b.removed(true);
