@@ -2,7 +2,9 @@ package io.goalmanager.service;
 
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
+import io.goalmanager.belief.Belief;
 import io.goalmanager.belief.BeliefException;
+import io.goalmanager.belief.PrologBelief;
 import io.goalmanager.fol.Predicate;
 import io.goalmanager.fol.Term;
 import io.goalmanager.state.ChangeCause;
@@ -47,10 +49,21 @@ final class BeliefEndpoints {
         }
     }
 
-    /** {@code GET /beliefs/facts}: every fact the belief holds, sorted. */
+    /**
+     * {@code GET /beliefs/facts}: every fact the belief holds, sorted; a 400 when they are more than
+     * a query may answer (the belief's solutions bound), so that no request lists a million facts.
+     */
     void facts(Request r, List<String> args) {
+        Belief belief = state().getBelief();
+        int bound = belief instanceof PrologBelief ? ((PrologBelief) belief).getLimits().maxSolutions()
+                : PrologBelief.DEFAULT_SOLUTION_LIMIT;
+        int held = belief.size();
+        if (held > bound) {
+            throw ApiError.badRequest("the belief holds " + held + " facts, more than a listing gives (" + bound
+                    + "): ask for some with /beliefs?query=, e.g. /beliefs?query=at(X,Y)");
+        }
         List<String> facts = new ArrayList<>();
-        for (Term t : state().getBelief().facts()) {
+        for (Term t : belief.facts()) {
             facts.add(t.toString());
         }
         facts.sort(null);

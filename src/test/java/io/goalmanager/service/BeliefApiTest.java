@@ -1,6 +1,8 @@
 package io.goalmanager.service;
 
 import com.fasterxml.jackson.databind.JsonNode;
+import io.goalmanager.belief.PrologBelief;
+import io.goalmanager.belief.PrologLimits;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.BeforeEach;
@@ -72,6 +74,28 @@ class BeliefApiTest {
         f.post("/beliefs", "{\"assert\": \"holding(spoon)\"}");
         JsonNode facts = json(f.get("/beliefs/facts"));
         assertThat(facts.toString()).contains("\"holding(spoon)\"");
+    }
+
+    @Test
+    void aListingIsBoundedLikeAQuery() {
+        PrologBelief belief = (PrologBelief) f.gm.getStateMachine().getBelief();
+        PrologLimits before = belief.getLimits();
+        belief.setLimits(before.withMaxSolutions(20));
+        try {
+            for (int i = belief.size(); i < 20; i++) {
+                f.gm.getStateMachine().assertFact("cell(c" + i + ")");
+            }
+            assertThat(json(f.get("/beliefs/facts")).size()).isEqualTo(20);
+            f.gm.getStateMachine().assertFact("cell(one_more)");
+            HttpResponse<String> r = f.get("/beliefs/facts");
+            assertThat(r.statusCode()).isEqualTo(400);
+            assertThat(json(r).get("error").asText()).isEqualTo("the belief holds 21 facts, more than a listing gives"
+                    + " (20): ask for some with /beliefs?query=, e.g. /beliefs?query=at(X,Y)");
+            assertThat(query("cell(X)").statusCode()).isEqualTo(400); // and so is a query for all of them
+        } finally {
+            f.gm.getStateMachine().retractFact("cell(X)");
+            belief.setLimits(before);
+        }
     }
 
     @Test
