@@ -147,4 +147,34 @@ class StateMachineTest {
             sim.close();
         }
     }
+
+    @Test
+    void aCopysHistoryReadsTheOriginalsAsLongAsItKeepsItThenItsOwn() {
+        StateMachine small = new StateMachine(new PrologBelief(), 3);
+        try {
+            for (String f : new String[] {"a(1)", "a(2)", "a(3)"}) {
+                small.assertFact(f);
+            }
+            StateMachine sim = small.copy();
+            sim.assertFact("b(4)");
+            assertThat(sim.getHistory()).extracting(StateChange::getSequence).containsExactly(2L, 3L, 4L);
+            // a copy of the copy: the original's changes, the first copy's, then its own
+            StateMachine sim2 = sim.copy();
+            sim2.assertFact("c(5)");
+            assertThat(sim2.getHistory()).extracting(c -> c.getFact().toString()).containsExactly("a(3)", "b(4)", "c(5)");
+            assertThat(sim2.getHistory(0)).extracting(StateChange::getSequence).containsExactly(3L, 4L, 5L);
+            // the original goes on (its own numbers) and drops its oldest changes: the copies no longer show them
+            small.assertFact("d(4)");
+            small.assertFact("d(5)");
+            assertThat(small.getHistory()).extracting(c -> c.getFact().toString()).containsExactly("a(3)", "d(4)", "d(5)");
+            assertThat(sim.getHistory()).extracting(c -> c.getFact().toString()).containsExactly("a(3)", "b(4)");
+            small.assertFact("d(6)");
+            assertThat(sim.getHistory()).extracting(c -> c.getFact().toString()).containsExactly("b(4)");
+            assertThat(sim2.getHistory()).extracting(c -> c.getFact().toString()).containsExactly("b(4)", "c(5)");
+            sim2.close();
+            sim.close();
+        } finally {
+            small.close();
+        }
+    }
 }
