@@ -3,9 +3,10 @@ package io.goalmanager.service;
 import org.eclipse.jetty.util.Callback;
 import org.eclipse.jetty.util.thread.Scheduler;
 
+import java.lang.invoke.MethodHandles;
+import java.lang.invoke.VarHandle;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.TimeoutException;
-import java.util.concurrent.atomic.AtomicBoolean;
 
 /** The end of an answer's write: completes Jetty's callback, logs, counts the request done. */
 final class AnswerWritten implements Callback {
@@ -13,7 +14,18 @@ final class AnswerWritten implements Callback {
     private final ServiceContext ctx;
     private final int status;
     private final long bytes;
-    private final AtomicBoolean over = new AtomicBoolean();
+    // a field changed through a handle: one object fewer per answer than an AtomicBoolean
+    private static final VarHandle OVER;
+
+    static {
+        try {
+            OVER = MethodHandles.lookup().findVarHandle(AnswerWritten.class, "over", boolean.class);
+        } catch (ReflectiveOperationException e) {
+            throw new ExceptionInInitializerError(e);
+        }
+    }
+
+    private volatile boolean over;
     private volatile Scheduler.Task watchdog;
 
     AnswerWritten(Request request, ServiceContext ctx, int status, long bytes) {
@@ -25,23 +37,23 @@ final class AnswerWritten implements Callback {
 
     /** Most answers are written at once; a pending one gets the write time. */
     void watch() {
-        if (over.get()) {
+        if (over) {
             return;
         }
         watchdog = ctx.scheduler().schedule(() -> {
-            if (!over.get()) {
+            if (!over) {
                 request.endPoint().close(new TimeoutException("client did not read its answer within "
                         + ctx.config().writeTimeoutMillis() + " ms"));
             }
         }, ctx.config().writeTimeoutMillis(), TimeUnit.MILLISECONDS);
-        if (over.get()) {
+        if (over) {
             watchdog.cancel();
         }
     }
 
     @Override
     public void succeeded() {
-        if (over.compareAndSet(false, true)) {
+        if (OVER.compareAndSet(this, false, true)) {
             cancelWatchdog();
             request.completion().succeeded();
             request.log(status, bytes, null);
@@ -51,7 +63,7 @@ final class AnswerWritten implements Callback {
 
     @Override
     public void failed(Throwable x) {
-        if (over.compareAndSet(false, true)) {
+        if (OVER.compareAndSet(this, false, true)) {
             cancelWatchdog();
             // the client closed the connection, or did not read in time: no error page, the connection ends
             request.completion().failed(new org.eclipse.jetty.server.Request.Handler.AbortException(x));

@@ -71,7 +71,7 @@ final class GoalEndpoints {
             throw new ApiError(503, "the goal manager is stopping: " + e.getMessage());
         }
         r.goal(id);
-        r.responseHeader(HttpHeader.LOCATION, "/goals/" + id);
+        r.addResponseHeader(HttpHeader.LOCATION, "/goals/" + id);
         if (wait > 0) {
             answerWhenDone(r, gm().getGoal(id), wait, 201);
             return;

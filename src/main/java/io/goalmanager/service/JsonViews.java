@@ -96,7 +96,7 @@ final class JsonViews {
 
     /** {@code {"id":7,"status":"PENDING"}}: the answer of {@code POST /goals}. */
     byte[] submitted(long id, GoalStatus status) {
-        return ("{\"id\":" + id + ",\"status\":\"" + status.name() + "\"}").getBytes(StandardCharsets.US_ASCII);
+        return PlainGoalJson.submitted(id, status.name());
     }
 
     private static void time(JsonGenerator w, String field, long millis) throws IOException {

@@ -11,10 +11,37 @@ import java.util.Arrays;
  * handling in the service bench); other goals are written by {@link JsonViews#goalBytes} with one.
  */
 final class PlainGoalJson {
-    private byte[] buf = new byte[256];
+    // "00" to "99": two digits per division
+    private static final byte[] DIGIT_PAIRS = new byte[200];
+
+    static {
+        for (int i = 0; i < 100; i++) {
+            DIGIT_PAIRS[2 * i] = (byte) ('0' + i / 10);
+            DIGIT_PAIRS[2 * i + 1] = (byte) ('0' + i % 10);
+        }
+    }
+
+    private byte[] buf; // null while measuring: the first pass only counts the bytes
     private int len;
+    private long lastTime = -1;
+    private int lastTimeAt;
+    private int lastTimeLength;
 
     private PlainGoalJson() {
+    }
+
+    /** {@code {"id":7,"status":"PENDING"}}: the answer of {@code POST /goals}, without a string on the way. */
+    static byte[] submitted(long id, String status) {
+        PlainGoalJson w = new PlainGoalJson();
+        for (int pass = 0; pass < 2; pass++) {
+            if (pass == 1) {
+                w.buf = new byte[w.len];
+                w.len = 0;
+            }
+            w.raw("{\"id\":").number(id).raw(",\"status\":").string(status);
+            w.raw("}");
+        }
+        return w.buf;
     }
 
     /** The goal object of {@code g} (same fields, order and values as the generator's), or null when a text is not plain. */
@@ -27,29 +54,38 @@ final class PlainGoalJson {
                 return null;
             }
         }
+        // measured first, then written into an array of that size: no buffer to grow and copy
         PlainGoalJson w = new PlainGoalJson();
-        w.raw("{\"id\":").number(g.id());
-        w.raw(",\"goal\":").string(g.goal());
-        w.raw(",\"actor\":").string(g.actor());
-        w.raw(",\"type\":").string(g.type().name());
-        w.raw(",\"status\":").string(g.status().name());
-        w.raw(",\"actionStatus\":").string(g.actionStatus().name());
-        w.raw(",\"failCondition\":").string(g.failCondition());
-        w.raw(",\"submitted\":").time(g.submitted());
-        w.raw(",\"started\":").time(g.started());
-        w.raw(",\"ended\":").time(g.ended());
+        w.goal(g);
+        w.buf = new byte[w.len];
+        w.len = 0;
+        w.lastTime = -1;
+        w.goal(g);
+        return w.len == w.buf.length ? w.buf : Arrays.copyOf(w.buf, w.len);
+    }
+
+    private void goal(GoalInfo g) {
+        raw("{\"id\":").number(g.id());
+        raw(",\"goal\":").string(g.goal());
+        raw(",\"actor\":").string(g.actor());
+        raw(",\"type\":").string(g.type().name());
+        raw(",\"status\":").string(g.status().name());
+        raw(",\"actionStatus\":").string(g.actionStatus().name());
+        raw(",\"failCondition\":").string(g.failCondition());
+        raw(",\"submitted\":").time(g.submitted());
+        raw(",\"started\":").time(g.started());
+        raw(",\"ended\":").time(g.ended());
         if (!g.plan().isEmpty()) {
-            w.raw(",\"plan\":[");
+            raw(",\"plan\":[");
             for (int i = 0; i < g.plan().size(); i++) {
                 if (i > 0) {
-                    w.raw(",");
+                    raw(",");
                 }
-                w.string(g.plan().get(i));
+                string(g.plan().get(i));
             }
-            w.raw("]");
+            raw("]");
         }
-        w.raw("}");
-        return Arrays.copyOf(w.buf, w.len);
+        raw("}");
     }
 
     private static boolean plain(String s) {
@@ -66,6 +102,10 @@ final class PlainGoalJson {
     }
 
     private PlainGoalJson raw(String ascii) {
+        if (buf == null) {
+            len += ascii.length(); // measuring
+            return this;
+        }
         room(ascii.length());
         for (int i = 0; i < ascii.length(); i++) {
             buf[len++] = (byte) ascii.charAt(i);
@@ -78,6 +118,10 @@ final class PlainGoalJson {
             raw("null");
             return;
         }
+        if (buf == null) {
+            len += s.length() + 2;
+            return;
+        }
         room(s.length() + 2);
         buf[len++] = '"';
         for (int i = 0; i < s.length(); i++) {
@@ -87,29 +131,59 @@ final class PlainGoalJson {
     }
 
     private void time(long millis) {
-        if (millis > 0) {
-            number(millis);
-        } else {
+        if (millis <= 0) {
             raw("null");
+        } else if (millis == lastTime) {
+            // a quick goal's times fall in one millisecond: the digits already written are copied
+            if (buf == null) {
+                len += lastTimeLength;
+                return;
+            }
+            room(lastTimeLength);
+            System.arraycopy(buf, lastTimeAt, buf, len, lastTimeLength);
+            len += lastTimeLength;
+        } else {
+            lastTime = millis;
+            lastTimeAt = len;
+            number(millis);
+            lastTimeLength = len - lastTimeAt;
         }
     }
 
-    private void number(long n) {
+    /** The digits of {@code n} straight into the buffer, two at a time: no string per number. */
+    private PlainGoalJson number(long n) {
         if (n < 0) {
-            raw(Long.toString(n)); // no id or time is negative; kept exact all the same
-            return;
+            return raw(Long.toString(n)); // no id or time is negative; kept exact all the same
         }
-        // the digits straight into the buffer: no string per number (an answer has four)
-        int digits = 1;
-        for (long v = n / 10; v > 0; v /= 10) {
-            digits++;
+        int digits = digits(n);
+        if (buf == null) {
+            len += digits;
+            return this;
         }
         room(digits);
-        for (int i = len + digits - 1; i >= len; i--) {
-            buf[i] = (byte) ('0' + n % 10);
-            n /= 10;
+        int i = len + digits;
+        while (n >= 100) {
+            int pair = (int) (n % 100);
+            n /= 100;
+            buf[--i] = DIGIT_PAIRS[2 * pair + 1];
+            buf[--i] = DIGIT_PAIRS[2 * pair];
+        }
+        if (n >= 10) {
+            buf[--i] = DIGIT_PAIRS[2 * (int) n + 1];
+            buf[--i] = DIGIT_PAIRS[2 * (int) n];
+        } else {
+            buf[--i] = (byte) ('0' + n);
         }
         len += digits;
+        return this;
+    }
+
+    private static int digits(long n) {
+        int d = 1;
+        for (long p = 10; d < 19 && n >= p; p *= 10) {
+            d++;
+        }
+        return d;
     }
 
     private void room(int n) {

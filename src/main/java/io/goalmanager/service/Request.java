@@ -14,11 +14,12 @@ import org.eclipse.jetty.server.Response;
 import org.eclipse.jetty.util.Callback;
 
 import java.io.IOException;
+import java.lang.invoke.MethodHandles;
+import java.lang.invoke.VarHandle;
 import java.nio.ByteBuffer;
 import java.nio.charset.StandardCharsets;
 import java.util.Locale;
 import java.util.Map;
-import java.util.concurrent.atomic.AtomicBoolean;
 
 /**
  * One HTTP request and its answer, over Jetty's request, response and completion callback: the
@@ -31,6 +32,7 @@ final class Request {
     // the headers of every answer, encoded once: Jetty copies their bytes instead of writing each field
     private static final HttpField JSON_CONTENT_TYPE = new PreEncodedHttpField(HttpHeader.CONTENT_TYPE, JSON);
     private static final HttpField NO_STORE = new PreEncodedHttpField(HttpHeader.CACHE_CONTROL, "no-store");
+    private static final HttpField[] CONTENT_LENGTHS = new HttpField[1024];
 
     private final org.eclipse.jetty.server.Request req;
     private final Response resp;
@@ -40,8 +42,22 @@ final class Request {
     private final String path;
     private final QueryString query;
     private final long startNanos = System.nanoTime();
-    private final AtomicBoolean answered = new AtomicBoolean();
-    private final AtomicBoolean finished = new AtomicBoolean();
+    // once-only flags as fields changed through handles: two objects fewer per request than AtomicBooleans
+    private static final VarHandle ANSWERED;
+    private static final VarHandle FINISHED;
+
+    static {
+        try {
+            MethodHandles.Lookup l = MethodHandles.lookup();
+            ANSWERED = l.findVarHandle(Request.class, "answered", boolean.class);
+            FINISHED = l.findVarHandle(Request.class, "finished", boolean.class);
+        } catch (ReflectiveOperationException e) {
+            throw new ExceptionInInitializerError(e);
+        }
+    }
+
+    private volatile boolean answered;
+    private volatile boolean finished;
     private final ApiError queryError;
     private volatile long goalId; // 0: none (goal ids start at 1)
     private byte[] body = new byte[0];
@@ -151,9 +167,12 @@ final class Request {
         resp.getHeaders().put(name, value);
     }
 
-    /** The same for a header Jetty knows: its name is not looked up again (once per submitted goal). */
-    void responseHeader(HttpHeader name, String value) {
-        resp.getHeaders().put(name, value);
+    /**
+     * Adds a header Jetty knows that nothing before it sets ({@code Location}, once per submitted goal):
+     * its name is not looked up again, nor the answer's fields searched for it as a put would.
+     */
+    void addResponseHeader(HttpHeader name, String value) {
+        resp.getHeaders().add(name, value);
     }
 
     /** A query parameter, or null. */
@@ -315,7 +334,7 @@ final class Request {
     // ------------------------------------------------------------------ the answer
 
     boolean answered() {
-        return answered.get();
+        return answered;
     }
 
     /** Answers with a JSON value. */
@@ -352,7 +371,7 @@ final class Request {
      * not take it within the write time has its connection closed; one that went away is not an error.
      */
     void send(int status, String contentType, byte[] bytes, Map<String, String> headers) {
-        if (!answered.compareAndSet(false, true)) {
+        if (!ANSWERED.compareAndSet(this, false, true)) {
             return;
         }
         resp.setStatus(status);
@@ -364,14 +383,34 @@ final class Request {
             h.add(HttpHeader.CONTENT_TYPE, contentType);
         }
         h.add(NO_STORE);
-        headers.forEach(h::put);
+        if (!headers.isEmpty()) {
+            headers.forEach(h::put);
+        }
         boolean empty = bytes.length == 0 || status == 204 || status == 304;
         if (!empty) {
-            h.add(HttpHeader.CONTENT_LENGTH, bytes.length);
+            h.add(contentLength(bytes.length));
         }
         AnswerWritten w = new AnswerWritten(this, ctx, status, empty ? 0 : bytes.length);
         resp.write(true, empty ? ByteBuffer.allocate(0) : ByteBuffer.wrap(bytes), w);
         w.watch();
+    }
+
+    /**
+     * The {@code Content-Length} field of an answer of {@code n} bytes. Jetty reads the field's number
+     * (it writes the header's digits itself), but a field made from a number makes its text too; the
+     * fields of the lengths answers usually have are made once and kept (immutable, so a race only
+     * makes one twice).
+     */
+    static HttpField contentLength(int n) {
+        if (n >= CONTENT_LENGTHS.length) {
+            return new HttpField.LongValueHttpField(HttpHeader.CONTENT_LENGTH, n);
+        }
+        HttpField f = CONTENT_LENGTHS[n];
+        if (f == null) {
+            f = new HttpField.LongValueHttpField(HttpHeader.CONTENT_LENGTH, n);
+            CONTENT_LENGTHS[n] = f;
+        }
+        return f;
     }
 
     /** The connection's end point (to close it when a client stalls). */
@@ -381,7 +420,7 @@ final class Request {
 
     /** Drops the connection without an answer (reading the request failed: the client is gone or too slow). */
     void abort(int loggedStatus, String why) {
-        answered.set(true);
+        answered = true;
         endPoint().close();
         done.failed(new org.eclipse.jetty.server.Request.Handler.AbortException(why));
         log(loggedStatus, -1, why);
@@ -390,7 +429,7 @@ final class Request {
 
     /** The request is over (answered, aborted, or its stream closed); counted once. */
     void finish() {
-        if (finished.compareAndSet(false, true)) {
+        if (FINISHED.compareAndSet(this, false, true)) {
             ctx.inFlight().end();
         }
     }
@@ -405,7 +444,7 @@ final class Request {
 
     /** Marks the request answered by a stream (the event stream writes its own response). */
     boolean startStream() {
-        return answered.compareAndSet(false, true);
+        return ANSWERED.compareAndSet(this, false, true);
     }
 
     /** Jetty's response, for the event stream. */

@@ -33,12 +33,18 @@ import java.util.concurrent.atomic.AtomicLong;
  *
  * <pre>
  * ServiceBench [--clients 16] [--rounds 3] [--seconds 4] [--warmup 5] [--client nio|socket|jdk]
- *              [--server all|jetty|service] [--no-reference]
+ *              [--server all|jetty|service|bare] [--flow both|two|one] [--no-reference]
  * </pre>
  *
  * <p>The baseline is {@link BareJetty}: Jetty configured like the service with a handler that answers
  * a fixed ended goal at once, driven by the same clients through the same two flows
- * ({@code service.bare_jetty.*}, and {@code service.ratio_vs_bare_jetty}). The service is also measured
+ * ({@code service.bare_jetty.*}, and {@code service.ratio_vs_bare_jetty}). Its goals/s over the
+ * targets ({@code service.bare_jetty.ratio_vs_target_throughput} over 20,000 and
+ * {@code service.bare_jetty.submit_wait.ratio_vs_target_throughput} over 30,000) say whether the
+ * machine could reach the absolute targets in that run: the empty handler is the ceiling of any
+ * service on this Jetty with these clients, so a figure below 1 means no service could have met
+ * the target then, whatever its code. {@code --server service} or {@code bare} measures one alone and
+ * {@code --flow two} or {@code one} one flow alone (for a profile). The service is also measured
  * beside {@link JdkGoalApi}, the same two requests on the JDK's HTTP server as the service ran before
  * ({@code service.jdk.*}, {@code service.ratio_vs_jdk}). Each server has a Goal Manager of its own;
  * rounds alternate the servers (and which goes first), each figure is the median of the rounds.
@@ -107,6 +113,7 @@ public final class ServiceBench {
         String kind = "nio";
         String servers = "all";
         boolean reference = true;
+        String flows = "both";
         for (int i = 0; i < args.length; i++) {
             switch (args[i]) {
                 case "--no-reference" -> reference = false;
@@ -116,9 +123,10 @@ public final class ServiceBench {
                 case "--warmup" -> warmup = Double.parseDouble(args[++i]);
                 case "--client" -> kind = args[++i];
                 case "--server" -> servers = args[++i];
+                case "--flow" -> flows = args[++i];
                 default -> {
                     System.err.println("usage: bin/bench service [--clients N] [--rounds R] [--seconds S] [--warmup S]"
-                            + " [--client nio|socket|jdk] [--server all|jetty] [--no-reference]");
+                            + " [--client nio|socket|jdk] [--server all|jetty|service] [--flow both|two|one] [--no-reference]");
                     System.exit(2);
                 }
             }
@@ -127,11 +135,17 @@ public final class ServiceBench {
             System.err.println("bin/bench service: --client is nio, socket or jdk");
             System.exit(2);
         }
-        if (!List.of("all", "jetty", "service").contains(servers)) {
+        if (!List.of("all", "jetty", "service", "bare").contains(servers)) {
             System.err.println("bin/bench service: --server is all (with the JDK server), jetty (the service and bare"
-                    + " Jetty) or service (alone: for a profile)");
+                    + " Jetty), service or bare (one alone: for a profile)");
             System.exit(2);
         }
+        if (!List.of("both", "two", "one").contains(flows)) {
+            System.err.println("bin/bench service: --flow is both, two (POST, then long poll) or one (POST ?wait)");
+            System.exit(2);
+        }
+        boolean twoFlow = !flows.equals("one");
+        boolean oneFlow = !flows.equals("two");
         boolean withJdk = servers.equals("all");
         try (GoalManagerImpl jettyGm = goalManager(); GoalManagerImpl jdkGm = goalManager();
              AgentService service = AgentService.start(jettyGm, ServiceConfig.builder().port(0).accessLog(false).build());
@@ -141,10 +155,11 @@ public final class ServiceBench {
                             + " Jetty %s, bare Jetty http://127.0.0.1:%d, JDK server (bench/JdkGoalApi) %s%n", clients, kind, warmup,
                     rounds, seconds, Runtime.getRuntime().availableProcessors(), jvmFlags(), service.getUrl(), bare.port(),
                     jdk == null ? "-" : "http://127.0.0.1:" + jdk.port());
-            List<String> names = new ArrayList<>(List.of("service"));
-            List<Integer> ports = new ArrayList<>(List.of(service.getPort()));
-            boolean alone = servers.equals("service");
-            if (!alone) {
+            boolean bareAlone = servers.equals("bare");
+            List<String> names = new ArrayList<>(bareAlone ? List.of() : List.of("service"));
+            List<Integer> ports = new ArrayList<>(bareAlone ? List.of() : List.of(service.getPort()));
+            boolean alone = servers.equals("service") || bareAlone;
+            if (!servers.equals("service")) {
                 names.add("service.bare_jetty");
                 ports.add(bare.port());
             }
@@ -153,8 +168,12 @@ public final class ServiceBench {
                 ports.add(jdk.port());
             }
             for (int v = 0; v < names.size(); v++) {
-                run(ports.get(v), kind, clients, warmup, false);
-                run(ports.get(v), kind, clients, warmup / 2, true);
+                if (twoFlow) {
+                    run(ports.get(v), kind, clients, warmup, false);
+                }
+                if (oneFlow) {
+                    run(ports.get(v), kind, clients, twoFlow ? warmup / 2 : warmup, true);
+                }
             }
             // rounds alternate the servers (and which goes first), so that the machine's load, which
             // changes by the second here, falls on all alike
@@ -168,9 +187,13 @@ public final class ServiceBench {
                 for (int i = 0; i < names.size(); i++) {
                     int v = (round + i) % names.size();
                     // the flow of the API's reference: submit, then long-poll the goal
-                    flow.get(v).add(run(ports.get(v), kind, clients, seconds, false));
+                    if (twoFlow) {
+                        flow.get(v).add(run(ports.get(v), kind, clients, seconds, false));
+                    }
                     // the same with POST /goals?wait=: one round trip per goal
-                    one.get(v).add(run(ports.get(v), kind, clients, seconds, true));
+                    if (oneFlow) {
+                        one.get(v).add(run(ports.get(v), kind, clients, seconds, true));
+                    }
                 }
             }
             double[] flowRate = new double[names.size()];
@@ -178,22 +201,52 @@ public final class ServiceBench {
             double[] flowMedian = new double[names.size()];
             double[] oneMedian = new double[names.size()];
             for (int v = 0; v < names.size(); v++) {
-                double[] f = report(names.get(v), flow.get(v));
-                double[] o = report(names.get(v) + ".submit_wait", one.get(v));
-                flowRate[v] = f[0];
-                flowMedian[v] = f[1];
-                oneRate[v] = o[0];
-                oneMedian[v] = o[1];
+                if (twoFlow) {
+                    double[] f = report(names.get(v), flow.get(v));
+                    flowRate[v] = f[0];
+                    flowMedian[v] = f[1];
+                }
+                if (oneFlow) {
+                    double[] o = report(names.get(v) + ".submit_wait", one.get(v));
+                    oneRate[v] = o[0];
+                    oneMedian[v] = o[1];
+                }
             }
-            targets("service", flowRate[0], flowMedian[0], TARGET_GOALS_PER_SECOND);
-            targets("service.submit_wait", oneRate[0], oneMedian[0], TARGET_ONE_REQUEST_GOALS_PER_SECOND);
+            if (bareAlone) {
+                return;
+            }
+            if (twoFlow) {
+                targets("service", flowRate[0], flowMedian[0], TARGET_GOALS_PER_SECOND);
+            }
+            if (oneFlow) {
+                targets("service.submit_wait", oneRate[0], oneMedian[0], TARGET_ONE_REQUEST_GOALS_PER_SECOND);
+            }
             if (alone) {
                 return;
             }
-            System.out.printf(Locale.ROOT, "service.ratio_vs_bare_jetty: %.2f (goals/s of the service over the empty handler's, POST"
-                    + " then long poll, same clients; 1 would be the server's whole capacity)%n", flowRate[0] / flowRate[1]);
-            System.out.printf(Locale.ROOT, "service.submit_wait.ratio_vs_bare_jetty: %.2f (the same for POST /goals?wait=)%n",
-                    oneRate[0] / oneRate[1]);
+            if (twoFlow) {
+                System.out.printf(Locale.ROOT, "service.ratio_vs_bare_jetty: %.2f (goals/s of the service over the empty handler's,"
+                        + " POST then long poll, same clients; 1 would be the server's whole capacity)%n", flowRate[0] / flowRate[1]);
+            }
+            if (oneFlow) {
+                System.out.printf(Locale.ROOT, "service.submit_wait.ratio_vs_bare_jetty: %.2f (the same for POST /goals?wait=)%n",
+                        oneRate[0] / oneRate[1]);
+            }
+            // whether this machine, in this run, could reach the absolute targets at all: the empty handler
+            // is the ceiling of any service on this Jetty with these clients, so below 1 the target was out of reach
+            if (twoFlow) {
+                System.out.printf(Locale.ROOT, "service.bare_jetty.ratio_vs_target_throughput: %.2f (the empty handler's goals/s,"
+                        + " POST then long poll, over the target %.0f: below 1 no service on this Jetty could meet it in this run)%n",
+                        flowRate[1] / TARGET_GOALS_PER_SECOND, TARGET_GOALS_PER_SECOND);
+            }
+            if (oneFlow) {
+                System.out.printf(Locale.ROOT, "service.bare_jetty.submit_wait.ratio_vs_target_throughput: %.2f (the same for"
+                        + " POST /goals?wait=, over the target %.0f)%n", oneRate[1] / TARGET_ONE_REQUEST_GOALS_PER_SECOND,
+                        TARGET_ONE_REQUEST_GOALS_PER_SECOND);
+            }
+            if (!twoFlow || !oneFlow) {
+                return;
+            }
             if (jdk != null) {
                 System.out.printf(Locale.ROOT, "service.ratio_vs_jdk: %.2f (goals/s on Jetty over the JDK server's, POST then"
                         + " long poll; above 1: Jetty is faster)%n", flowRate[0] / flowRate[2]);

@@ -34,7 +34,14 @@ class JsonViewsTest {
                 new GoalInfo(0, "step()", "self", ExecutionType.ACT, GoalStatus.SUCCEEDED, ActionStatus.SUCCESS,
                         null, 9, 99, 100, List.of()),
                 new GoalInfo(1_000_000, "step()", "self", ExecutionType.ACT, GoalStatus.SUCCEEDED, ActionStatus.SUCCESS,
-                        null, 999_999, 1_000_000_000_000_000_000L, Long.MAX_VALUE - 1));
+                        null, 999_999, 1_000_000_000_000_000_000L, Long.MAX_VALUE - 1),
+                // times in one millisecond (copied from the first), and an odd and an even digit count
+                new GoalInfo(11, "step()", "self", ExecutionType.ACT, GoalStatus.SUCCEEDED, ActionStatus.SUCCESS,
+                        null, 1797154394659L, 1797154394659L, 1797154394659L, List.of()),
+                new GoalInfo(12, "step()", "self", ExecutionType.ACT, GoalStatus.SUCCEEDED, ActionStatus.SUCCESS,
+                        null, 1797154394659L, 1797154394659L, 1797154394660L, List.of()),
+                new GoalInfo(123_456, "step()", "self", ExecutionType.ACT, GoalStatus.ACTIVE, ActionStatus.PROGRESS,
+                        null, 10, 10, 0, List.of()));
         for (GoalInfo g : goals) {
             String tree = json.writeValueAsString(views.goal(g));
             assertThat(new String(views.goalBytes(g), StandardCharsets.UTF_8)).isEqualTo(tree);
@@ -45,5 +52,9 @@ class JsonViewsTest {
     void submittedIsIdAndStatus() throws Exception {
         assertThat(json.readTree(views.submitted(42, GoalStatus.PENDING)))
                 .isEqualTo(json.createObjectNode().put("id", 42).put("status", "PENDING"));
+        for (long id : new long[] {0, 9, 10, 99, 100, 123_456_789, Long.MAX_VALUE}) {
+            assertThat(new String(views.submitted(id, GoalStatus.ACTIVE), StandardCharsets.US_ASCII))
+                    .isEqualTo(json.writeValueAsString(json.createObjectNode().put("id", id).put("status", "ACTIVE")));
+        }
     }
 }
