@@ -21,7 +21,6 @@ import io.goalmanager.goal.GoalStatus;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
-import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
@@ -96,7 +95,7 @@ final class JsonViews {
 
     /** {@code {"id":7,"status":"PENDING"}}: the answer of {@code POST /goals}. */
     byte[] submitted(long id, GoalStatus status) {
-        return ("{\"id\":" + id + ",\"status\":\"" + status.name() + "\"}").getBytes(StandardCharsets.US_ASCII);
+        return PlainGoalJson.submitted(id, status.name());
     }
 
     private static void time(JsonGenerator w, String field, long millis) throws IOException {
