@@ -7,10 +7,8 @@ import java.lang.invoke.VarHandle;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.ConcurrentLinkedQueue;
 import java.util.concurrent.RejectedExecutionException;
 import java.util.concurrent.TimeUnit;
-import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.locks.LockSupport;
 
 /**
@@ -67,14 +65,10 @@ public final class GoalExecutor implements GoalThreads {
     private final int maxWorkers;
     final int turns;
     final long stackSize;
-    private final ConcurrentLinkedQueue<Runnable> queue = new ConcurrentLinkedQueue<>();
-    final AtomicInteger queued = new AtomicInteger();
-    private final AtomicInteger spinning = new AtomicInteger();
-    // Spinning pays while goals come back to back; when spins keep missing (goals at a steady
-    // trickle, as from HTTP clients) it only burns a core the submitters need. A heuristic: racy
-    // plain updates are fine (a lost update spins once more or once less).
-    private int spinCredit = SPIN_CREDIT;
-    private int idleTurns;
+    /** The waiting tasks, with their count (offers and takes, each side's on a line of its own). */
+    final TaskQueue queue = new TaskQueue();
+    /** What the idle workers write (on a line of its own: {@link #execute} reads it per task). */
+    private final Spinners spinners = new Spinners(SPIN_CREDIT);
     private final ParkedWorkers parked = new ParkedWorkers();
     final List<Worker> threads = new ArrayList<>();
     // guarded by this
@@ -117,11 +111,10 @@ public final class GoalExecutor implements GoalThreads {
             throw new RejectedExecutionException(name + " is closed");
         }
         queue.offer(task);
-        queued.incrementAndGet();
         if (ticker.parked) {
             ticker.wake(); // it watches how long the running tasks take while this one waits
         }
-        if (spinning.get() > 0) {
+        if (spinners.spinning > 0) {
             return; // a spinning worker takes it
         }
         Worker w = parked.claimFirst();
@@ -186,7 +179,7 @@ public final class GoalExecutor implements GoalThreads {
 
     /** Tasks queued that no starting, parked or spinning worker is about to take (guarded by this). */
     int waiting() {
-        return queued.get() - starting - parked.size() - spinning.get();
+        return queue.size() - starting - parked.size() - spinners.spinning;
     }
 
     /** Starts a worker (guarded by this); false when the thread could not be made. */
@@ -234,25 +227,17 @@ public final class GoalExecutor implements GoalThreads {
         }
     }
 
-    private Runnable poll() {
-        Runnable t = queue.poll();
-        if (t != null) {
-            queued.decrementAndGet();
-        }
-        return t;
-    }
-
     /** Polls the queue for a moment before the worker parks: the next task, or null. */
     private Runnable spin() {
         Runnable t = null;
-        spinning.incrementAndGet();
+        spinners.add(1);
         try {
             for (int i = 0; i < SPINS && t == null; i++) {
                 Thread.onSpinWait();
-                t = poll();
+                t = queue.poll();
             }
         } finally {
-            spinning.decrementAndGet();
+            spinners.add(-1);
         }
         return t;
     }
@@ -266,18 +251,19 @@ public final class GoalExecutor implements GoalThreads {
             }
         }
         while (!closed) {
-            Runnable t = poll();
+            Runnable t = queue.poll();
             if (t != null) {
                 return t;
             }
-            if (spinCredit > 0 || ++idleTurns % PROBE_EVERY == 0) {
+            Spinners s = spinners;
+            if (s.credit > 0 || ++s.idleTurns % PROBE_EVERY == 0) {
                 t = spin();
                 if (t != null) {
-                    spinCredit = SPIN_CREDIT;
+                    s.credit = SPIN_CREDIT;
                     return t;
                 }
-                if (spinCredit > 0) {
-                    spinCredit--;
+                if (s.credit > 0) {
+                    s.credit--;
                 }
             }
             boolean spare;
@@ -286,7 +272,7 @@ public final class GoalExecutor implements GoalThreads {
             }
             ParkedWorkers.Entry stay = parked.push(w);
             // re-check after announcing ourselves: a task offered just before is not lost
-            t = poll();
+            t = queue.poll();
             if (t != null) {
                 stay.withdraw(); // if a waker claimed us meanwhile, its unpark only makes a later park return early
                 return t;
@@ -302,7 +288,7 @@ public final class GoalExecutor implements GoalThreads {
                 LockSupport.park(this);
             }
             boolean stillParked = stay.withdraw();
-            if (spare && stillParked && System.nanoTime() - start >= SPARE_IDLE_NANOS && queued.get() == 0) {
+            if (spare && stillParked && System.nanoTime() - start >= SPARE_IDLE_NANOS && queue.isEmpty()) {
                 synchronized (this) {
                     if (workers > coreWorkers) {
                         return null; // an idle spare ends

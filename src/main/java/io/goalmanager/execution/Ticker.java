@@ -60,7 +60,7 @@ final class Ticker {
                 List<Worker> spares;
                 synchronized (pool) {
                     spares = tick(now);
-                    busy = pool.queued.get() > 0 || !pool.turnQueue.isEmpty() || pool.turnHolders > pool.turns;
+                    busy = !pool.queue.isEmpty() || !pool.turnQueue.isEmpty() || pool.turnHolders > pool.turns;
                 }
                 // started without the lock: under load a thread start takes a while
                 for (Worker w : spares) {
@@ -72,7 +72,7 @@ final class Ticker {
                     idleSince = now;
                 } else if (now - idleSince >= TICKER_IDLE_NANOS) {
                     parked = true;
-                    if (pool.queued.get() == 0 && !pool.closed) { // re-check after announcing: execute() wakes us
+                    if (pool.queue.isEmpty() && !pool.closed) { // re-check after announcing: execute() wakes us
                         LockSupport.park(pool);
                     }
                     parked = false;

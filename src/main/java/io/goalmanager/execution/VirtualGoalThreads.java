@@ -62,15 +62,16 @@ final class VirtualGoalThreads implements GoalThreads {
     private final int maxThreads;
     private final int carriers;
     private final ThreadFactory factory;
-    private final ConcurrentLinkedDeque<Runnable> queue = new ConcurrentLinkedDeque<>();
+    /** The waiting tasks (each end on a cache line of its own: see TaskQueue). */
+    private final TaskQueue queue = new TaskQueue();
     /** Runners alive. */
     private final AtomicInteger live = new AtomicInteger();
     /** Runners in a blocking step. */
     private final AtomicInteger blocked = new AtomicInteger();
     /** Runners marked compute-bound by the ticker. */
     private final AtomicInteger slow = new AtomicInteger();
-    /** Runners polling the empty queue for a moment. */
-    private final AtomicInteger spinning = new AtomicInteger();
+    /** Runners polling the empty queue for a moment (a line of its own: execute() reads it per task). */
+    private final Spinners spinners = new Spinners(0);
     /** Runners parked for want of a task, and their count (the deque's size is a walk). */
     private final ConcurrentLinkedDeque<Runner> idle = new ConcurrentLinkedDeque<>();
     private final AtomicInteger idleCount = new AtomicInteger();
@@ -120,7 +121,7 @@ final class VirtualGoalThreads implements GoalThreads {
             throw new RejectedExecutionException(name + " is closed");
         }
         queue.offer(task);
-        if (spinning.get() > 0) {
+        if (spinners.spinning > 0) {
             return; // a spinning runner takes it (or, having taken another, starts one: see spin())
         }
         if (!wakeIdle() && !(runnable() < carriers && startRunner()) && tickerParked) {
@@ -145,7 +146,7 @@ final class VirtualGoalThreads implements GoalThreads {
 
     /** Tasks wait: wakes or starts runners for them while fewer than the carriers compute. */
     private void ensureRunners() {
-        while (!queue.isEmpty() && !closed && spinning.get() == 0) {
+        while (!queue.isEmpty() && !closed && spinners.spinning == 0) {
             if (wakeIdle()) {
                 return;
             }
@@ -265,20 +266,20 @@ final class VirtualGoalThreads implements GoalThreads {
          * spinning costs nobody); null when nothing came.
          */
         private Runnable spin() {
-            if (spinning.get() > 0 || live.get() - blocked.get() - idleCount.get() > carriers) {
+            if (spinners.spinning > 0 || live.get() - blocked.get() - idleCount.get() > carriers) {
                 // one spinner at most: two would take both cores from the thread that submits
                 // (measured: half the JVMs then spun in the queue's poll at 13-15 µs per goal)
                 return null;
             }
             Runnable t = null;
-            spinning.incrementAndGet();
+            spinners.add(1);
             try {
                 for (int i = 0; i < SPINS && t == null && !closed; i++) {
                     Thread.onSpinWait();
                     t = queue.poll();
                 }
             } finally {
-                spinning.decrementAndGet();
+                spinners.add(-1);
             }
             if (t == null) {
                 t = queue.poll(); // offered after the last poll, while this runner still counted as spinning
@@ -352,7 +353,7 @@ final class VirtualGoalThreads implements GoalThreads {
         r.taskBlocked = true;
         endRun(r); // a blocked virtual thread holds no carrier
         blocked.incrementAndGet();
-        if (!queue.isEmpty() && spinning.get() == 0 && !wakeIdle()) {
+        if (!queue.isEmpty() && spinners.spinning == 0 && !wakeIdle()) {
             // a runner in its place for the waiting tasks, however many others compute (woken
             // sleepers, say): the blocked ones would otherwise keep the queue waiting behind them
             startRunner();

@@ -52,10 +52,13 @@ final class GoalTable {
 
     private volatile Directory dir = new Directory(0, new Chunk[4]);
 
-    /** Ended goals' ids in the order they ended (a ring), for the retention bound; guarded by itself. */
-    private long[] ended = new long[64];
-    private int endedHead;
-    private int endedCount;
+    /**
+     * Ended goals' ids in the order they ended, for the retention bound: an object of its own, padded,
+     * because the goal threads lock and write it per goal while the submitting thread reads
+     * {@link #dir} per goal (in the table's own fields and monitor, that line moved between the cores
+     * with every goal).
+     */
+    private final EndedRing ended = new EndedRing();
 
     /** The goal with this id, or null (never submitted, or forgotten). */
     Goal get(long id) {
@@ -115,24 +118,7 @@ final class GoalTable {
      * {@code retention} are kept (goals that have not ended are always kept).
      */
     void ended(long id, int retention) {
-        long forget = -1;
-        synchronized (this) {
-            if (endedCount == ended.length) {
-                long[] next = new long[ended.length * 2];
-                for (int i = 0; i < endedCount; i++) {
-                    next[i] = ended[(endedHead + i) % ended.length];
-                }
-                ended = next;
-                endedHead = 0;
-            }
-            ended[(endedHead + endedCount) % ended.length] = id;
-            endedCount++;
-            if (endedCount > retention) {
-                forget = ended[endedHead];
-                endedHead = (endedHead + 1) % ended.length;
-                endedCount--;
-            }
-        }
+        long forget = ended.add(id, retention);
         if (forget > 0) {
             forget(forget);
         }
@@ -157,6 +143,42 @@ final class GoalTable {
             chunks[(int) i] = null;
             dir = new Directory(d.base, chunks);
         }
+    }
+
+    /** The ids of ended goals in the order they ended, at most {@code retention} of them. */
+    private static final class EndedRing extends EndedRingFields {
+        @SuppressWarnings("unused")
+        private long q0, q1, q2, q3, q4, q5, q6, q7;
+
+        /** Adds {@code id}; returns the oldest id when more than {@code retention} are kept now (it leaves), else -1. */
+        synchronized long add(long id, int retention) {
+            if (count == ids.length) {
+                long[] next = new long[ids.length * 2];
+                for (int i = 0; i < count; i++) {
+                    next[i] = ids[(head + i) % ids.length];
+                }
+                ids = next;
+                head = 0;
+            }
+            ids[(head + count) % ids.length] = id;
+            count++;
+            long forget = -1;
+            if (count > retention) {
+                forget = ids[head];
+                head = (head + 1) % ids.length;
+                count--;
+            }
+            return forget;
+        }
+    }
+
+    /** Padding, then the ring's fields (guarded by the ring). */
+    private abstract static class EndedRingFields {
+        @SuppressWarnings("unused")
+        private long p0, p1, p2, p3, p4, p5, p6, p7;
+        long[] ids = new long[64];
+        int head;
+        int count;
     }
 
     /** Every goal kept, in id order (= submission order). */
