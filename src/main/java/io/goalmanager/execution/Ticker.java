@@ -23,6 +23,8 @@ final class Ticker {
     private long doneSeen;
     private int stalledLooks;
     private long gcSeen;
+    /** Workers in a run and not marked compute-bound, at the last look. */
+    private int unslicedRunning;
     private final List<GarbageCollectorMXBean> collectors = ManagementFactory.getGarbageCollectorMXBeans();
     volatile boolean parked;
 
@@ -60,7 +62,10 @@ final class Ticker {
                 List<Worker> spares;
                 synchronized (pool) {
                     spares = tick(now);
-                    busy = !pool.queue.isEmpty() || !pool.turnQueue.isEmpty() || pool.turnHolders > pool.turns;
+                    // also while the turns' holders and the other running workers are more than the
+                    // turns: one of those may turn out compute-bound, and must then take turns too
+                    busy = !pool.queue.isEmpty() || !pool.turnQueue.isEmpty() || pool.turnHolders > pool.turns
+                            || pool.turnHolders + unslicedRunning > pool.turns;
                 }
                 // started without the lock: under load a thread start takes a while
                 for (Worker w : spares) {
@@ -115,6 +120,23 @@ final class Ticker {
         stalledLooks = collected ? 0 : done == doneSeen ? stalledLooks + 1 : 0;
         doneSeen = done;
         boolean stalled = stalledLooks >= 2;
+        // Unmarked workers that compute, beside the turns' holders, may be more than the turns even
+        // when no task waits (a spare started while the others were marked, which then took the
+        // last waiting task): then they are marked too, and take turns with the others.
+        int running = 0;
+        int computing = 0;
+        for (int i = 0, n = pool.threads.size(); i < n; i++) {
+            Worker w = pool.threads.get(i);
+            long s = w.state;
+            if (s != 0 && !w.blocking && (s & Worker.SLICED) == 0) {
+                running++;
+                if (!collected && computes(w, now, stalled)) {
+                    computing++;
+                }
+            }
+        }
+        unslicedRunning = running;
+        boolean overTurns = computing > 0 && pool.turnHolders + computing > pool.turns;
         for (int i = 0, n = pool.threads.size(); i < n; i++) {
             Worker w = pool.threads.get(i);
             long s = w.state;
@@ -122,17 +144,11 @@ final class Ticker {
                 continue;
             }
             if ((s & Worker.SLICED) == 0) {
-                // compute-bound while tasks wait for a thread, or while compute-bound ones wait for a
-                // turn (so that every compute-bound task takes turns, not just the first ones). The
-                // start read after the state is that run's or a later one's: never too early.
-                long ran = now - w.started;
-                // A worker waiting inside Java (for the belief's lock, say, or a sleep not announced as
-                // blocking) is not computing, and a spare would often wait for the same: it counts
-                // only after twenty slices, so that such a wait cannot hold the others up for ever.
-                boolean computes = !collected && ran >= GoalExecutor.SLICE_NANOS
-                        && ran >= (w.getState() != Thread.State.RUNNABLE ? 20 * GoalExecutor.SLICE_NANOS
-                                : stalled ? GoalExecutor.SLICE_NANOS : 4 * GoalExecutor.SLICE_NANOS);
-                if ((toSlice > 0 || waitingTurns) && computes && GoalExecutor.STATE.compareAndSet(w, s, s | Worker.SLICED)) {
+                // compute-bound while tasks wait for a thread, while compute-bound ones wait for a
+                // turn (so that every compute-bound task takes turns, not just the first ones), or
+                // while more compute than there are turns
+                if ((toSlice > 0 || waitingTurns || overTurns) && !collected && computes(w, now, stalled)
+                        && GoalExecutor.STATE.compareAndSet(w, s, s | Worker.SLICED)) {
                     toSlice--;
                     pool.sliced++;
                     pool.turnHolders++;
@@ -202,6 +218,20 @@ final class Ticker {
             spares.add(w);
         }
         return spares;
+    }
+
+    /**
+     * Whether a worker not marked yet has computed for long enough to count as compute-bound. The
+     * start read after the state is that run's or a later one's: never too early.
+     */
+    private static boolean computes(Worker w, long now, boolean stalled) {
+        long ran = now - w.started;
+        // A worker waiting inside Java (for the belief's lock, say, or a sleep not announced as
+        // blocking) is not computing, and a spare would often wait for the same: it counts
+        // only after twenty slices, so that such a wait cannot hold the others up for ever.
+        return ran >= GoalExecutor.SLICE_NANOS
+                && ran >= (w.getState() != Thread.State.RUNNABLE ? 20 * GoalExecutor.SLICE_NANOS
+                        : stalled ? GoalExecutor.SLICE_NANOS : 4 * GoalExecutor.SLICE_NANOS);
     }
 
     /** Milliseconds the JVM spent collecting garbage so far (all collectors). */

@@ -185,6 +185,38 @@ class GoalExecutorTest {
     }
 
     @Test
+    void aSpareThatTurnsOutComputeBoundTakesTurnsToo() throws Exception {
+        AtomicBoolean stop = new AtomicBoolean();
+        AtomicInteger running = new AtomicInteger();
+        AtomicLong[] progress = new AtomicLong[3];
+        try (GoalExecutor ex = new GoalExecutor("gx-spare", 2, 100, 1 << 20)) {
+            // three compute-bound tasks, two turns: the third waits for a thread until one of the
+            // first two is marked compute-bound; the spare started for it takes it, and then nothing
+            // waits. The spare's task (and the other unmarked one) must still be marked and take turns.
+            for (int i = 0; i < progress.length; i++) {
+                progress[i] = new AtomicLong();
+                ex.execute(spinner(ex, stop, progress[i], running, true));
+            }
+            assertThat(waitFor(() -> Arrays.stream(progress).allMatch(p -> p.get() > 0), 5_000)).isTrue();
+            Thread.sleep(500); // marked after a few slices of 10 ms
+            int samples = 0;
+            int withinTurns = 0;
+            for (long end = System.currentTimeMillis() + 1_000; System.currentTimeMillis() < end; samples++) {
+                if (running.get() <= 2) {
+                    withinTurns++;
+                }
+                Thread.sleep(5);
+            }
+            // unmarked, all three would run at once in every sample; taking turns, mostly two do
+            assertThat(withinTurns).as("samples with at most 2 running, of %d", samples).isGreaterThan(samples / 2);
+            long[] before = Arrays.stream(progress).mapToLong(AtomicLong::get).toArray();
+            assertThat(waitFor(() -> progressedBeyond(progress, before), 10_000)).as("each task went on").isTrue();
+        } finally {
+            stop.set(true);
+        }
+    }
+
+    @Test
     void tasksThatNeverComeToASafePointDoNotHoldTheTurns() throws Exception {
         AtomicBoolean stop = new AtomicBoolean();
         AtomicLong[] progress = new AtomicLong[4];
