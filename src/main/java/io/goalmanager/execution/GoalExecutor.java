@@ -366,6 +366,9 @@ public final class GoalExecutor implements GoalThreads {
             turnQueue.addLast(w);
             grantTurns(System.nanoTime());
         }
+        if (ticker.parked) {
+            ticker.wake(); // only the ticker hands the turns on when none was free
+        }
         boolean interrupted = false;
         try {
             while (true) {

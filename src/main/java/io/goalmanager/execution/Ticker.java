@@ -64,7 +64,7 @@ final class Ticker {
                     spares = tick(now);
                     // also while the turns' holders and the other running workers are more than the
                     // turns: one of those may turn out compute-bound, and must then take turns too
-                    busy = !pool.queue.isEmpty() || !pool.turnQueue.isEmpty() || pool.turnHolders > pool.turns
+                    busy = !pool.queue.isEmpty() || pool.turnHolders > pool.turns || needsTurns()
                             || pool.turnHolders + unslicedRunning > pool.turns;
                 }
                 // started without the lock: under load a thread start takes a while
@@ -77,7 +77,12 @@ final class Ticker {
                     idleSince = now;
                 } else if (now - idleSince >= TICKER_IDLE_NANOS) {
                     parked = true;
-                    if (pool.queue.isEmpty() && !pool.closed) { // re-check after announcing: execute() wakes us
+                    // re-check after announcing: execute() and awaitTurn() wake us after they change these
+                    boolean idle;
+                    synchronized (pool) {
+                        idle = pool.queue.isEmpty() && !needsTurns() && !pool.closed;
+                    }
+                    if (idle) {
                         LockSupport.park(pool);
                     }
                     parked = false;
@@ -90,6 +95,15 @@ final class Ticker {
                 LockSupport.parkNanos(pool, GoalExecutor.TICK_NANOS);
             }
         }
+    }
+
+    /**
+     * Whether marked workers wait for a turn or hold none (guarded by the pool): a worker asked
+     * to wait that was late to its safe point (no longer counted as a holder) then queues for a
+     * turn that only the ticker hands on.
+     */
+    private boolean needsTurns() {
+        return !pool.turnQueue.isEmpty() || pool.sliced > pool.turnHolders;
     }
 
     /**
