@@ -21,6 +21,8 @@ final class StoreAnswer {
     static final int MANY = 1_024;
 
     private final FunctorIndex idx;
+    /** The candidates (null for none or a ground question): made once, valid while the index does not change. */
+    private final FunctorIndex.Cursor candidates;
     private final boolean shared;
     private final Pattern pattern;
     private final List<Variable> keys;
@@ -28,8 +30,10 @@ final class StoreAnswer {
     private final int bound;
     private List<Map<Variable, Symbol>> done;
 
-    private StoreAnswer(FunctorIndex idx, boolean shared, Pattern pattern, List<Variable> keys, int max, int bound) {
+    private StoreAnswer(FunctorIndex idx, FunctorIndex.Cursor candidates, boolean shared, Pattern pattern,
+                        List<Variable> keys, int max, int bound) {
         this.idx = idx;
+        this.candidates = candidates;
         this.shared = shared;
         this.pattern = pattern;
         this.keys = keys;
@@ -43,8 +47,10 @@ final class StoreAnswer {
      */
     static StoreAnswer prepare(FactStore store, Term q, List<Variable> keys, int max, int bound) {
         FunctorIndex idx = store.indexOf(q);
-        boolean many = idx != null && !q.isGround() && idx.cursor(q).size() > MANY;
-        StoreAnswer a = new StoreAnswer(idx, many, new Pattern(q), keys, max, bound);
+        FunctorIndex.Cursor c = idx == null || q.isGround() ? null : idx.cursor(q);
+        // a shared index never changes, so the cursor made now stays valid after the lock is let go
+        boolean many = c != null && c.size() > MANY;
+        StoreAnswer a = new StoreAnswer(idx, c, many, new Pattern(q), keys, max, bound);
         if (many) {
             idx.share();
         } else {
@@ -89,7 +95,7 @@ final class StoreAnswer {
         }
         // one past the bound: enough to tell that there are too many
         int limit = (int) Math.min(max, bound + 1L);
-        FunctorIndex.Cursor c = idx.cursor(q);
+        FunctorIndex.Cursor c = candidates;
         KeyPattern k = new KeyPattern(pattern);
         List<Map<Variable, Symbol>> out = new ArrayList<>(Math.min(c.size(), 16));
         Symbol[] values = new Symbol[pattern.slotCount()];

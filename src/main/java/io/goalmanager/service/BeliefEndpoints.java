@@ -4,9 +4,7 @@ import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import io.goalmanager.belief.Belief;
 import io.goalmanager.belief.BeliefException;
-import io.goalmanager.belief.PrologBelief;
 import io.goalmanager.fol.Predicate;
-import io.goalmanager.fol.Term;
 import io.goalmanager.state.ChangeCause;
 import io.goalmanager.state.StateMachine;
 
@@ -55,20 +53,12 @@ final class BeliefEndpoints {
      */
     void facts(Request r, List<String> args) {
         Belief belief = state().getBelief();
-        int bound = belief instanceof PrologBelief ? ((PrologBelief) belief).getLimits().maxSolutions()
-                : PrologBelief.DEFAULT_SOLUTION_LIMIT;
-        int held = belief.size();
-        if (held > bound) {
-            throw ApiError.badRequest("the belief holds " + held + " facts, more than a listing gives (" + bound
-                    + "): ask for some with /beliefs?query=, e.g. /beliefs?query=at(X,Y)");
+        String refused = FactListing.refusal(belief, "the belief");
+        if (refused != null) {
+            throw ApiError.badRequest(refused + ": ask for some with /beliefs?query=, e.g. /beliefs?query=at(X,Y)");
         }
-        List<String> facts = new ArrayList<>();
-        for (Term t : belief.facts()) {
-            facts.add(t.toString());
-        }
-        facts.sort(null);
         ArrayNode a = ctx.json().createArrayNode();
-        facts.forEach(a::add);
+        FactListing.addTo(belief, a);
         r.json(200, a);
     }
 

@@ -4,7 +4,6 @@ import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import io.goalmanager.GoalManagerImpl;
 import io.goalmanager.fol.Predicate;
-import io.goalmanager.fol.Term;
 import io.goalmanager.goal.ExecutionType;
 import io.goalmanager.goal.Goal;
 import io.goalmanager.goal.GoalInfo;
@@ -149,13 +148,12 @@ final class GoalEndpoints {
         GoalInfo info = g.info();
         ObjectNode n = views.goal(info);
         if (g.getType() == ExecutionType.SIMULATE && info.status().isTerminated()) {
-            List<String> facts = new ArrayList<>();
-            for (Term t : g.getState().getBelief().facts()) {
-                facts.add(t.toString());
+            String refused = FactListing.refusal(g.getState().getBelief(), "the simulated state");
+            if (refused != null) {
+                n.put("simulatedFactsOmitted", refused);
+            } else {
+                FactListing.addTo(g.getState().getBelief(), n.putArray("simulatedFacts"));
             }
-            facts.sort(null);
-            ArrayNode a = n.putArray("simulatedFacts");
-            facts.forEach(a::add);
         }
         return n;
     }

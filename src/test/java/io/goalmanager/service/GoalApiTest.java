@@ -1,6 +1,8 @@
 package io.goalmanager.service;
 
 import com.fasterxml.jackson.databind.JsonNode;
+import io.goalmanager.belief.PrologBelief;
+import io.goalmanager.belief.PrologLimits;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
@@ -171,6 +173,29 @@ class GoalApiTest {
         g.get("simulatedFacts").forEach(n -> facts.add(n.asText()));
         assertThat(facts).contains("at(self,garden)");
         assertThat(f.gm.getStateMachine().holds("at(self,garden)")).isFalse();
+    }
+
+    @Test
+    void aSimulatedStateOfMoreFactsThanAListingGivesIsNotListed() {
+        PrologBelief belief = (PrologBelief) f.gm.getStateMachine().getBelief();
+        PrologLimits before = belief.getLimits();
+        int extra = 30;
+        belief.setLimits(before.withMaxSolutions(belief.size() + extra));
+        try {
+            for (int i = 0; i <= extra; i++) {
+                f.gm.getStateMachine().assertFact("marker(m" + i + ")");
+            }
+            HttpResponse<String> r = f.post("/goals?wait=5000", "{\"goal\": \"at(self,garden)\", \"type\": \"SIMULATE\"}");
+            JsonNode g = json(r);
+            assertThat(g.get("status").asText()).isEqualTo("SUCCEEDED");
+            assertThat(g.has("simulatedFacts")).isFalse();
+            // the copy's bound is its original's: more facts than that are not listed
+            assertThat(g.get("simulatedFactsOmitted").asText()).startsWith("the simulated state holds ")
+                    .endsWith(" facts, more than a listing gives (" + belief.getLimits().maxSolutions() + ")");
+        } finally {
+            f.gm.getStateMachine().retractFact("marker(X)");
+            belief.setLimits(before);
+        }
     }
 
     @Test
