@@ -165,14 +165,9 @@ class GoalExecutorTest {
             assertThat(waitFor(() -> Arrays.stream(progress).allMatch(p -> p.get() > 0), 5_000)).isTrue();
             Thread.sleep(300);
             long[] before = Arrays.stream(progress).mapToLong(AtomicLong::get).toArray();
-            int samples = 0;
-            int withinTurns = 0;
-            for (long end = System.currentTimeMillis() + 1_000; System.currentTimeMillis() < end; samples++) {
-                if (running.get() <= 2) {
-                    withinTurns++;
-                }
-                Thread.sleep(5);
-            }
+            int[] turns = sampleRunning(running, 2);
+            int samples = turns[1];
+            int withinTurns = turns[0];
             // every task goes on in its turns (waited for: on a loaded machine a turn can come late)
             assertThat(waitFor(() -> progressedBeyond(progress, before), 10_000)).as("each task went on").isTrue();
             // 8 compute-bound tasks, 2 turns: mostly 2 run at once (a turn is handed on within a tick;
@@ -199,14 +194,9 @@ class GoalExecutorTest {
             }
             assertThat(waitFor(() -> Arrays.stream(progress).allMatch(p -> p.get() > 0), 5_000)).isTrue();
             Thread.sleep(500); // marked after a few slices of 10 ms
-            int samples = 0;
-            int withinTurns = 0;
-            for (long end = System.currentTimeMillis() + 1_000; System.currentTimeMillis() < end; samples++) {
-                if (running.get() <= 2) {
-                    withinTurns++;
-                }
-                Thread.sleep(5);
-            }
+            int[] turns = sampleRunning(running, 2);
+            int samples = turns[1];
+            int withinTurns = turns[0];
             // unmarked, all three would run at once in every sample; taking turns, mostly two do
             assertThat(withinTurns).as("samples with at most 2 running, of %d", samples).isGreaterThan(samples / 2);
             long[] before = Arrays.stream(progress).mapToLong(AtomicLong::get).toArray();
@@ -323,6 +313,19 @@ class GoalExecutorTest {
 
     private static boolean runsASpinner(Thread t) {
         return java.util.Arrays.stream(t.getStackTrace()).anyMatch(f -> f.getMethodName().startsWith("lambda$spinner"));
+    }
+
+    /** Samples {@code running} every 5 ms for a second: {samples with at most {@code max} running, samples}. */
+    private static int[] sampleRunning(AtomicInteger running, int max) throws InterruptedException {
+        int samples = 0;
+        int within = 0;
+        for (long end = System.currentTimeMillis() + 1_000; System.currentTimeMillis() < end; samples++) {
+            if (running.get() <= max) {
+                within++;
+            }
+            Thread.sleep(5);
+        }
+        return new int[] {within, samples};
     }
 
     private static boolean progressedBeyond(AtomicLong[] progress, long[] before) {
