@@ -5,7 +5,7 @@ package io.goalmanager.belief;
  * shared by the queries that run while the store does not change. Queries read it without the
  * belief's lock; a writer retires it before changing the store, so a write never waits for a
  * query (a functor written while a query still reads the snapshot is cloned once, by
- * {@link FactStore}'s copy-on-write). The last user of a retired snapshot lets go of its
+ * {@link FactStore}'s copy-on-write: its page tables, then the pages the writer writes). The last user of a retired snapshot lets go of its
  * indexes, after which the store changes them in place again.
  */
 final class StoreSnapshot {
