@@ -23,18 +23,17 @@ final class StoreAnswer {
     private final FunctorIndex idx;
     /** The candidates (null for none or a ground question): made once, valid while the index does not change. */
     private final FunctorIndex.Cursor candidates;
-    private final boolean shared;
     private final Pattern pattern;
     private final List<Variable> keys;
     private final int max;
     private final int bound;
+    /** The solutions read under the lock; null while a long answer waits, its index shared, for {@link #finish}. */
     private List<Map<Variable, Symbol>> done;
 
-    private StoreAnswer(FunctorIndex idx, FunctorIndex.Cursor candidates, boolean shared, Pattern pattern,
+    private StoreAnswer(FunctorIndex idx, FunctorIndex.Cursor candidates, Pattern pattern,
                         List<Variable> keys, int max, int bound) {
         this.idx = idx;
         this.candidates = candidates;
-        this.shared = shared;
         this.pattern = pattern;
         this.keys = keys;
         this.max = max;
@@ -50,7 +49,7 @@ final class StoreAnswer {
         FunctorIndex.Cursor c = idx == null || q.isGround() ? null : idx.cursor(q);
         // a shared index never changes, so the cursor made now stays valid after the lock is let go
         boolean many = c != null && c.size() > MANY;
-        StoreAnswer a = new StoreAnswer(idx, c, many, new Pattern(q), keys, max, bound);
+        StoreAnswer a = new StoreAnswer(idx, c, new Pattern(q), keys, max, bound);
         if (many) {
             idx.share();
         } else {
@@ -66,9 +65,7 @@ final class StoreAnswer {
             try {
                 out = read();
             } finally {
-                if (shared) {
-                    idx.release();
-                }
+                idx.release();
             }
         }
         if (out.size() > bound) {
