@@ -204,6 +204,18 @@ public final class GoalManagerImpl implements GoalManager {
         return goals.submit(goal, type);
     }
 
+    /**
+     * Submits a goal as {@link #submitGoal(Predicate, ExecutionType)} does, for a caller that submits
+     * goals in bursts from a loop of its own: the wake-up of the goal thread that will run it may be
+     * handed to {@code wakeUp}, which must run it soon (at the end of the loop's pass), and one
+     * wake-up serves every goal given before it runs. The HTTP service's selector submits so: one goal
+     * thread woken per pass over its ready connections, not one per goal. On virtual goal threads
+     * this is {@code submitGoal(goal, type)}.
+     */
+    public long submitGoal(Predicate goal, ExecutionType type, java.util.concurrent.Executor wakeUp) {
+        return goals.submit(goal, type, java.util.Objects.requireNonNull(wakeUp, "wakeUp"));
+    }
+
     @Override
     public GoalStatus getGoalStatus(long goalId) {
         return goals.getGoalStatus(goalId);

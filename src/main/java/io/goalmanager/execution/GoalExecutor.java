@@ -7,6 +7,7 @@ import java.lang.invoke.VarHandle;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.concurrent.Executor;
 import java.util.concurrent.RejectedExecutionException;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.locks.LockSupport;
@@ -70,6 +71,12 @@ public final class GoalExecutor implements GoalThreads {
     /** What the idle workers write (on a line of its own: {@link #execute} reads it per task). */
     private final Spinners spinners = new Spinners(SPIN_CREDIT);
     private final ParkedWorkers parked = new ParkedWorkers();
+    /** Whether a wake-up was handed to a caller's {@code wakeUp} and has not run yet. */
+    private volatile boolean wakeHeld;
+    private final Runnable heldWake = this::runHeldWake;
+    /** Wake-ups handed to a {@code wakeUp} so far (for the ticker's look; racy counts are fine). */
+    private volatile int heldHandOffs;
+    private int heldSeenByTicker; // the ticker's own
     final List<Worker> threads = new ArrayList<>();
     // guarded by this
     private int workers;
@@ -117,6 +124,76 @@ public final class GoalExecutor implements GoalThreads {
         if (spinners.spinning > 0) {
             return; // a spinning worker takes it
         }
+        wakeWorker();
+    }
+
+    @Override
+    public void execute(Runnable task, Executor wakeUp) {
+        if (closed) {
+            throw new RejectedExecutionException(name + " is closed");
+        }
+        queue.offer(task);
+        if (ticker.parked) {
+            ticker.wake();
+        }
+        if (spinners.spinning > 0 || wakeHeld) {
+            return; // a spinning worker takes it, or the wake-up handed to wakeUp before does
+        }
+        if (ticker.thread == null) {
+            wakeWorker(); // no worker yet, and no ticker to do a dropped wake-up
+            return;
+        }
+        wakeHeld = true;
+        heldHandOffs++;
+        try {
+            wakeUp.execute(heldWake);
+        } catch (RejectedExecutionException e) {
+            heldWake.run();
+        }
+    }
+
+    /**
+     * The ticker's look at a held wake-up (every tick while tasks wait): one still held at two looks
+     * in a row, the same one, is done by the ticker, so that a {@code wakeUp} that dropped it (a
+     * server stopping) delays its tasks by a tick or two, not for ever.
+     */
+    void checkHeldWake() {
+        if (!wakeHeld) {
+            return;
+        }
+        int n = heldHandOffs;
+        if (n == heldSeenByTicker) {
+            runHeldWake();
+        }
+        heldSeenByTicker = n;
+    }
+
+    /**
+     * A held wake-up, run by the caller's {@code wakeUp}: done once for every task given before it.
+     * The worker it wakes wakes the next when it finds tasks left beside its own, and so on, so that
+     * a burst of long tasks still spreads over the parked workers.
+     */
+    private void runHeldWake() {
+        // cleared before the wake-up: a task given after this sees no held wake-up and hands on a new one
+        wakeHeld = false;
+        if (spinners.spinning == 0 && !passOnWake()) {
+            wakeWorker();
+        }
+    }
+
+    /** Wakes a parked worker that will pass the wake-up on in turn; false when none is parked. */
+    private boolean passOnWake() {
+        Worker w = parked.claimFirst();
+        if (w == null) {
+            return false;
+        }
+        w.passOn = true;
+        LockSupport.unpark(w);
+        return true;
+    }
+
+    /** Wakes a parked worker for a queued task, or starts one when too few can run. */
+    private void wakeWorker() {
         Worker w = parked.claimFirst();
         if (w != null) {
             LockSupport.unpark(w);
@@ -253,6 +330,12 @@ public final class GoalExecutor implements GoalThreads {
         while (!closed) {
             Runnable t = queue.poll();
             if (t != null) {
+                if (w.passOn) {
+                    w.passOn = false;
+                    if (!queue.isEmpty() && spinners.spinning == 0) {
+                        passOnWake(); // more of the burst left: the next parked worker takes some
+                    }
+                }
                 return t;
             }
             Spinners s = spinners;

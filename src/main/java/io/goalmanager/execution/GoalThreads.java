@@ -75,6 +75,20 @@ public interface GoalThreads extends Executor, AutoCloseable {
     @Override
     void execute(Runnable task);
 
+    /**
+     * Runs {@code task} as {@link #execute} does, except that the wake-up of a goal thread for it
+     * may be left to {@code wakeUp}: the pool hands {@code wakeUp} one wake-up to run, at most one
+     * at a time whatever the number of tasks given meanwhile, and the tasks given before it runs
+     * start when it runs (or sooner, when a goal thread is awake anyway). For a caller that submits
+     * tasks in bursts from a loop of its own, with {@code wakeUp} queuing the wake-up at the end of
+     * the loop's pass (the HTTP service's selector): one goal thread woken per burst instead of one
+     * per task. {@code wakeUp} must run what it is given soon; if it refuses, the wake-up is done
+     * at once. The default runs the task as {@link #execute} does.
+     */
+    default void execute(Runnable task, Executor wakeUp) {
+        execute(task);
+    }
+
     /** The calling task is about to block (sleep, join, lock, primitive, suspension); pair with {@link #endBlocking()}. */
     void beginBlocking();
 

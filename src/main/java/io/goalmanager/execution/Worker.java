@@ -34,6 +34,8 @@ final class Worker extends Thread {
     /** Asked to wait for a turn and not come to a safe point in time: no longer counted as holding one. */
     boolean overdue;
     volatile boolean turnRequested;
+    /** Woken by a held wake-up: when it finds more tasks queued than its own, it wakes the next worker. */
+    volatile boolean passOn;
 
     Worker(GoalExecutor pool, String name) {
         super(null, null, name, pool.stackSize);

@@ -57,6 +57,15 @@ public final class BasicGoalManager implements AutoCloseable {
      * argument), else the agent name.
      */
     public long submit(Predicate goal, ExecutionType type) {
+        return submit(goal, type, null);
+    }
+
+    /**
+     * Submits a goal as {@link #submit(Predicate, ExecutionType)} does; when {@code wakeUp} is not
+     * null the goal thread's wake-up for it may be left to {@code wakeUp} (see
+     * {@link GoalThreads#execute(Runnable, java.util.concurrent.Executor)}).
+     */
+    public long submit(Predicate goal, ExecutionType type, java.util.concurrent.Executor wakeUp) {
         if (closed) {
             throw new IllegalStateException("the goal manager is closed");
         }
@@ -71,7 +80,11 @@ public final class BasicGoalManager implements AutoCloseable {
         goals.put(g);
         transition(g, () -> true); // PENDING
         try {
-            env.getExecutor().execute(task);
+            if (wakeUp == null) {
+                env.getExecutor().execute(task);
+            } else {
+                env.getExecutor().execute(task, wakeUp);
+            }
         } catch (RejectedExecutionException e) {
             finish(g, GoalStatus.CANCELED, ActionStatus.CANCEL, null);
         } catch (VirtualMachineError e) {

@@ -195,6 +195,11 @@ public final class AgentService implements AutoCloseable {
         return pool.resumedOnSelector();
     }
 
+    /** Goal-thread wake-ups done at the end of a selector pass (for tests). */
+    long getWakeUpsAtPassEnd() {
+        return pool.wakeUpsAtPassEnd();
+    }
+
     /** Open connections (for tests). */
     int getConnections() {
         return headerDeadlines.connections();

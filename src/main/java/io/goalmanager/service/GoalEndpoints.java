@@ -24,11 +24,14 @@ final class GoalEndpoints {
     private final ServiceContext ctx;
     private final JsonViews views;
     private final GoalWaiters waiters;
+    // where a submitted goal's goal-thread wake-up goes: the end of the selector's pass (null: at once)
+    private final java.util.concurrent.Executor wakeUps;
 
     GoalEndpoints(ServiceContext ctx, JsonViews views, GoalWaiters waiters) {
         this.ctx = ctx;
         this.views = views;
         this.waiters = waiters;
+        this.wakeUps = ctx.executor() instanceof ServerThreads st ? st.atPassEnd : null;
     }
 
     private GoalManagerImpl gm() {
@@ -65,7 +68,7 @@ final class GoalEndpoints {
         Predicate goal = Predicates.parse(text, "field \"goal\"");
         long id;
         try {
-            id = gm().submitGoal(goal, type);
+            id = wakeUps == null ? gm().submitGoal(goal, type) : gm().submitGoal(goal, type, wakeUps);
         } catch (IllegalStateException e) {
             throw new ApiError(503, "the goal manager is stopping: " + e.getMessage());
         }

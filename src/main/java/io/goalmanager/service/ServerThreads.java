@@ -4,6 +4,7 @@ import org.eclipse.jetty.io.Connection;
 import org.eclipse.jetty.io.ManagedSelector;
 import org.eclipse.jetty.util.thread.QueuedThreadPool;
 
+import java.util.concurrent.Executor;
 import java.util.concurrent.atomic.LongAdder;
 
 /**
@@ -19,11 +20,17 @@ import java.util.concurrent.atomic.LongAdder;
  * while it waits. The selector reads the connection as it reads every connection (the service's
  * handler never blocks). The goal thread only queues the update: it never reads a request, so no
  * client can keep a goal thread busy.
+ *
+ * <p>The other way round, a goal submitted on the selector leaves the wake-up of the goal thread
+ * that runs it to the end of the selector's pass over its ready connections ({@link #atPassEnd}):
+ * with many clients the selector submits several goals per pass, and one goal thread woken for all
+ * of them takes them back to back, instead of one woken (and parked again) per goal.
  */
 final class ServerThreads extends QueuedThreadPool {
     // set on each of this pool's threads as it starts: a resumption from one of them goes Jetty's way
     private final ThreadLocal<Boolean> own = new ThreadLocal<>();
     private final LongAdder onSelector = new LongAdder();
+    private final LongAdder passEnds = new LongAdder();
     private volatile ManagedSelector selector;
 
     ServerThreads(int maxThreads, int minThreads) {
@@ -33,6 +40,26 @@ final class ServerThreads extends QueuedThreadPool {
     /** From now on, connections resumed by other threads are resumed on {@code s} (the connector's only selector). */
     void resumeOn(ManagedSelector s) {
         this.selector = s;
+    }
+
+    /**
+     * Runs a task at the end of the selector's pass over its ready connections, as an update of its
+     * loop (at once before the selector is known): where the handler leaves the wake-up of the goal
+     * thread for the goals it submitted in that pass.
+     */
+    final Executor atPassEnd = task -> {
+        ManagedSelector s = selector;
+        if (s == null) {
+            task.run();
+        } else {
+            passEnds.increment();
+            s.submit(sel -> task.run());
+        }
+    };
+
+    /** Tasks given to {@link #atPassEnd} so far (for tests). */
+    long wakeUpsAtPassEnd() {
+        return passEnds.sum();
     }
 
     /** Connections resumed on the selector so far (for tests). */

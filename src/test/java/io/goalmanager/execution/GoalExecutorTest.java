@@ -307,6 +307,101 @@ class GoalExecutorTest {
         }
     }
 
+    @Test
+    void aBurstGivenWithAWakeUpHandsOnOneWakeUpThatStartsEveryTaskOfIt() throws Exception {
+        try (GoalExecutor ex = new GoalExecutor("gx-held", 2, 10, 1 << 20)) {
+            parkBothWorkers(ex, "gx-held");
+            java.util.List<Runnable> handedOn = new java.util.concurrent.CopyOnWriteArrayList<>();
+            CountDownLatch done = new CountDownLatch(5);
+            for (int i = 0; i < 5; i++) {
+                ex.execute(done::countDown, handedOn::add);
+            }
+            assertThat(handedOn).hasSize(1); // one wake-up for the whole burst
+            handedOn.get(0).run();
+            assertThat(done.await(5, TimeUnit.SECONDS)).isTrue();
+
+            parkBothWorkers(ex, "gx-held");
+            CountDownLatch next = new CountDownLatch(1);
+            ex.execute(next::countDown, handedOn::add);
+            assertThat(handedOn).hasSize(2); // the next burst hands on a wake-up of its own
+            handedOn.get(1).run();
+            assertThat(next.await(5, TimeUnit.SECONDS)).isTrue();
+        }
+    }
+
+    @Test
+    void aBurstOfLongTasksGivenWithAWakeUpStillSpreadsOverTheParkedWorkers() throws Exception {
+        try (GoalExecutor ex = new GoalExecutor("gx-spread", 2, 10, 1 << 20)) {
+            // two workers, then both parked
+            java.util.concurrent.CyclicBarrier both = new java.util.concurrent.CyclicBarrier(2);
+            CountDownLatch started = new CountDownLatch(2);
+            for (int i = 0; i < 2; i++) {
+                ex.execute(() -> {
+                    await(both);
+                    started.countDown();
+                });
+            }
+            assertThat(started.await(5, TimeUnit.SECONDS)).isTrue();
+            parkBothWorkers(ex, "gx-spread");
+            assertThat(ex.getWorkerCount()).isEqualTo(2);
+
+            // each task runs until the other runs beside it: one worker alone would never end them
+            java.util.List<Runnable> handedOn = new java.util.concurrent.CopyOnWriteArrayList<>();
+            java.util.concurrent.CyclicBarrier together = new java.util.concurrent.CyclicBarrier(2);
+            CountDownLatch done = new CountDownLatch(2);
+            for (int i = 0; i < 2; i++) {
+                ex.execute(() -> {
+                    if (await(together)) {
+                        done.countDown();
+                    }
+                }, handedOn::add);
+            }
+            handedOn.get(0).run(); // at once: the ticker does a wake-up held for longer itself
+            assertThat(handedOn).hasSize(1);
+            assertThat(done.await(5, TimeUnit.SECONDS)).isTrue();
+        }
+    }
+
+    private static boolean await(java.util.concurrent.CyclicBarrier b) {
+        try {
+            b.await(5, TimeUnit.SECONDS);
+            return true;
+        } catch (Exception e) {
+            return false;
+        }
+    }
+
+    @Test
+    void aWakeUpDroppedOrRefusedDoesNotStrandItsTasks() throws Exception {
+        try (GoalExecutor ex = new GoalExecutor("gx-drop", 2, 10, 1 << 20)) {
+            parkBothWorkers(ex, "gx-drop");
+            CountDownLatch dropped = new CountDownLatch(3);
+            for (int i = 0; i < 3; i++) {
+                ex.execute(dropped::countDown, wake -> { }); // a server stopping: the wake-up never runs
+            }
+            // the ticker finds the wake-up still held a tick later and does it
+            assertThat(dropped.await(5, TimeUnit.SECONDS)).isTrue();
+
+            parkBothWorkers(ex, "gx-drop");
+            CountDownLatch refused = new CountDownLatch(1);
+            ex.execute(refused::countDown, wake -> {
+                throw new java.util.concurrent.RejectedExecutionException("stopped");
+            });
+            assertThat(refused.await(5, TimeUnit.SECONDS)).isTrue(); // refused: woken at once
+        }
+    }
+
+    /** Runs a task, then waits until every worker has parked (none spins or runs). */
+    private static void parkBothWorkers(GoalExecutor ex, String name) throws InterruptedException {
+        CountDownLatch ran = new CountDownLatch(1);
+        ex.execute(ran::countDown);
+        assertThat(ran.await(5, TimeUnit.SECONDS)).isTrue();
+        assertThat(waitFor(() -> Thread.getAllStackTraces().keySet().stream()
+                .filter(t -> t.getName().matches(java.util.regex.Pattern.quote(name) + "-\\d+"))
+                .filter(t -> t.getState() == Thread.State.WAITING).count() == ex.getWorkerCount(), 5_000))
+                .isTrue();
+    }
+
     private static boolean inAwaitTurn(StackTraceElement[] stack) {
         return java.util.Arrays.stream(stack).anyMatch(f -> f.getMethodName().equals("awaitTurn"));
     }

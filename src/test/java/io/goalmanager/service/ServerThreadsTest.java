@@ -51,4 +51,30 @@ class ServerThreadsTest {
             assertThat(next.json().get("id").asLong()).isEqualTo(1);
         }
     }
+
+    @Test
+    void goalsSubmittedOnTheSelectorWakeTheirGoalThreadAtTheEndOfItsPass() throws Exception {
+        try (ServiceFixture f = ServiceFixture.start();
+             Socket s = new Socket(f.service.getAddress().getAddress(), f.service.getPort())) {
+            s.setSoTimeout(15_000);
+            String host = "127.0.0.1:" + f.service.getPort();
+            OutputStream out = s.getOutputStream();
+            InputStream in = new BufferedInputStream(s.getInputStream());
+            long before = f.service.getWakeUpsAtPassEnd();
+            int goals = 20;
+            for (int i = 0; i < goals; i++) {
+                out.write(post("/goals", "{\"goal\": \"sleepy(1)\"}", host).getBytes(StandardCharsets.UTF_8));
+                out.flush();
+                RawHttp.Answer a = RawHttp.read(in);
+                assertThat(a.status()).isEqualTo(201);
+                long id = a.json().get("id").asLong();
+                out.write(("GET /goals/" + id + "?wait=10000 HTTP/1.1\r\nHost: " + host + "\r\n\r\n").getBytes(StandardCharsets.UTF_8));
+                out.flush();
+                RawHttp.Answer done = RawHttp.read(in);
+                assertThat(done.json().get("status").asText()).isEqualTo("SUCCEEDED");
+            }
+            // each goal started, its wake-up left to the selector's pass (at most one per goal)
+            assertThat(f.service.getWakeUpsAtPassEnd() - before).isBetween(1L, (long) goals);
+        }
+    }
 }
