@@ -43,10 +43,10 @@ public final class ObserverDatabase {
 
     /** The observers whose observed predicate unifies with {@code p} (a {@code not(q)} is looked up as q). */
     public List<Observation> find(Term p) {
-        Term q = p.isNegation() && p.get(0) instanceof Term ? (Term) p.get(0) : p;
         if (byName.isEmpty()) {
             return List.of(); // no observers at all, the usual case
         }
+        Term q = p.isNegation() && p.get(0) instanceof Term ? (Term) p.get(0) : p;
         List<Observation> list = byName.get(q.getName());
         if (list == null || list.isEmpty()) {
             return List.of();
