@@ -86,6 +86,7 @@ public final class GoalManagerImpl implements GoalManager {
             resolver.setPlanner(new PlanningGoalSolver(b.planner, Planners.pddl4j(), db, constraints, goals::getGoal));
         }
         goals.setRetention(b.goalRetention);
+        goals.setSimulatedStateRetention(b.simulatedStateRetention);
         registerComponent(new BuiltinActions(goals));
         db.addListener(new DatabaseListener() {
             @Override
@@ -322,6 +323,7 @@ public final class GoalManagerImpl implements GoalManager {
         private boolean failOnScriptErrors = true;
         private boolean recordBindings;
         private int goalRetention = BasicGoalManager.DEFAULT_RETENTION;
+        private int simulatedStateRetention = BasicGoalManager.DEFAULT_SIMULATED_STATE_RETENTION;
         private PlannerSettings planner = PlannerSettings.defaults();
         private RemoteConfig remote;
         private PrologLimits beliefLimits = PrologLimits.DEFAULT;
@@ -438,6 +440,23 @@ public final class GoalManagerImpl implements GoalManager {
         /** How many ended goals are remembered (default 100,000; older ones are forgotten). */
         public Builder goalRetention(int n) {
             this.goalRetention = n;
+            return this;
+        }
+
+        /**
+         * How many ended SIMULATE goals keep their simulated state (default 1,000; 0: none). Older
+         * ones stay listed with their status, times and context tree, but release the copy:
+         * {@link io.goalmanager.goal.Goal#getState()} answers null and
+         * {@link io.goalmanager.goal.Goal#isStateReleased()} true. See {@code docs/goals.md}, "Simulation".
+         *
+         * @throws IllegalArgumentException when {@code n} is negative
+         */
+        public Builder simulatedStateRetention(int n) {
+            if (n < 0) {
+                throw new IllegalArgumentException("simulatedStateRetention cannot be negative: " + n
+                        + " (0 keeps no simulated state after its goal ends)");
+            }
+            this.simulatedStateRetention = n;
             return this;
         }
 

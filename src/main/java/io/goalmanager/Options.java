@@ -137,6 +137,15 @@ public final class Options {
             description = "Limit of nested action calls (default: ${DEFAULT-VALUE}).")
     int maxDepth;
 
+    @Option(names = {"-goalretention", "--goalretention"}, paramLabel = "N", defaultValue = "100000",
+            description = "How many ended goals are remembered; older ones are forgotten (default: ${DEFAULT-VALUE}).")
+    int goalRetention;
+
+    @Option(names = {"-simretention", "--simretention"}, paramLabel = "N", defaultValue = "1000",
+            description = "How many ended SIMULATE goals keep their simulated state; older ones stay listed but"
+                    + " release it (0: none; default: ${DEFAULT-VALUE}).")
+    int simRetention;
+
     @Option(names = {"-planner", "--planner"}, paramLabel = "none|pddl4j", defaultValue = "pddl4j",
             description = "Plan for goals no single permissible action reaches (default: ${DEFAULT-VALUE}).")
     String planner;
@@ -242,6 +251,14 @@ public final class Options {
     /** A builder with everything these options set up (goals are not submitted). */
     public GoalManagerImpl.Builder toBuilder() {
         GoalManagerImpl.Builder b = GoalManagerImpl.builder().agentName(agentName).maxDepth(maxDepth);
+        if (goalRetention < 1) {
+            throw new UsageException("-goalretention must be at least 1: " + goalRetention);
+        }
+        if (simRetention < 0) {
+            throw new UsageException("-simretention cannot be negative: " + simRetention
+                    + " (0 keeps no simulated state after its goal ends)");
+        }
+        b.goalRetention(goalRetention).simulatedStateRetention(simRetention);
         b.planner(plannerSettings());
         for (String a : badActions) {
             b.badAction(a);

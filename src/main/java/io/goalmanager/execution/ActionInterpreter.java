@@ -27,7 +27,11 @@ public final class ActionInterpreter {
 
     final ExecutionEnvironment env;
     final long goalId;
-    final StateMachine state;
+    /**
+     * Not final: an ended simulated goal lets go of its copy ({@link #releaseState()}), which else
+     * keeps every page the real belief rewrote after the copy. Written once, after the goal's end.
+     */
+    StateMachine state;
     final boolean simulate;
     private final ContextRecord root;
     private final Symbol actor;
@@ -83,9 +87,18 @@ public final class ActionInterpreter {
         return goalId;
     }
 
-    /** The state this goal acts on (a copy for a simulated goal). */
+    /** The state this goal acts on (a copy for a simulated goal); null once {@link #releaseState() released}. */
     public StateMachine getState() {
         return state;
+    }
+
+    /**
+     * Lets go of the state after the goal has ended, so that a simulated goal's copy can be
+     * collected while the goal stays listed; {@link #getState()} answers null from then on. The
+     * state is not closed: whoever still holds it may go on reading it.
+     */
+    public void releaseState() {
+        state = null;
     }
 
     public boolean isSimulation() {

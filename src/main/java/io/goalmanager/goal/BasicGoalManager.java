@@ -14,6 +14,7 @@ import io.goalmanager.state.StateMachine;
 import org.apache.logging.log4j.LogManager;
 import org.apache.logging.log4j.Logger;
 
+import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.CopyOnWriteArrayList;
@@ -38,6 +39,15 @@ public final class BasicGoalManager implements AutoCloseable {
     /** Ended goals kept by default; older ones are forgotten (their ids then answer UNKNOWN). */
     public static final int DEFAULT_RETENTION = 100_000;
     private volatile int retention = DEFAULT_RETENTION;
+    /**
+     * Ended SIMULATE goals that keep their simulated state by default; older ones release it. Much
+     * fewer than the ended goals kept: a copy pins every page of the real belief rewritten since
+     * the copy was made, up to the whole belief per kept copy.
+     */
+    public static final int DEFAULT_SIMULATED_STATE_RETENTION = 1_000;
+    private volatile int simulatedStateRetention = DEFAULT_SIMULATED_STATE_RETENTION;
+    /** The ended SIMULATE goals that still keep their simulated state, oldest first (guarded by itself). */
+    private final ArrayDeque<Goal> keptStates = new ArrayDeque<>();
     private volatile boolean closed;
 
     public BasicGoalManager(ExecutionEnvironment env, GoalResolver resolver) {
@@ -221,6 +231,11 @@ public final class BasicGoalManager implements AutoCloseable {
                 // counted as ended before its end wakes a joiner, who must find the goals beyond the
                 // retention forgotten already (true here: a goal's status ends only in this block)
                 retain(g.getId());
+                if (g.getType() == ExecutionType.SIMULATE && !closed) {
+                    // released before the end is seen too: with a bound of 0 no joiner finds the copy.
+                    // Not while closing: a goal still running when close gave up on it may read it
+                    keepState(g);
+                }
                 ended = g.finish(s, a, condition);
             }
             if (ended) {
@@ -240,6 +255,48 @@ public final class BasicGoalManager implements AutoCloseable {
     /** The number of ended goals kept (default {@link #DEFAULT_RETENTION}). */
     public void setRetention(int retention) {
         this.retention = Math.max(1, retention);
+    }
+
+    /**
+     * Counts an ended SIMULATE goal among those that keep their simulated state; the oldest beyond
+     * {@code simulatedStateRetention} release theirs (they stay listed). Only simulated goals come
+     * here, so ACT goals' ends take no lock of it.
+     */
+    private void keepState(Goal g) {
+        synchronized (keptStates) {
+            keptStates.addLast(g);
+            trimKeptStates(simulatedStateRetention);
+        }
+    }
+
+    /** Releases the oldest kept simulated states until at most {@code keep} remain (under keptStates). */
+    private void trimKeptStates(int keep) {
+        while (keptStates.size() > keep) {
+            keptStates.pollFirst().releaseState();
+        }
+    }
+
+    /**
+     * How many ended SIMULATE goals keep their simulated state (default
+     * {@link #DEFAULT_SIMULATED_STATE_RETENTION}; 0: none, released as each ends). Lowering it
+     * releases the oldest kept ones at once.
+     *
+     * @throws IllegalArgumentException when {@code n} is negative
+     */
+    public void setSimulatedStateRetention(int n) {
+        if (n < 0) {
+            throw new IllegalArgumentException("simulatedStateRetention cannot be negative: " + n
+                    + " (0 keeps no simulated state after its goal ends)");
+        }
+        synchronized (keptStates) {
+            simulatedStateRetention = n;
+            trimKeptStates(n);
+        }
+    }
+
+    /** How many ended SIMULATE goals keep their simulated state. */
+    public int getSimulatedStateRetention() {
+        return simulatedStateRetention;
     }
 
     /** Makes a status change and tells the listeners of it, once, in the order of the changes. */

@@ -75,9 +75,31 @@ public final class Goal {
         return interpreter.getRoot();
     }
 
-    /** The state this goal acts on: for a SIMULATE goal, the simulated state (readable after the end). */
+    /**
+     * The state this goal acts on: the Goal Manager's own for an ACT goal; for a SIMULATE goal its
+     * simulated copy, readable after the goal's end while the goal is among the last ended
+     * simulated goals that keep theirs ({@code GoalManagerImpl.Builder.simulatedStateRetention},
+     * default 1,000). After that the copy is released and this answers {@code null}, while the goal
+     * itself (status, times, context tree, plans) stays known; {@link #isStateReleased()} says which.
+     * Hold on to the returned state machine (or {@code copy()} it) to keep it longer.
+     */
     public StateMachine getState() {
         return interpreter.getState();
+    }
+
+    /**
+     * True when this SIMULATE goal's simulated state has been released (so {@link #getState()} is
+     * null): too many simulated goals ended after it. Always false for an ACT goal.
+     */
+    public boolean isStateReleased() {
+        return type == ExecutionType.SIMULATE && interpreter.getState() == null;
+    }
+
+    /** Lets go of a SIMULATE goal's simulated state (nothing for an ACT goal, which acts on the real one). */
+    void releaseState() {
+        if (type == ExecutionType.SIMULATE) {
+            interpreter.releaseState();
+        }
     }
 
     ActionInterpreter interpreter() {

@@ -8,6 +8,7 @@ import io.goalmanager.goal.ExecutionType;
 import io.goalmanager.goal.Goal;
 import io.goalmanager.goal.GoalInfo;
 import io.goalmanager.goal.GoalStatus;
+import io.goalmanager.state.StateMachine;
 import org.eclipse.jetty.http.HttpHeader;
 
 import java.io.IOException;
@@ -143,16 +144,25 @@ final class GoalEndpoints {
         });
     }
 
-    /** The goal object, plus the facts of the simulated state once a SIMULATE goal has ended. */
+    /**
+     * The goal object, plus the facts of the simulated state once a SIMULATE goal has ended, or
+     * {@code simulatedStateForgotten} once the goal released it (too many simulated goals ended since).
+     */
     private ObjectNode detail(Goal g) {
         GoalInfo info = g.info();
         ObjectNode n = views.goal(info);
         if (g.getType() == ExecutionType.SIMULATE && info.status().isTerminated()) {
-            String refused = FactListing.refusal(g.getState().getBelief(), "the simulated state");
+            // read once: the goal may release it meanwhile (the state itself stays readable)
+            StateMachine sim = g.getState();
+            if (sim == null) {
+                n.put("simulatedStateForgotten", true);
+                return n;
+            }
+            String refused = FactListing.refusal(sim.getBelief(), "the simulated state");
             if (refused != null) {
                 n.put("simulatedFactsOmitted", refused);
             } else {
-                FactListing.addTo(g.getState().getBelief(), n.putArray("simulatedFacts"));
+                FactListing.addTo(sim.getBelief(), n.putArray("simulatedFacts"));
             }
         }
         return n;

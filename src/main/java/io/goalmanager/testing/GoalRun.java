@@ -83,13 +83,24 @@ public final class GoalRun {
         return logs.stream().map(LogLine::message).toList();
     }
 
-    /** The state the goal acted on: the Goal Manager's, or the simulated copy of a SIMULATE goal. */
+    /**
+     * The state the goal acted on: the Goal Manager's, or the simulated copy of a SIMULATE goal;
+     * null when that goal had released its copy (see {@code Goal.isStateReleased()}).
+     */
     public StateMachine state() {
         return state;
     }
 
-    /** True when {@code query} holds in {@link #state()} now. */
+    /**
+     * True when {@code query} holds in {@link #state()} now.
+     *
+     * @throws IllegalStateException when the simulated goal had released its state
+     */
     public boolean believes(String query) {
+        if (state == null) {
+            throw new IllegalStateException("goal " + id + " " + goal + " had released its simulated state"
+                    + " (too many simulated goals ended after it; see simulatedStateRetention)");
+        }
         return state.holds(query);
     }
 
