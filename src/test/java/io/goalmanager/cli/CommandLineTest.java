@@ -93,6 +93,27 @@ class CommandLineTest {
     }
 
     @Test
+    void retentionFlagsSetTheGoalLayersBoundsAndRefuseWhatCannotBeOne() {
+        try (var gm = Options.parse("-simretention", "0", "-goalretention", "10").toBuilder().build()) {
+            assertThat(gm.getBasicGoalManager().getSimulatedStateRetention()).isZero();
+        }
+        try (var gm = Options.parse().toBuilder().build()) {
+            assertThat(gm.getBasicGoalManager().getSimulatedStateRetention()).isEqualTo(1_000);
+        }
+        assertThatThrownBy(() -> Options.parse("-simretention", "-1").toBuilder())
+                .isInstanceOf(Options.UsageException.class)
+                .hasMessage("-simretention cannot be negative: -1 (0 keeps no simulated state after its goal ends)");
+        assertThatThrownBy(() -> Options.parse("-goalretention", "0").toBuilder())
+                .isInstanceOf(Options.UsageException.class).hasMessage("-goalretention must be at least 1: 0");
+        Run r = run("-once", "-simretention", "-3");
+        assertThat(r.code()).isEqualTo(2);
+        assertThat(r.err()).contains("goal-manager: -simretention cannot be negative: -3");
+        Run words = run("-once", "-simretention", "many");
+        assertThat(words.code()).isEqualTo(2);
+        assertThat(words.err()).contains("-simretention").contains("many");
+    }
+
+    @Test
     void beliefComponentIsAcceptedWithAWarning() throws Exception {
         Run r = run("-once", "-dbfile", script(), "-beliefcomponent", "MyBelief", "-goal", "quick()");
         assertThat(r.code()).isZero();

@@ -40,7 +40,14 @@ final class ServiceFixture implements AutoCloseable {
 
     /** Starts with the defaults (access log off) changed by {@code tweak}. */
     static ServiceFixture start(Consumer<ServiceConfig.Builder> tweak) {
-        GoalManagerImpl gm = GoalManagerImpl.builder().dbFile(script("service.asl")).build();
+        return start(tweak, g -> { });
+    }
+
+    /** Starts with the service's defaults changed by {@code tweak} and the Goal Manager's by {@code gmTweak}. */
+    static ServiceFixture start(Consumer<ServiceConfig.Builder> tweak, Consumer<GoalManagerImpl.Builder> gmTweak) {
+        GoalManagerImpl.Builder gb = GoalManagerImpl.builder().dbFile(script("service.asl"));
+        gmTweak.accept(gb);
+        GoalManagerImpl gm = gb.build();
         ServiceConfig.Builder b = ServiceConfig.builder().port(0).accessLog(false);
         tweak.accept(b);
         try {
