@@ -10,6 +10,8 @@ import io.goalmanager.annotations.EffectType;
 import io.goalmanager.asl.LoadResult;
 import io.goalmanager.demo.DemoRobot;
 import io.goalmanager.fol.Symbol;
+import io.goalmanager.goal.ExecutionType;
+import io.goalmanager.goal.Goal;
 import io.goalmanager.goal.GoalInfo;
 import io.goalmanager.goal.GoalStatus;
 
@@ -154,5 +156,27 @@ final class EmbeddingExamples {
             return right.held();                            // [cup]
         }
         // docs:end register
+    }
+
+    static List<String> simulations() {
+        // docs:begin simulate
+        try (GoalManagerImpl gm = GoalManagerImpl.builder()
+                .component(new Arm())
+                .simulatedStateRetention(1)                 // keep only the last simulated state
+                .build()) {
+            gm.getStateMachine().assertFact("reachable(self,mug)");
+            gm.getStateMachine().assertFact("reachable(self,cup)");
+            long mug = gm.submitGoal("holding(self,mug)", ExecutionType.SIMULATE);
+            gm.joinOnGoal(mug, 10_000);
+            boolean would = gm.getGoal(mug).getState().holds("holding(self,mug)"); // true: read it now
+            long cup = gm.submitGoal("holding(self,cup)", ExecutionType.SIMULATE);
+            gm.joinOnGoal(cup, 10_000);
+            Goal first = gm.getGoal(mug);                   // still known: status, times, context tree
+            System.out.println(first.getStatus() + " " + would + ", released " + first.isStateReleased()
+                    + ", state " + first.getState());       // SUCCEEDED true, released true, state null
+            return List.of(first.getStatus() + " " + would, "released " + first.isStateReleased(),
+                    "state " + first.getState(), "cup kept " + !gm.getGoal(cup).isStateReleased());
+        }
+        // docs:end simulate
     }
 }

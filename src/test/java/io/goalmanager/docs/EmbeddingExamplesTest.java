@@ -63,4 +63,10 @@ class EmbeddingExamplesTest {
     void componentsOfOneAgentServeThatAgent() {
         assertThat(EmbeddingExamples.componentsAtRunTime()).containsExactly("cup");
     }
+
+    @Test
+    void onlyTheLastSimulatedStatesAreKept() {
+        assertThat(EmbeddingExamples.simulations())
+                .containsExactly("SUCCEEDED true", "released true", "state null", "cup kept true");
+    }
 }
