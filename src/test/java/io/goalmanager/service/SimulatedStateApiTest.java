@@ -1,10 +1,12 @@
 package io.goalmanager.service;
 
 import com.fasterxml.jackson.databind.JsonNode;
+import io.goalmanager.state.StateMachine;
 import org.junit.jupiter.api.AfterAll;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 
+import java.lang.ref.WeakReference;
 import java.net.http.HttpResponse;
 import java.util.ArrayList;
 import java.util.List;
@@ -44,13 +46,20 @@ class SimulatedStateApiTest {
     }
 
     @Test
-    void anOlderSimulatedGoalSaysItsStateWasForgottenAndKeepsEverythingElse() {
+    void anOlderSimulatedGoalSaysItsStateWasForgottenAndKeepsEverythingElse() throws InterruptedException {
         long first = simulate("at(self,garden)");
         JsonNode kept = f.awaitGoal(first);
         assertThat(facts(kept)).contains("at(self,garden)");
         assertThat(kept.has("simulatedStateForgotten")).isFalse();
+        WeakReference<StateMachine> copy = new WeakReference<>(f.gm.getGoal(first).getState());
 
         long second = simulate("at(self,kitchen)");
+        // answered requests, waiters and the event hub keep nothing of it either
+        for (int i = 0; i < 20 && copy.get() != null; i++) {
+            System.gc();
+            Thread.sleep(50);
+        }
+        assertThat(copy.get()).as("the released copy is collected").isNull();
 
         JsonNode g = f.awaitGoal(first);
         assertThat(g.has("simulatedFacts")).as(g.toString()).isFalse();
