@@ -265,7 +265,8 @@ public final class BasicGoalManager implements AutoCloseable {
     private void keepState(Goal g) {
         synchronized (keptStates) {
             keptStates.addLast(g);
-            trimKeptStates(simulatedStateRetention);
+            // never more than the ended goals kept: a forgotten goal's copy could not be read anyway
+            trimKeptStates(Math.min(simulatedStateRetention, retention));
         }
     }
 

@@ -154,6 +154,22 @@ class SimulatedStateRetentionTest {
     }
 
     @Test
+    void aSimulatedGoalForgottenByTheEndedGoalBoundKeepsNoCopyEither() throws Exception {
+        try (ScriptRun run = ScriptRun.with().resource("asl/goal/simstates.asl")
+                .configure(b -> b.goalRetention(2).simulatedStateRetention(10)).start()) {
+            long first = run.simulate("visit(kitchen)").id();
+            WeakReference<StateMachine> copy = new WeakReference<>(run.gm().getGoal(first).getState());
+            Goal held = run.gm().getGoal(first); // a client still holding the goal object
+            run.simulate("visit(garden)");
+            run.simulate("visit(pantry)");
+            assertThat(run.gm().getGoalStatus(first)).isEqualTo(GoalStatus.UNKNOWN);
+            assertThat(held.isStateReleased()).isTrue();
+            assertThat(collected(copy)).isTrue();
+            assertThat(run.gm().getGoal(first + 2).isStateReleased()).isFalse();
+        }
+    }
+
+    @Test
     void aNegativeBoundIsRefusedWithAClearMessage() {
         assertThatThrownBy(() -> GoalManagerImpl.builder().simulatedStateRetention(-1))
                 .isInstanceOf(IllegalArgumentException.class)
