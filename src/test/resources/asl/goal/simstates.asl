@@ -14,3 +14,16 @@
   }
   act:assertBelief(went(now));
 }
+
+// an overall condition watched, an async block and a nested call: what a copy could be held by
+() = busyVisit(Symbol ?place) {
+  conditions : {
+    overall : ~blocked(?place);
+  }
+  effects : {
+    success : visited(?place);
+  }
+  java.lang.Long !job = async { act:assertBelief(scanned(?place)); };
+  join(!job);
+  act:visit(?place);
+}

@@ -61,9 +61,10 @@ class SimulatedStateRetentionTest {
     @Test
     void aReleasedCopyIsCollected() throws Exception {
         try (ScriptRun run = start(2)) {
-            Outcome first = run.simulate("visit(kitchen)");
+            Outcome first = run.simulate("busyVisit(kitchen)");
+            assertThat(first.status()).as(first.toString()).isEqualTo(GoalStatus.SUCCEEDED);
             WeakReference<StateMachine> copy = new WeakReference<>(run.gm().getGoal(first.id()).getState());
-            assertThat(copy.get()).isNotNull();
+            assertThat(copy.get().holds("scanned(kitchen)")).as("its async block ran on the copy").isTrue();
             // the real belief goes on changing: the pages it rewrites are what a kept copy pins
             for (String place : List.of("garden", "pantry", "attic")) {
                 run.gm().getStateMachine().assertFact("seen(" + place + ")");
