@@ -79,10 +79,26 @@ public final class BasicGoalManager implements AutoCloseable {
         if (closed) {
             throw new IllegalStateException("the goal manager is closed");
         }
+        return start(goal, type, type == ExecutionType.SIMULATE ? env.getState().copy() : env.getState(), wakeUp);
+    }
+
+    /**
+     * Submits a SIMULATE goal that acts on {@code simulation} itself, the state of a simulated goal,
+     * not on a new copy of the real state: a goal that a simulation submits ({@code act:submitGoal})
+     * starts from what the simulation did so far, and the simulation, once it has joined the goal,
+     * sees what the goal did, as an acting goal sees what the goals it submits do to the real state.
+     */
+    public long submitWithin(Predicate goal, StateMachine simulation) {
+        if (closed) {
+            throw new IllegalStateException("the goal manager is closed");
+        }
+        return start(goal, ExecutionType.SIMULATE, java.util.Objects.requireNonNull(simulation, "simulation"), null);
+    }
+
+    private long start(Predicate goal, ExecutionType type, StateMachine state, java.util.concurrent.Executor wakeUp) {
         long id = ids.incrementAndGet();
         GoalResolver.Signature sig = signatureOrNull(goal);
         Symbol actor = sig != null ? sig.actor() : actorOf(goal);
-        StateMachine state = type == ExecutionType.SIMULATE ? env.getState().copy() : env.getState();
         ActionInterpreter interp = new ActionInterpreter(env, id, goal, state, type == ExecutionType.SIMULATE, actor);
         Goal g = new Goal(id, goal, actor, type, interp);
         GoalTask task = new GoalTask(g, sig);
@@ -362,11 +378,15 @@ public final class BasicGoalManager implements AutoCloseable {
         if (g == null) {
             return GoalStatus.UNKNOWN;
         }
+        // a goal thread that waits lets a spare take the queued goals (the one joined, say); a no-op elsewhere
+        env.getExecutor().beginBlocking();
         try {
             return g.await(timeoutMillis);
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
             return g.getStatus();
+        } finally {
+            env.getExecutor().endBlocking();
         }
     }
 

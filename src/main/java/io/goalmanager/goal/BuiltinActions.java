@@ -79,47 +79,65 @@ public final class BuiltinActions {
         return ctx.getState().query(query);
     }
 
-    /** Submits another goal (simulated when the caller is); returns its id. */
+    /**
+     * Submits another goal; returns its id. A simulated caller's goal is simulated too, on the
+     * caller's own simulated state (it sees what the caller did so far, and the caller what it does).
+     */
     @Action
     public long submitGoal(CallContext ctx, Predicate goal) {
-        return goals.submit(goal, ctx.isSimulation() ? ExecutionType.SIMULATE : ExecutionType.ACT);
+        return ctx.isSimulation() ? goals.submitWithin(goal, ctx.getState()) : goals.submit(goal, ExecutionType.ACT);
     }
+
+    // The goal actions below take the call's context only to run in simulations too (on the goal's
+    // thread): watching goals changes nothing, and a simulation steers only simulated goals.
 
     /** Waits until the goal ends or the timeout (ms) passes; its status then. */
     @Action
-    public GoalStatus joinOnGoal(long goalId, long timeoutMillis) {
+    public GoalStatus joinOnGoal(CallContext ctx, long goalId, long timeoutMillis) {
         return goals.join(goalId, timeoutMillis);
     }
 
+    /** Cancels the goal; false when unknown or ended, or when a simulation names a goal that acts. */
     @Action
-    public boolean cancelGoal(long goalId) {
-        return goals.cancel(goalId);
+    public boolean cancelGoal(CallContext ctx, long goalId) {
+        return steerable(ctx, goalId) && goals.cancel(goalId);
+    }
+
+    /** Suspends the goal; false as {@link #cancelGoal} says. */
+    @Action
+    public boolean suspendGoal(CallContext ctx, long goalId) {
+        return steerable(ctx, goalId) && goals.suspend(goalId);
+    }
+
+    /** Resumes the suspended goal; false as {@link #cancelGoal} says. */
+    @Action
+    public boolean resumeGoal(CallContext ctx, long goalId) {
+        return steerable(ctx, goalId) && goals.resume(goalId);
     }
 
     @Action
-    public boolean suspendGoal(long goalId) {
-        return goals.suspend(goalId);
-    }
-
-    @Action
-    public boolean resumeGoal(long goalId) {
-        return goals.resume(goalId);
-    }
-
-    @Action
-    public GoalStatus getGoalStatus(long goalId) {
+    public GoalStatus getGoalStatus(CallContext ctx, long goalId) {
         return goals.getGoalStatus(goalId);
     }
 
     @Action
-    public io.goalmanager.action.ActionStatus getActionStatus(long goalId) {
+    public io.goalmanager.action.ActionStatus getActionStatus(CallContext ctx, long goalId) {
         return goals.getActionStatus(goalId);
     }
 
     /** The fail condition of an ended goal, or null. */
     @Action
-    public Term getGoalFailCondition(long goalId) {
+    public Term getGoalFailCondition(CallContext ctx, long goalId) {
         Goal g = goals.getGoal(goalId);
         return g == null ? null : g.getFailCondition();
+    }
+
+    /** A simulation steers only simulated goals: what it does must not reach the real world. */
+    private boolean steerable(CallContext ctx, long goalId) {
+        if (!ctx.isSimulation()) {
+            return true;
+        }
+        Goal g = goals.getGoal(goalId);
+        return g != null && g.getType() == ExecutionType.SIMULATE;
     }
 }

@@ -97,4 +97,36 @@ class SimulationTest {
             assertThat(run.holds("seen(flag)")).isFalse();
         }
     }
+
+    @Test
+    void aGoalASimulationSubmitsActsOnTheSimulationsOwnState() {
+        try (ScriptRun run = start()) {
+            Outcome o = run.simulate("errand()");
+            // the sub-goal found the simulated move to the kitchen, and the errand found its effect
+            assertThat(o.status()).as(o.toString()).isEqualTo(GoalStatus.SUCCEEDED);
+            StateMachine sim = run.gm().getGoal(o.id()).getState();
+            assertThat(sim.holds("fetched(mug)")).isTrue();
+            assertThat(sim.holds("at(self,kitchen)")).isTrue();
+
+            GoalInfo sub = run.gm().getGoals().stream().filter(g -> g.id() != o.id()).findFirst().orElseThrow();
+            assertThat(sub.type()).as("simulated, as its caller").isEqualTo(ExecutionType.SIMULATE);
+            assertThat(sub.status()).isEqualTo(GoalStatus.SUCCEEDED);
+            assertThat(run.gm().getGoal(sub.id()).getState()).as("the caller's state, not a copy of the real one").isSameAs(sim);
+            assertThat(run.holds("fetched(mug)")).as("the real state never saw either").isFalse();
+            assertThat(run.holds("at(self,hallway)")).isTrue();
+        }
+    }
+
+    @Test
+    void aSimulationSteersOnlySimulatedGoals() {
+        try (ScriptRun run = start()) {
+            long acting = run.gm().submitGoal("useWork()"); // goal 1: a long primitive, for real
+            assertThat(acting).isEqualTo(1);
+            Outcome o = run.simulate("steer()");
+            assertThat(o.status()).as(o.toString()).isEqualTo(GoalStatus.SUCCEEDED);
+            assertThat(o.messages()).containsExactly("cancel simulated: true", "cancel acting: false");
+            assertThat(run.gm().getGoalStatus(acting)).isIn(GoalStatus.PENDING, GoalStatus.ACTIVE);
+            run.gm().cancelGoal(acting);
+        }
+    }
 }
