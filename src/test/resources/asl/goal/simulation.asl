@@ -52,10 +52,17 @@
 
 // a simulation that tries to steer goals: its own simulated one, and the first goal submitted (acting)
 () = steer() {
-  java.lang.Long !sub = act:submitGoal(useWork());
+  java.lang.Long !sub = act:submitGoal(idle());
   java.lang.Boolean !mine = act:cancelGoal(!sub);
   op:log("info", "cancel simulated: !mine");
   java.lang.Long !first = 1;
   java.lang.Boolean !real = act:cancelGoal(!first);
   op:log("info", "cancel acting: !real");
+}
+
+// runs until cancelled
+() = idle() {
+  while (true) {
+    op:sleep(5);
+  }
 }

@@ -20,14 +20,33 @@ class ServerThreadsTest {
                 + body.getBytes(StandardCharsets.UTF_8).length + "\r\n\r\n" + body;
     }
 
+    /** One kept-alive connection to the fixture's service. */
+    private static final class Client implements AutoCloseable {
+        final Socket socket;
+        final OutputStream out;
+        final InputStream in;
+        final String host;
+
+        Client(ServiceFixture f) throws java.io.IOException {
+            socket = new Socket(f.service.getAddress().getAddress(), f.service.getPort());
+            socket.setSoTimeout(15_000);
+            host = "127.0.0.1:" + f.service.getPort();
+            out = socket.getOutputStream();
+            in = new BufferedInputStream(socket.getInputStream());
+        }
+
+        @Override
+        public void close() throws java.io.IOException {
+            socket.close();
+        }
+    }
+
     @Test
     void aConnectionAnsweredByAGoalThreadIsResumedOnTheSelectorAndKeepsServing() throws Exception {
-        try (ServiceFixture f = ServiceFixture.start();
-             Socket s = new Socket(f.service.getAddress().getAddress(), f.service.getPort())) {
-            s.setSoTimeout(15_000);
-            String host = "127.0.0.1:" + f.service.getPort();
-            OutputStream out = s.getOutputStream();
-            InputStream in = new BufferedInputStream(s.getInputStream());
+        try (ServiceFixture f = ServiceFixture.start(); Client c = new Client(f)) {
+            String host = c.host;
+            OutputStream out = c.out;
+            InputStream in = c.in;
             long before = f.service.getResumedOnSelector();
             for (int i = 0; i < 20; i++) {
                 // parked until its goal ends (a 20 ms sleep), then answered by the goal's thread
@@ -54,12 +73,10 @@ class ServerThreadsTest {
 
     @Test
     void goalsSubmittedOnTheSelectorWakeTheirGoalThreadAtTheEndOfItsPass() throws Exception {
-        try (ServiceFixture f = ServiceFixture.start();
-             Socket s = new Socket(f.service.getAddress().getAddress(), f.service.getPort())) {
-            s.setSoTimeout(15_000);
-            String host = "127.0.0.1:" + f.service.getPort();
-            OutputStream out = s.getOutputStream();
-            InputStream in = new BufferedInputStream(s.getInputStream());
+        try (ServiceFixture f = ServiceFixture.start(); Client c = new Client(f)) {
+            String host = c.host;
+            OutputStream out = c.out;
+            InputStream in = c.in;
             long before = f.service.getWakeUpsAtPassEnd();
             int goals = 20;
             for (int i = 0; i < goals; i++) {
@@ -73,8 +90,13 @@ class ServerThreadsTest {
                 RawHttp.Answer done = RawHttp.read(in);
                 assertThat(done.json().get("status").asText()).isEqualTo("SUCCEEDED");
             }
-            // each goal started, its wake-up left to the selector's pass (at most one per goal)
-            assertThat(f.service.getWakeUpsAtPassEnd() - before).isBetween(1L, (long) goals);
+            long handedOn = f.service.getWakeUpsAtPassEnd() - before;
+            if (f.gm.getEnvironment().getExecutor().kind() == io.goalmanager.execution.GoalThreads.Kind.PLATFORM) {
+                // each goal started, its wake-up left to the selector's pass (at most one per goal)
+                assertThat(handedOn).isBetween(1L, (long) goals);
+            } else {
+                assertThat(handedOn).as("a virtual goal thread starts at once").isZero();
+            }
         }
     }
 }
