@@ -449,8 +449,16 @@ public final class GoalManagerImpl implements GoalManager {
             return this;
         }
 
-        /** How many ended goals are remembered (default 100,000; older ones are forgotten). */
+        /**
+         * How many ended goals are remembered (default 100,000; older ones are forgotten).
+         *
+         * @throws IllegalArgumentException when {@code n} is less than 1
+         */
         public Builder goalRetention(int n) {
+            if (n < 1) {
+                throw new IllegalArgumentException("goalRetention must be at least 1: " + n
+                        + " (the last ended goal is always remembered)");
+            }
             this.goalRetention = n;
             return this;
         }

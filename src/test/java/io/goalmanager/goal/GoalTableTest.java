@@ -111,4 +111,11 @@ class GoalTableTest {
             assertThat(gm.getGoals()).extracting(GoalInfo::id).containsExactly(ids[3], ids[4], ids[5]);
         }
     }
+
+    @Test
+    void aGoalRetentionBelowOneIsRefusedWithAClearMessage() {
+        org.assertj.core.api.Assertions.assertThatThrownBy(() -> io.goalmanager.GoalManagerImpl.builder().goalRetention(0))
+                .isInstanceOf(IllegalArgumentException.class)
+                .hasMessage("goalRetention must be at least 1: 0 (the last ended goal is always remembered)");
+    }
 }
