@@ -114,30 +114,15 @@ public final class GoalExecutor implements GoalThreads {
 
     @Override
     public void execute(Runnable task) {
-        if (closed) {
-            throw new RejectedExecutionException(name + " is closed");
+        if (!enqueue(task)) {
+            wakeWorker();
         }
-        queue.offer(task);
-        if (ticker.parked) {
-            ticker.wake(); // it watches how long the running tasks take while this one waits
-        }
-        if (spinners.spinning > 0) {
-            return; // a spinning worker takes it
-        }
-        wakeWorker();
     }
 
     @Override
     public void execute(Runnable task, Executor wakeUp) {
-        if (closed) {
-            throw new RejectedExecutionException(name + " is closed");
-        }
-        queue.offer(task);
-        if (ticker.parked) {
-            ticker.wake();
-        }
-        if (spinners.spinning > 0 || wakeHeld) {
-            return; // a spinning worker takes it, or the wake-up handed to wakeUp before does
+        if (enqueue(task) || wakeHeld) {
+            return; // the wake-up handed to wakeUp before does for this task too
         }
         if (ticker.thread == null) {
             wakeWorker(); // no worker yet, and no ticker to do a dropped wake-up
@@ -190,6 +175,18 @@ public final class GoalExecutor implements GoalThreads {
         w.passOn = true;
         LockSupport.unpark(w);
         return true;
+    }
+
+    /** Queues a task; true when a spinning worker takes it (no wake-up needed). */
+    private boolean enqueue(Runnable task) {
+        if (closed) {
+            throw new RejectedExecutionException(name + " is closed");
+        }
+        queue.offer(task);
+        if (ticker.parked) {
+            ticker.wake(); // it watches how long the running tasks take while this one waits
+        }
+        return spinners.spinning > 0;
     }
 
     /** Wakes a parked worker for a queued task, or starts one when too few can run. */
