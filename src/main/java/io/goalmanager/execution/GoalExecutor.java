@@ -115,7 +115,7 @@ public final class GoalExecutor implements GoalThreads {
     @Override
     public void execute(Runnable task) {
         if (!enqueue(task)) {
-            wakeWorker();
+            wakeWorker(false);
         }
     }
 
@@ -125,7 +125,7 @@ public final class GoalExecutor implements GoalThreads {
             return; // the wake-up handed to wakeUp before does for this task too
         }
         if (ticker.thread == null) {
-            wakeWorker(); // no worker yet, and no ticker to do a dropped wake-up
+            wakeWorker(false); // no worker yet, and no ticker to do a dropped wake-up
             return;
         }
         wakeHeld = true;
@@ -161,18 +161,23 @@ public final class GoalExecutor implements GoalThreads {
     private void runHeldWake() {
         // cleared before the wake-up: a task given after this sees no held wake-up and hands on a new one
         wakeHeld = false;
-        if (spinners.spinning == 0 && !passOnWake()) {
-            wakeWorker();
+        if (spinners.spinning == 0) {
+            wakeWorker(true);
         }
     }
 
-    /** Wakes a parked worker that will pass the wake-up on in turn; false when none is parked. */
-    private boolean passOnWake() {
+    /**
+     * Wakes a parked worker, one that passes the wake-up on in turn when {@code passOn}; false when
+     * none is parked.
+     */
+    private boolean wakeParked(boolean passOn) {
         Worker w = parked.claimFirst();
         if (w == null) {
             return false;
         }
-        w.passOn = true;
+        if (passOn) {
+            w.passOn = true;
+        }
         LockSupport.unpark(w);
         return true;
     }
@@ -189,11 +194,9 @@ public final class GoalExecutor implements GoalThreads {
         return spinners.spinning > 0;
     }
 
-    /** Wakes a parked worker for a queued task, or starts one when too few can run. */
-    private void wakeWorker() {
-        Worker w = parked.claimFirst();
-        if (w != null) {
-            LockSupport.unpark(w);
+    /** Wakes a parked worker for a queued task ({@link #wakeParked}), or starts one when too few can run. */
+    private void wakeWorker(boolean passOn) {
+        if (wakeParked(passOn)) {
             return;
         }
         synchronized (this) {
@@ -330,7 +333,7 @@ public final class GoalExecutor implements GoalThreads {
                 if (w.passOn) {
                     w.passOn = false;
                     if (!queue.isEmpty() && spinners.spinning == 0) {
-                        passOnWake(); // more of the burst left: the next parked worker takes some
+                        wakeParked(true); // more of the burst left: the next parked worker takes some
                     }
                 }
                 return t;
