@@ -76,9 +76,6 @@ public final class BasicGoalManager implements AutoCloseable {
      * {@link GoalThreads#execute(Runnable, java.util.concurrent.Executor)}).
      */
     public long submit(Predicate goal, ExecutionType type, java.util.concurrent.Executor wakeUp) {
-        if (closed) {
-            throw new IllegalStateException("the goal manager is closed");
-        }
         return start(goal, type, type == ExecutionType.SIMULATE ? env.getState().copy() : env.getState(), wakeUp);
     }
 
@@ -89,13 +86,13 @@ public final class BasicGoalManager implements AutoCloseable {
      * sees what the goal did, as an acting goal sees what the goals it submits do to the real state.
      */
     public long submitWithin(Predicate goal, StateMachine simulation) {
-        if (closed) {
-            throw new IllegalStateException("the goal manager is closed");
-        }
         return start(goal, ExecutionType.SIMULATE, java.util.Objects.requireNonNull(simulation, "simulation"), null);
     }
 
     private long start(Predicate goal, ExecutionType type, StateMachine state, java.util.concurrent.Executor wakeUp) {
+        if (closed) {
+            throw new IllegalStateException("the goal manager is closed");
+        }
         long id = ids.incrementAndGet();
         GoalResolver.Signature sig = signatureOrNull(goal);
         Symbol actor = sig != null ? sig.actor() : actorOf(goal);
