@@ -43,3 +43,30 @@
 () = sleepInJava() {
   op:invokeStaticMethod("java.lang.Thread", "sleep", 3000);
 }
+
+// for loops that never end: an empty body, one statement, two statements
+() = busyFor() {
+  for (!i = 0; !i lt 1; !i += 0) {
+  }
+}
+
+() = busyForCounting() {
+  !n = 0;
+  for (!i = 0; !i lt 1; !i += 0) {
+    !n = op:+(!n, 1);
+  }
+}
+
+() = busyForTwoSteps() {
+  !n = 0;
+  for (!i = 0; !i lt 1; !i += 0) {
+    !n = op:+(!n, 1);
+    !m = op:+(!n, 1);
+  }
+}
+
+() = busyDoWhile() {
+  do {
+    !x = op:+(1, 1);
+  } while (true);
+}

@@ -134,6 +134,21 @@ class ProgressTest {
     }
 
     @Test
+    void loopsOfEveryShapeStopAtACancel() {
+        try (ScriptRun run = start()) {
+            List<Long> busy = new ArrayList<>();
+            for (String g : List.of("busy()", "busyCounting()", "busyReporting()", "busyFor()", "busyForCounting()",
+                    "busyForTwoSteps()", "busyDoWhile()")) {
+                busy.add(run.submit(g));
+            }
+            for (long id : busy) {
+                assertThat(run.awaitStatus(id, GoalStatus.ACTIVE, 5_000)).as("busy goal %d started", id).isTrue();
+            }
+            cancelAndAwait(run, busy);
+        }
+    }
+
+    @Test
     void suspendAndResumeReachABusyGoal() {
         try (ScriptRun run = start()) {
             List<Long> busy = submitBusy(run, 6);

@@ -23,20 +23,25 @@ import java.util.List;
 public final class OpCallNode extends CallNode {
     private final String name;
     private final ExprNode[] args;
+    // the two arguments of a two-argument call as fields (null otherwise): read on every call
+    private final ExprNode first;
+    private final ExprNode second;
     private final List<Operator> overloads;
     private ResolvedOp resolved;
 
     public OpCallNode(String name, ExprNode[] args, List<Operator> overloads) {
         this.name = name;
         this.args = args;
+        this.first = args.length == 2 ? args[0] : null;
+        this.second = args.length == 2 ? args[1] : null;
         this.overloads = overloads;
     }
 
     @Override
     public Object eval(ActionContext ctx) {
-        if (args.length == 2) {
-            Object a = single(args[0].eval(ctx));
-            Object b = single(args[1].eval(ctx));
+        if (first != null) {
+            Object a = single(first.eval(ctx));
+            Object b = single(second.eval(ctx));
             ResolvedOp r = resolved;
             if (r != null && r.binary != null && r.holdsFor(a, b)) {
                 return callBinary(r, ctx, a, b);

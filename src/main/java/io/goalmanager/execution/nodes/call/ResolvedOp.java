@@ -10,6 +10,9 @@ import io.goalmanager.operators.BinaryFunction;
  */
 final class ResolvedOp {
     private final Class<?>[] classes;
+    // the first two classes read without the array, for the two-argument check on every call
+    private final Class<?> first;
+    private final Class<?> second;
     final Operator.Function function;
     final Class<?>[] params;
     final boolean varargs;
@@ -19,6 +22,8 @@ final class ResolvedOp {
 
     ResolvedOp(Class<?>[] classes, Operator op) {
         this.classes = classes;
+        this.first = classes.length == 2 ? classes[0] : null;
+        this.second = classes.length == 2 ? classes[1] : null;
         this.function = op.getFunction();
         this.params = op.getParameterTypes(); // a copy, made once here instead of once per call
         this.varargs = op.isVarargs();
@@ -42,6 +47,6 @@ final class ResolvedOp {
 
     /** {@link #holdsFor(Object[])} for two arguments, without an array. */
     boolean holdsFor(Object a, Object b) {
-        return classes.length == 2 && a != null && b != null && a.getClass() == classes[0] && b.getClass() == classes[1];
+        return first != null && a != null && b != null && a.getClass() == first && b.getClass() == second;
     }
 }

@@ -45,19 +45,30 @@ public final class ForNode extends StmtNode {
             s[slot] = asInt(single(init.eval(ctx)));
         }
         while (true) {
-            checkpoint(ctx);
+            // each statement of the body passes the checkpoint before it runs (as in a block), so the
+            // loop's own is only for a body without statements of its own: one per iteration, not two
+            if (statements == null || statements.length == 0) {
+                checkpoint(ctx);
+            }
             if (!compare(s[slot], single(bound.eval(ctx)))) {
                 return;
             }
             if (statements == null) {
                 body.exec(ctx);
+            } else if (statements.length == 1) {
+                checkpoint(ctx);
+                try {
+                    statements[0].exec(ctx);
+                } catch (RuntimeException e) {
+                    throw isSignal(e) ? e : failure(e); // as the block does
+                }
             } else {
                 for (StmtNode st : statements) {
                     checkpoint(ctx);
                     try {
                         st.exec(ctx);
                     } catch (RuntimeException e) {
-                        throw isSignal(e) ? e : failure(e); // as the block does
+                        throw isSignal(e) ? e : failure(e);
                     }
                 }
             }

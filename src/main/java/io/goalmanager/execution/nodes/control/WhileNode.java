@@ -31,19 +31,28 @@ public final class WhileNode extends StmtNode {
             return;
         }
         while (condition.test(ctx)) {
-            if (statements == null) {
+            // each statement passes the checkpoint before it runs, as in a block; a body without
+            // statements of its own passes it once per iteration, so that the loop can be stopped
+            if (statements == null || statements.length == 0) {
                 body.exec(ctx);
+                checkpoint(ctx);
+            } else if (statements.length == 1) {
+                checkpoint(ctx);
+                try {
+                    statements[0].exec(ctx);
+                } catch (RuntimeException e) {
+                    throw isSignal(e) ? e : failure(e); // as the block does
+                }
             } else {
                 for (StmtNode st : statements) {
                     checkpoint(ctx);
                     try {
                         st.exec(ctx);
                     } catch (RuntimeException e) {
-                        throw isSignal(e) ? e : failure(e); // as the block does
+                        throw isSignal(e) ? e : failure(e);
                     }
                 }
             }
-            checkpoint(ctx);
         }
     }
 }
