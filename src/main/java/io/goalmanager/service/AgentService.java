@@ -13,7 +13,6 @@ import org.eclipse.jetty.server.HttpConfiguration;
 import org.eclipse.jetty.server.HttpConnectionFactory;
 import org.eclipse.jetty.server.NetworkConnectionLimit;
 import org.eclipse.jetty.server.Server;
-import org.eclipse.jetty.server.ServerConnector;
 import org.eclipse.jetty.util.thread.ScheduledExecutorScheduler;
 
 import java.io.IOException;
@@ -49,7 +48,7 @@ public final class AgentService implements AutoCloseable {
     private final GoalManagerImpl gm;
     private final ServiceConfig config;
     private final Server server;
-    private final ServerConnector connector;
+    private final ServiceConnector connector;
     private final ServerThreads pool;
     private final InetSocketAddress address;
     private final InFlight inFlight = new InFlight();
@@ -83,7 +82,7 @@ public final class AgentService implements AutoCloseable {
         HttpConfiguration http = new HttpConfiguration();
         http.setSendServerVersion(false);
         http.setSendXPoweredBy(false);
-        this.connector = new ServerConnector(server, 1, 1, new HttpConnectionFactory(http));
+        this.connector = new ServiceConnector(server, new HttpConnectionFactory(http));
         connector.setHost(OriginPolicy.literal(local.getAddress()));
         connector.setIdleTimeout(config.idleTimeoutMillis());
         connector.setAcceptQueueSize(config.backlog());
@@ -193,6 +192,11 @@ public final class AgentService implements AutoCloseable {
     /** Connections resumed on the selector after an answer written by another thread (for tests). */
     long getResumedOnSelector() {
         return pool.resumedOnSelector();
+    }
+
+    /** Reads of connections left to the selector (for tests). */
+    long getReadsSkipped() {
+        return connector.readsSkipped();
     }
 
     /** Goal-thread wake-ups done at the end of a selector pass (for tests). */

@@ -80,6 +80,10 @@ final class ServerThreads extends QueuedThreadPool {
         ManagedSelector s = selector;
         if (s != null && job instanceof Connection && own.get() == null) {
             onSelector.increment();
+            // the answer is out: by the time the selector gets to it, its client may have sent the next request
+            if (((Connection) job).getEndPoint() instanceof ServiceConnector.ReadWhenReady r) {
+                r.readAtOnce();
+            }
             s.submit(sel -> job.run());
             return;
         }
