@@ -77,13 +77,14 @@ final class ServerThreads extends QueuedThreadPool {
 
     @Override
     public void execute(Runnable job) {
+        // a connection resumed after an answer that another thread wrote: by the time it runs, its
+        // client may have sent the next request, so its next read goes to the socket
+        if (job instanceof Connection c && c.getEndPoint() instanceof ServiceConnector.ReadWhenReady r) {
+            r.readAtOnce();
+        }
         ManagedSelector s = selector;
         if (s != null && job instanceof Connection && own.get() == null) {
             onSelector.increment();
-            // the answer is out: by the time the selector gets to it, its client may have sent the next request
-            if (((Connection) job).getEndPoint() instanceof ServiceConnector.ReadWhenReady r) {
-                r.readAtOnce();
-            }
             s.submit(sel -> job.run());
             return;
         }

@@ -21,7 +21,9 @@ import java.util.concurrent.atomic.LongAdder;
  * find nothing without a system call until the selector reports the socket readable again; Jetty
  * then waits for the selector as after any empty read. The selector watches the socket
  * level-triggered, so whatever arrived in between (a pipelined request, the end of the stream) is
- * reported at its next pass: nothing is lost, at most one pass is waited.
+ * reported at its next pass: nothing is lost, at most one pass is waited. A connection resumed after
+ * an answer another thread wrote reads at once ({@link ServerThreads}): its client may have sent the
+ * next request by then.
  */
 final class ServiceConnector extends ServerConnector {
     private final LongAdder skipped = new LongAdder();

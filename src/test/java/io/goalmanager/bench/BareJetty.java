@@ -16,9 +16,10 @@ import java.nio.charset.StandardCharsets;
 
 /**
  * The baseline of {@link ServiceBench}: Jetty configured as the service is (same thread pool, one
- * acceptor, one selector), with a handler that does nothing but answer a fixed ended goal object
- * (201 to a POST, 200 otherwise). Driven by the same clients over the same kind of connections, it is
- * the ceiling of any service on Jetty on this machine at this moment.
+ * acceptor, one selector; Jetty's own connections, not the service's, which skip reads that would
+ * find nothing), with a handler that does nothing but answer a fixed ended goal object (201 to a
+ * POST, 200 otherwise). Driven by the same clients, it is the ceiling of any service on stock Jetty
+ * on this machine at this moment.
  */
 final class BareJetty implements AutoCloseable {
     /** The answer: a goal that has ended, so that a client's flow ends after one exchange per request. */

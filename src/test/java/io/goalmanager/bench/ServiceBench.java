@@ -42,8 +42,9 @@ import java.util.concurrent.atomic.AtomicLong;
  * targets ({@code service.bare_jetty.ratio_vs_target_throughput} over 20,000 and
  * {@code service.bare_jetty.submit_wait.ratio_vs_target_throughput} over 30,000) say whether the
  * machine could reach the absolute targets in that run: the empty handler is the ceiling of any
- * service on this Jetty with these clients, so a figure below 1 means no service could have met
- * the target then, whatever its code. {@code --server service} or {@code bare} measures one alone and
+ * service on stock Jetty with these clients (the service's connections skip the reads that find
+ * nothing, so it can pass it), so a figure below 1 means no service on stock Jetty could have met
+ * the target then. {@code --server service} or {@code bare} measures one alone and
  * {@code --flow two} or {@code one} one flow alone (for a profile). The service is also measured
  * beside {@link JdkGoalApi}, the same two requests on the JDK's HTTP server as the service ran before
  * ({@code service.jdk.*}, {@code service.ratio_vs_jdk}). Each server has a Goal Manager of its own;
@@ -233,10 +234,10 @@ public final class ServiceBench {
                         oneRate[0] / oneRate[1]);
             }
             // whether this machine, in this run, could reach the absolute targets at all: the empty handler
-            // is the ceiling of any service on this Jetty with these clients, so below 1 the target was out of reach
+            // is the ceiling of any service on stock Jetty with these clients, so below 1 the target was out of its reach
             if (twoFlow) {
                 System.out.printf(Locale.ROOT, "service.bare_jetty.ratio_vs_target_throughput: %.2f (the empty handler's goals/s,"
-                        + " POST then long poll, over the target %.0f: below 1 no service on this Jetty could meet it in this run)%n",
+                        + " POST then long poll, over the target %.0f: below 1 no service on stock Jetty could meet it in this run)%n",
                         flowRate[1] / TARGET_GOALS_PER_SECOND, TARGET_GOALS_PER_SECOND);
             }
             if (oneFlow) {

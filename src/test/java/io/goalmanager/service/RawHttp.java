@@ -2,9 +2,11 @@ package io.goalmanager.service;
 
 import com.fasterxml.jackson.databind.JsonNode;
 
+import java.io.BufferedInputStream;
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
 import java.io.InputStream;
+import java.io.OutputStream;
 import java.net.InetSocketAddress;
 import java.net.Socket;
 import java.nio.charset.StandardCharsets;
@@ -34,6 +36,45 @@ final class RawHttp {
     }
 
     private RawHttp() {
+    }
+
+    /** A {@code POST} with a JSON body, as a kept-alive client writes it. */
+    static String post(String path, String body, String host) {
+        return "POST " + path + " HTTP/1.1\r\nHost: " + host + "\r\nContent-Type: application/json\r\nContent-Length: "
+                + body.getBytes(StandardCharsets.UTF_8).length + "\r\n\r\n" + body;
+    }
+
+    /** One kept-alive connection to a fixture's service, for requests written by hand. */
+    static final class Client implements AutoCloseable {
+        final Socket socket;
+        final OutputStream out;
+        final InputStream in;
+        /** The {@code Host} to send. */
+        final String host;
+
+        Client(ServiceFixture f) throws IOException {
+            socket = new Socket(f.service.getAddress().getAddress(), f.service.getPort());
+            socket.setSoTimeout(15_000);
+            host = "127.0.0.1:" + f.service.getPort();
+            out = socket.getOutputStream();
+            in = new BufferedInputStream(socket.getInputStream());
+        }
+
+        /** Writes {@code text} and flushes it. */
+        void send(String text) throws IOException {
+            out.write(text.getBytes(StandardCharsets.UTF_8));
+            out.flush();
+        }
+
+        /** The next answer. */
+        Answer read() throws IOException {
+            return RawHttp.read(in);
+        }
+
+        @Override
+        public void close() throws IOException {
+            socket.close();
+        }
     }
 
     /**

@@ -2,10 +2,8 @@ package io.goalmanager.service;
 
 import org.junit.jupiter.api.Test;
 
-import java.io.BufferedInputStream;
 import java.io.InputStream;
 import java.io.OutputStream;
-import java.net.Socket;
 import java.nio.charset.StandardCharsets;
 
 import static org.assertj.core.api.Assertions.assertThat;
@@ -15,42 +13,16 @@ import static org.assertj.core.api.Assertions.assertThat;
  * and goes on serving its client: the next request, and requests the client sent before the answer.
  */
 class ServerThreadsTest {
-    private static String post(String path, String body, String host) {
-        return "POST " + path + " HTTP/1.1\r\nHost: " + host + "\r\nContent-Type: application/json\r\nContent-Length: "
-                + body.getBytes(StandardCharsets.UTF_8).length + "\r\n\r\n" + body;
-    }
-
-    /** One kept-alive connection to the fixture's service. */
-    private static final class Client implements AutoCloseable {
-        final Socket socket;
-        final OutputStream out;
-        final InputStream in;
-        final String host;
-
-        Client(ServiceFixture f) throws java.io.IOException {
-            socket = new Socket(f.service.getAddress().getAddress(), f.service.getPort());
-            socket.setSoTimeout(15_000);
-            host = "127.0.0.1:" + f.service.getPort();
-            out = socket.getOutputStream();
-            in = new BufferedInputStream(socket.getInputStream());
-        }
-
-        @Override
-        public void close() throws java.io.IOException {
-            socket.close();
-        }
-    }
-
     @Test
     void aConnectionAnsweredByAGoalThreadIsResumedOnTheSelectorAndKeepsServing() throws Exception {
-        try (ServiceFixture f = ServiceFixture.start(); Client c = new Client(f)) {
+        try (ServiceFixture f = ServiceFixture.start(); RawHttp.Client c = new RawHttp.Client(f)) {
             String host = c.host;
             OutputStream out = c.out;
             InputStream in = c.in;
             long before = f.service.getResumedOnSelector();
             for (int i = 0; i < 20; i++) {
                 // parked until its goal ends (a 20 ms sleep), then answered by the goal's thread
-                out.write(post("/goals?wait=10000", "{\"goal\": \"sleepy(20)\"}", host).getBytes(StandardCharsets.UTF_8));
+                out.write(RawHttp.post("/goals?wait=10000", "{\"goal\": \"sleepy(20)\"}", host).getBytes(StandardCharsets.UTF_8));
                 out.flush();
                 RawHttp.Answer a = RawHttp.read(in);
                 assertThat(a.status()).isEqualTo(201);
@@ -59,7 +31,7 @@ class ServerThreadsTest {
             assertThat(f.service.getResumedOnSelector() - before).isPositive();
 
             // sent before the long poll's answer: waits in the connection's buffer, then is answered in turn
-            out.write((post("/goals?wait=10000", "{\"goal\": \"sleepy(50)\"}", host)
+            out.write((RawHttp.post("/goals?wait=10000", "{\"goal\": \"sleepy(50)\"}", host)
                     + "GET /goals/1 HTTP/1.1\r\nHost: " + host + "\r\n\r\n").getBytes(StandardCharsets.UTF_8));
             out.flush();
             RawHttp.Answer waited = RawHttp.read(in);
@@ -73,14 +45,14 @@ class ServerThreadsTest {
 
     @Test
     void goalsSubmittedOnTheSelectorWakeTheirGoalThreadAtTheEndOfItsPass() throws Exception {
-        try (ServiceFixture f = ServiceFixture.start(); Client c = new Client(f)) {
+        try (ServiceFixture f = ServiceFixture.start(); RawHttp.Client c = new RawHttp.Client(f)) {
             String host = c.host;
             OutputStream out = c.out;
             InputStream in = c.in;
             long before = f.service.getWakeUpsAtPassEnd();
             int goals = 20;
             for (int i = 0; i < goals; i++) {
-                out.write(post("/goals", "{\"goal\": \"sleepy(1)\"}", host).getBytes(StandardCharsets.UTF_8));
+                out.write(RawHttp.post("/goals", "{\"goal\": \"sleepy(1)\"}", host).getBytes(StandardCharsets.UTF_8));
                 out.flush();
                 RawHttp.Answer a = RawHttp.read(in);
                 assertThat(a.status()).isEqualTo(201);
