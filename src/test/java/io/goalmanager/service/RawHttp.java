@@ -46,9 +46,9 @@ final class RawHttp {
 
     /** One kept-alive connection to a fixture's service, for requests written by hand. */
     static final class Client implements AutoCloseable {
-        final Socket socket;
-        final OutputStream out;
-        final InputStream in;
+        private final Socket socket;
+        private final OutputStream out;
+        private final InputStream in;
         /** The {@code Host} to send. */
         final String host;
 

@@ -2,10 +2,6 @@ package io.goalmanager.service;
 
 import org.junit.jupiter.api.Test;
 
-import java.io.InputStream;
-import java.io.OutputStream;
-import java.nio.charset.StandardCharsets;
-
 import static org.assertj.core.api.Assertions.assertThat;
 
 /**
@@ -17,25 +13,21 @@ class ServerThreadsTest {
     void aConnectionAnsweredByAGoalThreadIsResumedOnTheSelectorAndKeepsServing() throws Exception {
         try (ServiceFixture f = ServiceFixture.start(); RawHttp.Client c = new RawHttp.Client(f)) {
             String host = c.host;
-            OutputStream out = c.out;
-            InputStream in = c.in;
             long before = f.service.getResumedOnSelector();
             for (int i = 0; i < 20; i++) {
                 // parked until its goal ends (a 20 ms sleep), then answered by the goal's thread
-                out.write(RawHttp.post("/goals?wait=10000", "{\"goal\": \"sleepy(20)\"}", host).getBytes(StandardCharsets.UTF_8));
-                out.flush();
-                RawHttp.Answer a = RawHttp.read(in);
+                c.send(RawHttp.post("/goals?wait=10000", "{\"goal\": \"sleepy(20)\"}", host));
+                RawHttp.Answer a = c.read();
                 assertThat(a.status()).isEqualTo(201);
                 assertThat(a.json().get("status").asText()).isEqualTo("SUCCEEDED");
             }
             assertThat(f.service.getResumedOnSelector() - before).isPositive();
 
             // sent before the long poll's answer: waits in the connection's buffer, then is answered in turn
-            out.write((RawHttp.post("/goals?wait=10000", "{\"goal\": \"sleepy(50)\"}", host)
-                    + "GET /goals/1 HTTP/1.1\r\nHost: " + host + "\r\n\r\n").getBytes(StandardCharsets.UTF_8));
-            out.flush();
-            RawHttp.Answer waited = RawHttp.read(in);
-            RawHttp.Answer next = RawHttp.read(in);
+            c.send(RawHttp.post("/goals?wait=10000", "{\"goal\": \"sleepy(50)\"}", host)
+                    + "GET /goals/1 HTTP/1.1\r\nHost: " + host + "\r\n\r\n");
+            RawHttp.Answer waited = c.read();
+            RawHttp.Answer next = c.read();
             assertThat(waited.status()).isEqualTo(201);
             assertThat(waited.json().get("status").asText()).isEqualTo("SUCCEEDED");
             assertThat(next.status()).isEqualTo(200);
@@ -47,19 +39,15 @@ class ServerThreadsTest {
     void goalsSubmittedOnTheSelectorWakeTheirGoalThreadAtTheEndOfItsPass() throws Exception {
         try (ServiceFixture f = ServiceFixture.start(); RawHttp.Client c = new RawHttp.Client(f)) {
             String host = c.host;
-            OutputStream out = c.out;
-            InputStream in = c.in;
             long before = f.service.getWakeUpsAtPassEnd();
             int goals = 20;
             for (int i = 0; i < goals; i++) {
-                out.write(RawHttp.post("/goals", "{\"goal\": \"sleepy(1)\"}", host).getBytes(StandardCharsets.UTF_8));
-                out.flush();
-                RawHttp.Answer a = RawHttp.read(in);
+                c.send(RawHttp.post("/goals", "{\"goal\": \"sleepy(1)\"}", host));
+                RawHttp.Answer a = c.read();
                 assertThat(a.status()).isEqualTo(201);
                 long id = a.json().get("id").asLong();
-                out.write(("GET /goals/" + id + "?wait=10000 HTTP/1.1\r\nHost: " + host + "\r\n\r\n").getBytes(StandardCharsets.UTF_8));
-                out.flush();
-                RawHttp.Answer done = RawHttp.read(in);
+                c.send("GET /goals/" + id + "?wait=10000 HTTP/1.1\r\nHost: " + host + "\r\n\r\n");
+                RawHttp.Answer done = c.read();
                 assertThat(done.json().get("status").asText()).isEqualTo("SUCCEEDED");
             }
             long handedOn = f.service.getWakeUpsAtPassEnd() - before;
