@@ -71,12 +71,16 @@ public final class GoalExecutor implements GoalThreads {
     /** What the idle workers write (on a line of its own: {@link #execute} reads it per task). */
     private final Spinners spinners = new Spinners(SPIN_CREDIT);
     private final ParkedWorkers parked = new ParkedWorkers();
-    /** Whether a wake-up was handed to a caller's {@code wakeUp} and has not run yet. */
-    private volatile boolean wakeHeld;
-    private final Runnable heldWake = this::runHeldWake;
-    /** Wake-ups handed to a {@code wakeUp} so far (for the ticker's look; racy counts are fine). */
-    private volatile int heldHandOffs;
-    private int heldSeenByTicker; // the ticker's own
+    /**
+     * The wake-up handed to a caller's {@code wakeUp}. The worker it wakes wakes the next when it
+     * finds tasks left beside its own, and so on, so that a burst of long tasks still spreads over
+     * the parked workers.
+     */
+    final HeldWakeUp heldWake = new HeldWakeUp(() -> {
+        if (spinners.spinning == 0) {
+            wakeWorker(true);
+        }
+    });
     final List<Worker> threads = new ArrayList<>();
     // guarded by this
     private int workers;
@@ -121,49 +125,14 @@ public final class GoalExecutor implements GoalThreads {
 
     @Override
     public void execute(Runnable task, Executor wakeUp) {
-        if (enqueue(task) || wakeHeld) {
+        if (enqueue(task) || heldWake.isHeld()) {
             return; // the wake-up handed to wakeUp before does for this task too
         }
         if (ticker.thread == null) {
             wakeWorker(false); // no worker yet, and no ticker to do a dropped wake-up
             return;
         }
-        wakeHeld = true;
-        heldHandOffs++;
-        try {
-            wakeUp.execute(heldWake);
-        } catch (RejectedExecutionException e) {
-            heldWake.run();
-        }
-    }
-
-    /**
-     * The ticker's look at a held wake-up (every tick while tasks wait): one still held at two looks
-     * in a row, the same one, is done by the ticker, so that a {@code wakeUp} that dropped it (a
-     * server stopping) delays its tasks by a tick or two, not for ever.
-     */
-    void checkHeldWake() {
-        if (!wakeHeld) {
-            return;
-        }
-        int n = heldHandOffs;
-        if (n == heldSeenByTicker) {
-            runHeldWake();
-        }
-        heldSeenByTicker = n;
-    }
-
-    /**
-     * A held wake-up, run by the caller's {@code wakeUp}: done once for every task given before it.
-     * The worker it wakes wakes the next when it finds tasks left beside its own, and so on, so that
-     * a burst of long tasks still spreads over the parked workers.
-     */
-    private void runHeldWake() {
-        // cleared before the wake-up: a task given after this sees no held wake-up and hands on a new one
-        wakeHeld = false;
-        if (spinners.spinning == 0) {
-            wakeWorker(true);
-        }
+        heldWake.handTo(wakeUp);
     }
 
     /**

@@ -71,7 +71,7 @@ final class Ticker {
                 for (Worker w : spares) {
                     pool.launch(w);
                 }
-                pool.checkHeldWake();
+                pool.heldWake.tick();
                 if (busy) {
                     idleSince = 0;
                 } else if (idleSince == 0) {
