@@ -472,11 +472,7 @@ public final class GoalManagerImpl implements GoalManager {
          * @throws IllegalArgumentException when {@code n} is negative
          */
         public Builder simulatedStateRetention(int n) {
-            if (n < 0) {
-                throw new IllegalArgumentException("simulatedStateRetention cannot be negative: " + n
-                        + " (0 keeps no simulated state after its goal ends)");
-            }
-            this.simulatedStateRetention = n;
+            this.simulatedStateRetention = BasicGoalManager.checkSimulatedStateRetention(n);
             return this;
         }
 

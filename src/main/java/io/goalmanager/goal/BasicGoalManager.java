@@ -17,7 +17,9 @@ import org.apache.logging.log4j.Logger;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Objects;
 import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.concurrent.Executor;
 import java.util.concurrent.RejectedExecutionException;
 import java.util.concurrent.atomic.AtomicLong;
 
@@ -73,9 +75,9 @@ public final class BasicGoalManager implements AutoCloseable {
     /**
      * Submits a goal as {@link #submit(Predicate, ExecutionType)} does; when {@code wakeUp} is not
      * null the goal thread's wake-up for it may be left to {@code wakeUp} (see
-     * {@link GoalThreads#execute(Runnable, java.util.concurrent.Executor)}).
+     * {@link GoalThreads#execute(Runnable, Executor)}).
      */
-    public long submit(Predicate goal, ExecutionType type, java.util.concurrent.Executor wakeUp) {
+    public long submit(Predicate goal, ExecutionType type, Executor wakeUp) {
         return start(goal, type, type == ExecutionType.SIMULATE ? env.getState().copy() : env.getState(), wakeUp);
     }
 
@@ -86,10 +88,10 @@ public final class BasicGoalManager implements AutoCloseable {
      * sees what the goal did, as an acting goal sees what the goals it submits do to the real state.
      */
     public long submitWithin(Predicate goal, StateMachine simulation) {
-        return start(goal, ExecutionType.SIMULATE, java.util.Objects.requireNonNull(simulation, "simulation"), null);
+        return start(goal, ExecutionType.SIMULATE, Objects.requireNonNull(simulation, "simulation"), null);
     }
 
-    private long start(Predicate goal, ExecutionType type, StateMachine state, java.util.concurrent.Executor wakeUp) {
+    private long start(Predicate goal, ExecutionType type, StateMachine state, Executor wakeUp) {
         if (closed) {
             throw new IllegalStateException("the goal manager is closed");
         }
@@ -311,14 +313,24 @@ public final class BasicGoalManager implements AutoCloseable {
      * @throws IllegalArgumentException when {@code n} is negative
      */
     public void setSimulatedStateRetention(int n) {
-        if (n < 0) {
-            throw new IllegalArgumentException("simulatedStateRetention cannot be negative: " + n
-                    + " (0 keeps no simulated state after its goal ends)");
-        }
+        checkSimulatedStateRetention(n);
         synchronized (keptStates) {
             simulatedStateRetention = n;
             trimKeptStates(n);
         }
+    }
+
+    /**
+     * {@code n}, when it can be a bound on the kept simulated states.
+     *
+     * @throws IllegalArgumentException when {@code n} is negative
+     */
+    public static int checkSimulatedStateRetention(int n) {
+        if (n < 0) {
+            throw new IllegalArgumentException("simulatedStateRetention cannot be negative: " + n
+                    + " (0 keeps no simulated state after its goal ends)");
+        }
+        return n;
     }
 
     /** How many ended SIMULATE goals keep their simulated state. */
