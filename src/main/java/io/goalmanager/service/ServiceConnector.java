@@ -5,6 +5,7 @@ import org.eclipse.jetty.io.SocketChannelEndPoint;
 import org.eclipse.jetty.server.ConnectionFactory;
 import org.eclipse.jetty.server.Server;
 import org.eclipse.jetty.server.ServerConnector;
+import org.eclipse.jetty.server.internal.HttpConnection;
 
 import java.io.IOException;
 import java.nio.ByteBuffer;
@@ -17,13 +18,15 @@ import java.util.concurrent.atomic.LongAdder;
  * when there can be something to read. Jetty reads a connection again as soon as it has answered a
  * request, and once more when that finds nothing; a client that waits for its answer has sent nothing
  * yet, so both reads are system calls that find nothing (about 1.5 us each here, two per goal
- * submitted and polled). After a read that took all the socket held, this connection's next reads
- * find nothing without a system call until the selector reports the socket readable again; Jetty
- * then waits for the selector as after any empty read. The selector watches the socket
- * level-triggered, so whatever arrived in between (a pipelined request, the end of the stream) is
- * reported at its next pass: nothing is lost, at most one pass is waited. A connection resumed after
- * an answer another thread wrote reads at once ({@link ServerThreads}): its client may have sent the
- * next request by then.
+ * submitted and polled). After a read that took all the socket held, this connection's reads for its
+ * next request find nothing without a system call until the selector reports the socket readable
+ * again; Jetty then waits for the selector as after any empty read. Reads inside a request (its body)
+ * always go to the socket. The selector watches the socket level-triggered, so whatever arrived in
+ * between (a pipelined request, the end of the stream) is reported at its next pass: nothing is lost,
+ * at most one pass is waited. A connection resumed after an answer another thread wrote reads at once
+ * ({@link ServerThreads}): its client may have sent the next request by then. Whether a read is for
+ * the next request is read from the parser of Jetty's HTTP/1.1 connection class, internal as for
+ * {@link HeaderDeadlines}.
  */
 final class ServiceConnector extends ServerConnector {
     private final LongAdder skipped = new LongAdder();
@@ -69,7 +72,7 @@ final class ServiceConnector extends ServerConnector {
 
         @Override
         public int fill(ByteBuffer buffer) throws IOException {
-            if (emptied) {
+            if (emptied && betweenRequests()) {
                 skipped.increment();
                 return 0;
             }
@@ -78,6 +81,16 @@ final class ServiceConnector extends ServerConnector {
             int n = super.fill(buffer);
             emptied = room > 0 && n >= 0 && n < room; // less than there was room for: the socket held no more
             return n;
+        }
+
+        /**
+         * Only a read for the next request may be skipped. A read inside a request (its body, or what
+         * Jetty takes of an unread body once the answer is out) goes to the socket: a body that came
+         * after its headers would be taken for a body not sent, and Jetty would close the connection
+         * with those bytes unread, which resets it and can lose the answer already written.
+         */
+        private boolean betweenRequests() {
+            return getConnection() instanceof HttpConnection h && h.getParser().isStart();
         }
     }
 }

@@ -53,9 +53,14 @@ final class RawHttp {
         final String host;
 
         Client(ServiceFixture f) throws IOException {
-            socket = new Socket(f.service.getAddress().getAddress(), f.service.getPort());
+            this(f.service.getAddress());
+        }
+
+        /** A connection to any server on loopback. */
+        Client(InetSocketAddress server) throws IOException {
+            socket = new Socket(server.getAddress(), server.getPort());
             socket.setSoTimeout(15_000);
-            host = "127.0.0.1:" + f.service.getPort();
+            host = "127.0.0.1:" + server.getPort();
             out = socket.getOutputStream();
             in = new BufferedInputStream(socket.getInputStream());
         }

@@ -1,6 +1,17 @@
 package io.goalmanager.service;
 
+import org.eclipse.jetty.io.Content;
+import org.eclipse.jetty.server.Handler;
+import org.eclipse.jetty.server.HttpConnectionFactory;
+import org.eclipse.jetty.server.Response;
+import org.eclipse.jetty.server.Server;
+import org.eclipse.jetty.util.Callback;
 import org.junit.jupiter.api.Test;
+
+import java.net.InetSocketAddress;
+import java.nio.charset.StandardCharsets;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
@@ -44,6 +55,50 @@ class ServiceConnectorTest {
             RawHttp.Answer again = c.read();
             assertThat(again.status()).isEqualTo(200);
             assertThat(again.json().get("status").asText()).isEqualTo("SUCCEEDED");
+        }
+    }
+
+    /**
+     * A handler that answers without reading the body (as the service does for a body of the wrong
+     * type) leaves Jetty to take the body once the answer is out. A body that came after the read of
+     * its headers is then in the socket and must be read: taken for a body not sent, Jetty would close
+     * the connection with it unread, which resets the connection and can lose the answer.
+     */
+    @Test
+    void aBodyThatCameAfterItsHeadersIsReadWhenTheAnswerIgnoredIt() throws Exception {
+        CountDownLatch inHandler = new CountDownLatch(1);
+        CountDownLatch bodySent = new CountDownLatch(1);
+        Server server = new Server();
+        ServiceConnector connector = new ServiceConnector(server, new HttpConnectionFactory());
+        connector.setHost("127.0.0.1");
+        server.addConnector(connector);
+        server.setHandler(new Handler.Abstract() {
+            @Override
+            public boolean handle(org.eclipse.jetty.server.Request request, Response response, Callback callback)
+                    throws Exception {
+                if (request.getMethod().equals("POST")) {
+                    inHandler.countDown();
+                    bodySent.await(10, TimeUnit.SECONDS); // the body is in the socket now, unread
+                }
+                Content.Sink.write(response, true, "answered", callback);
+                return true;
+            }
+        });
+        server.start();
+        try (RawHttp.Client c = new RawHttp.Client(new InetSocketAddress("127.0.0.1", connector.getLocalPort()))) {
+            String request = RawHttp.post("/", "{\"ignored\": true}", c.host);
+            int headerEnd = request.indexOf("\r\n\r\n") + 4;
+            c.send(request.substring(0, headerEnd));
+            assertThat(inHandler.await(10, TimeUnit.SECONDS)).isTrue();
+            c.send(request.substring(headerEnd)); // on loopback, in the server's socket once written
+            bodySent.countDown();
+            RawHttp.Answer a = c.read();
+            assertThat(a.status()).isEqualTo(200);
+            assertThat(a.header("Connection")).as("kept alive").isNull();
+            c.send("GET / HTTP/1.1\r\nHost: " + c.host + "\r\n\r\n");
+            assertThat(c.read().body()).isEqualTo("answered");
+        } finally {
+            server.stop();
         }
     }
 
