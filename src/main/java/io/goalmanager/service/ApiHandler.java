@@ -176,7 +176,7 @@ final class ApiHandler extends Handler.Abstract {
                 work.run();
             }
         } catch (ApiError x) {
-            r.error(x);
+            r.refuse(x); // found before the body was read
         } catch (RuntimeException | StackOverflowError x) {
             internalError(r, x);
         }

@@ -277,6 +277,29 @@ final class Request {
         }).start();
     }
 
+    /**
+     * Answers an error found before the body was read. A declared body within the size limit is read
+     * first, and dropped: answered at once, Jetty would close the connection on the body still unread,
+     * and a client still sending it would get a reset, which can lose the answer it was sent. A body
+     * of unknown or too large a size, or an error that closes the connection anyway, is not waited for.
+     */
+    void refuse(ApiError e) {
+        long declared = -1;
+        if (!chunked && contentLength != null) {
+            try {
+                declared = Long.parseLong(contentLength.trim());
+            } catch (NumberFormatException x) {
+                declared = -1;
+            }
+        }
+        int max = ctx.config().maxBodyBytes();
+        if (declared <= 0 || declared > max || "close".equalsIgnoreCase(e.headers().get("Connection"))) {
+            error(e);
+            return;
+        }
+        new BodyReader(this, req, ctx, max, declared, body -> error(e)).start();
+    }
+
     static ApiError tooLarge(int max) {
         return new ApiError(413, "request body larger than " + max + " bytes", Map.of("Connection", "close"));
     }

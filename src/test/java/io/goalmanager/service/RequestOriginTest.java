@@ -175,4 +175,31 @@ class RequestOriginTest {
             assertThat(plain.statusCode()).isEqualTo(415);
         }
     }
+    /**
+     * A request refused before its body was read (a body of the wrong type, a foreign host) has its
+     * body read before the answer: a client that sends its body after its headers gets the answer and
+     * keeps its connection. Answered at once, the connection would be closed on the unread body.
+     */
+    @Test
+    void aRefusedRequestsLateBodyIsReadAndTheConnectionKept() throws Exception {
+        try (ServiceFixture f = ServiceFixture.start(); RawHttp.Client c = new RawHttp.Client(f)) {
+            String body = "{\"goal\": \"quick()\"}";
+            String[][] refused = {
+                {"POST /goals HTTP/1.1\r\nHost: " + c.host + "\r\nContent-Type: text/plain\r\n", "415"},
+                {"POST /goals HTTP/1.1\r\nHost: attacker.example\r\nContent-Type: application/json\r\n", "403"},
+                {"POST /nowhere HTTP/1.1\r\nHost: " + c.host + "\r\nContent-Type: application/json\r\n", "404"},
+            };
+            for (String[] r : refused) {
+                c.send(r[0] + "Content-Length: " + body.length() + "\r\n\r\n");
+                Thread.sleep(100); // the headers alone are read and refused
+                c.send(body);
+                RawHttp.Answer a = c.read();
+                assertThat(a.status()).as(r[1]).isEqualTo(Integer.parseInt(r[1]));
+                assertThat(a.header("Connection")).as(r[1]).isNull();
+            }
+            c.send(RawHttp.post("/goals", body, c.host));
+            assertThat(c.read().status()).as("the same connection, still open").isEqualTo(201);
+            assertThat(f.gm.getGoals()).as("only the last was submitted").hasSize(1);
+        }
+    }
 }
