@@ -225,16 +225,22 @@ final class Request {
 
     /** True when the body is declared ({@code Content-Length}) to be at most {@code max} bytes (chunked: false). */
     boolean bodyAtMost(int max) {
-        if (chunked) {
-            return false;
-        }
-        if (contentLength == null) {
+        if (!chunked && contentLength == null) {
             return true;
         }
+        long n = declaredLength();
+        return n >= 0 && n <= max;
+    }
+
+    /** The body's declared {@code Content-Length}; -1 when chunked, undeclared or not a number ({@link #readBody} answers that). */
+    private long declaredLength() {
+        if (chunked || contentLength == null) {
+            return -1;
+        }
         try {
-            return Long.parseLong(contentLength.trim()) <= max;
+            return Long.parseLong(contentLength.trim());
         } catch (NumberFormatException e) {
-            return false; // readBody answers it
+            return -1;
         }
     }
 
@@ -284,14 +290,7 @@ final class Request {
      * of unknown or too large a size, or an error that closes the connection anyway, is not waited for.
      */
     void refuse(ApiError e) {
-        long declared = -1;
-        if (!chunked && contentLength != null) {
-            try {
-                declared = Long.parseLong(contentLength.trim());
-            } catch (NumberFormatException x) {
-                declared = -1;
-            }
-        }
+        long declared = declaredLength();
         int max = ctx.config().maxBodyBytes();
         if (declared <= 0 || declared > max || "close".equalsIgnoreCase(e.headers().get("Connection"))) {
             error(e);
