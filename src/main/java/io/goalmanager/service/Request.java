@@ -69,6 +69,7 @@ final class Request {
     private String contentLength;
     private String preflightMethod;
     private boolean chunked;
+    private boolean expectsContinue; // the client sends its body only when asked (Expect: 100-continue)
 
     Request(org.eclipse.jetty.server.Request req, Response resp, Callback done, ServiceContext ctx) {
         this.req = req;
@@ -117,6 +118,7 @@ final class Request {
                 case CONTENT_TYPE -> contentType = contentType == null ? f.getValue() : contentType;
                 case CONTENT_LENGTH -> contentLength = contentLength == null ? f.getValue() : contentLength;
                 case TRANSFER_ENCODING -> chunked = true;
+                case EXPECT -> expectsContinue = true;
                 default -> {
                     if (preflightMethod == null && f.is("Access-Control-Request-Method")) {
                         preflightMethod = f.getValue();
@@ -287,12 +289,13 @@ final class Request {
      * Answers an error found before the body was read. A declared body within the size limit is read
      * first, and dropped: answered at once, Jetty would close the connection on the body still unread,
      * and a client still sending it would get a reset, which can lose the answer it was sent. A body
-     * of unknown or too large a size, or an error that closes the connection anyway, is not waited for.
+     * of unknown or too large a size, or an error that closes the connection anyway, is not waited for,
+     * nor a body the client sends only when asked ({@code Expect: 100-continue}): it is not asked.
      */
     void refuse(ApiError e) {
         long declared = declaredLength();
         int max = ctx.config().maxBodyBytes();
-        if (declared <= 0 || declared > max || "close".equalsIgnoreCase(e.headers().get("Connection"))) {
+        if (declared <= 0 || declared > max || expectsContinue || "close".equalsIgnoreCase(e.headers().get("Connection"))) {
             error(e);
             return;
         }

@@ -201,5 +201,11 @@ class RequestOriginTest {
             assertThat(c.read().status()).as("the same connection, still open").isEqualTo(201);
             assertThat(f.gm.getGoals()).as("only the last was submitted").hasSize(1);
         }
+        // a client that sends its body only when asked is not asked: the refusal comes at once
+        try (ServiceFixture f = ServiceFixture.start(); RawHttp.Client c = new RawHttp.Client(f)) {
+            c.send("POST /goals HTTP/1.1\r\nHost: " + c.host + "\r\nContent-Type: text/plain\r\nContent-Length: 20\r\n"
+                    + "Expect: 100-continue\r\n\r\n");
+            assertThat(c.read().status()).isEqualTo(415);
+        }
     }
 }
