@@ -175,6 +175,7 @@ class RequestOriginTest {
             assertThat(plain.statusCode()).isEqualTo(415);
         }
     }
+
     /**
      * A request refused before its body was read (a body of the wrong type, a foreign host) has its
      * body read before the answer: a client that sends its body after its headers gets the answer and
@@ -201,7 +202,11 @@ class RequestOriginTest {
             assertThat(c.read().status()).as("the same connection, still open").isEqualTo(201);
             assertThat(f.gm.getGoals()).as("only the last was submitted").hasSize(1);
         }
-        // a client that sends its body only when asked is not asked: the refusal comes at once
+    }
+
+    /** A client that sends its body only when asked ({@code Expect: 100-continue}) is not asked: the refusal comes at once. */
+    @Test
+    void aRefusedRequestThatExpectsToBeAskedForItsBodyIsAnsweredAtOnce() throws Exception {
         try (ServiceFixture f = ServiceFixture.start(); RawHttp.Client c = new RawHttp.Client(f)) {
             c.send("POST /goals HTTP/1.1\r\nHost: " + c.host + "\r\nContent-Type: text/plain\r\nContent-Length: 20\r\n"
                     + "Expect: 100-continue\r\n\r\n");
