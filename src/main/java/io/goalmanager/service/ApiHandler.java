@@ -168,9 +168,9 @@ final class ApiHandler extends Handler.Abstract {
                 route.gate().check();
             }
             checkMediaType(r, route);
-            boolean inline = route.inline().contains(r.method()) && r.bodyAtMost(INLINE_BODY_BYTES);
+            boolean inline = route.inline().contains(r.method()) && r.framing().atMost(INLINE_BODY_BYTES);
             Runnable work = inline ? () -> run(r, e, args) : () -> dispatch(r, e, args);
-            if (r.hasBody()) {
+            if (r.framing().present()) {
                 r.readBody(work);
             } else {
                 work.run();
@@ -229,7 +229,7 @@ final class ApiHandler extends Handler.Abstract {
             return;
         }
         String type = r.mediaType();
-        if (type == null && !r.hasBody()) {
+        if (type == null && !r.framing().present()) {
             return;
         }
         if (route.bodyType().equals(type)) {

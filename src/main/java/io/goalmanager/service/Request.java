@@ -66,10 +66,8 @@ final class Request {
     private String origin;
     private String authorization;
     private String contentType;
-    private String contentLength;
     private String preflightMethod;
-    private boolean chunked;
-    private boolean expectsContinue; // the client sends its body only when asked (Expect: 100-continue)
+    private BodyFraming framing;
 
     Request(org.eclipse.jetty.server.Request req, Response resp, Callback done, ServiceContext ctx) {
         this.req = req;
@@ -103,6 +101,9 @@ final class Request {
 
     /** The first of each header the handler reads (as a lookup by name would give it). */
     private void readHeaders(HttpFields fields) {
+        String contentLength = null;
+        boolean chunked = false;
+        boolean expectsContinue = false;
         for (HttpField f : fields) {
             HttpHeader h = f.getHeader();
             if (h == null) {
@@ -126,6 +127,7 @@ final class Request {
                 }
             }
         }
+        framing = new BodyFraming(contentLength, chunked, expectsContinue);
     }
 
     /** The {@code Host} header, or null. */
@@ -216,34 +218,9 @@ final class Request {
         }
     }
 
-    /** True when the request carries a body (a Content-Length above 0, or chunked). */
-    boolean hasBody() {
-        if (chunked) {
-            return true;
-        }
-        String cl = contentLength;
-        return cl != null && !cl.trim().equals("0");
-    }
-
-    /** True when the body is declared ({@code Content-Length}) to be at most {@code max} bytes (chunked: false). */
-    boolean bodyAtMost(int max) {
-        if (!chunked && contentLength == null) {
-            return true;
-        }
-        long n = declaredLength();
-        return n >= 0 && n <= max;
-    }
-
-    /** The body's declared {@code Content-Length}; -1 when chunked, undeclared or not a number ({@link #readBody} answers that). */
-    private long declaredLength() {
-        if (chunked || contentLength == null) {
-            return -1;
-        }
-        try {
-            return Long.parseLong(contentLength.trim());
-        } catch (NumberFormatException e) {
-            return -1;
-        }
+    /** What the headers say of the body. */
+    BodyFraming framing() {
+        return framing;
     }
 
     /** The media type of the body, lower case without parameters ({@code application/json}), or null. */
@@ -267,17 +244,12 @@ final class Request {
      */
     void readBody(Runnable then) {
         int max = ctx.config().maxBodyBytes();
-        String cl = contentLength;
-        long declared = -1;
-        if (cl != null) {
-            try {
-                declared = Long.parseLong(cl.trim());
-            } catch (NumberFormatException e) {
-                throw ApiError.badRequest("malformed Content-Length " + cl);
-            }
-            if (declared > max) {
-                throw tooLarge(max); // known too large: not a byte of it is read
-            }
+        if (framing.malformed()) {
+            throw ApiError.badRequest("malformed Content-Length " + framing.contentLength());
+        }
+        long declared = framing.declared();
+        if (declared > max) {
+            throw tooLarge(max); // known too large: not a byte of it is read
         }
         new BodyReader(this, req, ctx, max, declared, body -> {
             this.body = body;
@@ -293,9 +265,9 @@ final class Request {
      * nor a body the client sends only when asked ({@code Expect: 100-continue}): it is not asked.
      */
     void refuse(ApiError e) {
-        long declared = declaredLength();
+        long declared = framing.declared();
         int max = ctx.config().maxBodyBytes();
-        if (declared <= 0 || declared > max || expectsContinue || "close".equalsIgnoreCase(e.headers().get("Connection"))) {
+        if (declared <= 0 || declared > max || framing.expectsContinue() || "close".equalsIgnoreCase(e.headers().get("Connection"))) {
             error(e);
             return;
         }
